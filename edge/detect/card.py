@@ -1,0 +1,230 @@
+"""Model card: the JSON that travels with every model artefact.
+
+The runtime trusts nothing about a model but its card, and the card only as far as
+the artefact's sha256 agrees with it. Cards live beside the artefact as
+``<artefact>.card.json`` (for OpenVINO IR the hash covers the .xml and the .bin).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import math
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from edge.errors import ModelError
+
+logger = logging.getLogger(__name__)
+
+CARD_SUFFIX = ".card.json"
+
+
+class ModelCard(BaseModel):
+    model_config = ConfigDict(extra="forbid", protected_namespaces=())
+
+    name: str = Field(description="Model name, e.g. fastmlca-n.")
+    arch: str = Field(description="Architecture the weights belong to.")
+    format: Literal["onnx", "openvino"] = Field(description="Artefact format.")
+    precision: Literal["fp32", "fp16", "int8"] = Field(description="Numeric precision of the artefact.")
+    imgsz: int = Field(gt=0, description="Square network input size in pixels (letterboxed).")
+    input_layout: Literal["NCHW"] = Field("NCHW", description="Input tensor layout.")
+    input_dtype: Literal["float32"] = Field("float32", description="Input tensor dtype.")
+    colour_order: Literal["RGB"] = Field("RGB", description="Channel order the network expects (frames arrive BGR).")
+    normalisation: str = Field("x/255", description="Pixel normalisation applied before the network.")
+    letterbox_pad_value: int = Field(114, description="Grey level of letterbox padding.")
+    class_names: list[str] = Field(description="Class names by id.")
+    strides: list[int] = Field(description="Detection strides of the head.")
+    output_layout: str = Field("(1, 4+nc, anchors) xywh in input pixels, class scores after sigmoid",
+                               description="How to read the raw output.")
+    sha256: str = Field(description="sha256 of the artefact (.onnx, or .xml followed by .bin).")
+    training_data: str = Field("", description="Where the training data came from.")
+    training_command: str = Field("", description="The command that trained the weights.")
+    metrics: dict[str, float] = Field(default_factory=dict, description="Validation metrics of this artefact.")
+    notes: str = Field("", description="Anything a user of the model must know.")
+
+
+def artefact_files(path: Path) -> list[Path]:
+    """The files whose bytes the card's hash covers."""
+    if path.suffix == ".xml":
+        return [path, path.with_suffix(".bin")]
+    return [path]
+
+
+def sha256_of(path: str | Path) -> str:
+    path = Path(path)
+    h = hashlib.sha256()
+    for f in artefact_files(path):
+        try:
+            with open(f, "rb") as fh:
+                for chunk in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(chunk)
+        except OSError as e:
+            raise ModelError(f"cannot read model file {f}: {e.strerror}") from None
+    return h.hexdigest()
+
+
+def card_path(artefact: str | Path) -> Path:
+    artefact = Path(artefact)
+    return artefact.with_name(artefact.stem + CARD_SUFFIX)
+
+
+def write_card(artefact: str | Path, card: ModelCard) -> Path:
+    path = card_path(artefact)
+    path.write_text(json.dumps(card.model_dump(), indent=2) + "\n", encoding="utf-8")
+    return path
+
+
+def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:
+    """Read the card beside ``artefact`` and check the artefact against it.
+
+    Raises
+    ------
+    ModelError
+        The card is missing, unreadable or invalid, or the artefact's sha256 differs.
+    """
+    artefact = Path(artefact)
+    if not artefact.is_file():
+        raise ModelError(f"model file not found: {artefact}")
+    cpath = card_path(artefact)
+    try:
+        raw = json.loads(cpath.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ModelError(f"model card not found: {cpath} (every artefact ships with its card)") from None
+    except (OSError, ValueError) as e:
+        raise ModelError(f"model card {cpath} is unreadable: {e}") from None
+    try:
+        card = ModelCard.model_validate(raw)
+    except ValidationError as e:
+        first = e.errors()[0]
+        raise ModelError(f"model card {cpath} is invalid: {'.'.join(map(str, first['loc']))}: {first['msg']}") from None
+    expected_format = "openvino" if artefact.suffix == ".xml" else "onnx"
+    if card.format != expected_format:
+        raise ModelError(f"model card {cpath} says format {card.format!r} but the artefact is {expected_format}")
+    if verify_hash:
+        actual = sha256_of(artefact)
+        if actual != card.sha256:
+            raise ModelError(f"model file {artefact} does not match its card: sha256 {actual[:12]}... "
+                             f"!= card {card.sha256[:12]}... (corrupt, truncated or replaced)")
+    return card
+
+
+def make_card(artefact: str | Path, *, name: str, arch: str, precision: str, imgsz: int,
+              class_names: list[str], strides: list[int], **fields) -> ModelCard:
+    """Build the card of an exported artefact: format from its suffix, sha256 from its bytes.
+
+    Parameters
+    ----------
+    artefact : path
+        The .onnx file or the OpenVINO .xml (its .bin beside it).
+    name, arch, precision, imgsz, class_names, strides
+        The :class:`ModelCard` fields of the same names.
+    **fields
+        Any other :class:`ModelCard` field (training_data, metrics, notes, ...).
+
+    Returns
+    -------
+    ModelCard
+        Not written yet; pass it to :func:`write_card`.
+    """
+    artefact = Path(artefact)
+    fmt = "openvino" if artefact.suffix == ".xml" else "onnx"
+    try:
+        return ModelCard(name=name, arch=arch, format=fmt, precision=precision, imgsz=imgsz,
+                         class_names=list(class_names), strides=list(strides),
+                         sha256=sha256_of(artefact), **fields)
+    except ValidationError as e:
+        first = e.errors()[0]
+        raise ModelError(f"cannot make a card for {artefact}: {'.'.join(map(str, first['loc']))}: "
+                         f"{first['msg']}") from None
+
+
+def expected_anchors(imgsz: int, strides: list[int]) -> int:
+    """Anchors of a YOLOv8 head at ``imgsz``: one per cell of each stride's grid.
+
+    Each stride-2 convolution rounds up, so a level has ``ceil(imgsz / stride)``
+    cells per side.
+
+    Examples
+    --------
+    >>> expected_anchors(640, [8, 16, 32])
+    8400
+    """
+    return sum(math.ceil(imgsz / s) ** 2 for s in strides)
+
+
+def check_card_against_config(card: ModelCard, config, *, source: str | Path) -> None:
+    """Refuse a card that does not say what the config asks for.
+
+    Parameters
+    ----------
+    card : ModelCard
+    config : DetectorConfig
+        Its ``imgsz`` and ``class_names``, when set, must equal the card's.
+    source : path
+        The artefact, named in the error.
+
+    Raises
+    ------
+    ModelError
+    """
+    if config.imgsz is not None and config.imgsz != card.imgsz:
+        raise ModelError(f"model {source} has input size {card.imgsz} (card) but the config "
+                         f"asks for detector.imgsz={config.imgsz}")
+    if config.class_names is not None and list(config.class_names) != card.class_names:
+        raise ModelError(f"model {source} has classes {card.class_names} (card) but the config "
+                         f"asks for detector.class_names={list(config.class_names)}")
+
+
+def check_card_against_io(card: ModelCard, input_shape: tuple, output_shape: tuple | None, *,
+                          source: str | Path) -> None:
+    """Refuse an artefact whose tensors disagree with its card.
+
+    Parameters
+    ----------
+    card : ModelCard
+    input_shape : tuple
+        The artefact's input shape; a dimension that is not an int >= 0 is dynamic
+        and accepted as anything.
+    output_shape : tuple or None
+        The artefact's output shape, same convention; None when the runtime can
+        only tell after a first inference.
+    source : path
+        The artefact, named in the error.
+
+    Raises
+    ------
+    ModelError
+        Input not (1, 3, S, S) NCHW with S = card.imgsz, or output not
+        (1, 4 + nc, anchors) with nc = len(card.class_names) and anchors
+        consistent with card.imgsz and card.strides.
+    """
+    def known(d):
+        return isinstance(d, int) and d >= 0
+
+    ins = tuple(input_shape)
+    if len(ins) != 4:
+        raise ModelError(f"model {source} has a {len(ins)}-D input {ins}; the card says {card.input_layout} (4-D)")
+    if known(ins[1]) and ins[1] != 3:
+        raise ModelError(f"model {source} input {ins} is not {card.input_layout} with 3 channels "
+                         f"(a channels-last export?)")
+    for axis, d in (("height", ins[2]), ("width", ins[3])):
+        if known(d) and d != card.imgsz:
+            raise ModelError(f"model {source} input {axis} is {d} but its card says imgsz {card.imgsz}")
+    if output_shape is None:
+        return
+    outs = tuple(output_shape)
+    nc = len(card.class_names)
+    if len(outs) != 3:
+        raise ModelError(f"model {source} output {outs} is not (1, 4+nc, anchors): not an exported "
+                         f"YOLOv8 detection head")
+    if known(outs[1]) and outs[1] != 4 + nc:
+        raise ModelError(f"model {source} output has {outs[1]} rows, i.e. {outs[1] - 4} classes, but its "
+                         f"card lists {nc}: {card.class_names}")
+    anchors = expected_anchors(card.imgsz, card.strides)
+    if known(outs[2]) and outs[2] != anchors:
+        raise ModelError(f"model {source} output has {outs[2]} anchors but imgsz {card.imgsz} with strides "
+                         f"{card.strides} gives {anchors} (card and model disagree)")

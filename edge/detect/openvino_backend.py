@@ -1,0 +1,154 @@
+"""OpenVINO backend: the fastest on Intel CPUs, iGPUs and NPUs.
+
+Imported only when ``detector.backend`` is ``openvino`` (see the registry), so a
+machine without OpenVINO fails with one clear error naming the extra to install.
+Reads OpenVINO IR (.xml + .bin) or ONNX directly.
+
+Compile properties, and why:
+
+- ``PERFORMANCE_HINT=LATENCY``: one frame at a time, as the loop runs.
+- ``INFERENCE_PRECISION_HINT``: the CPU plugin picks bf16 by itself on CPUs with
+  AMX/AVX512-BF16, which would make an FP32 model not FP32 and round the boxes of
+  the float decode subgraph to bf16's 8-bit mantissa (about 2 px at 640). 'auto'
+  therefore means f32.
+- ``INFERENCE_NUM_THREADS`` from ``detector.threads``: the appliance shares its
+  cores with the picking path.
+- ``CACHE_DIR``: the compiled blob is cached, so the second start-up is fast.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+import openvino as ov
+
+from edge.detect.artefact import check_model_file
+from edge.detect.card import ModelCard, check_card_against_io
+from edge.detect.settings import DetectorConfig
+from edge.detect.yolo import YoloDetector, open_yolo_detector
+from edge.errors import ModelError
+
+logger = logging.getLogger(__name__)
+
+#: Shipped default artefact per precision (in ``tomato_edge_models``); OpenVINO reads
+#: the FP32 ONNX as it is.
+DEFAULT_MODELS = {"int8": "stem_fastmlca_n_int8.xml", "fp32": "stem_fastmlca_n_fp32.onnx"}
+
+#: Virtual devices that take a list of real ones and have no precision of their own.
+_VIRTUAL = ("AUTO", "MULTI", "HETERO", "BATCH")
+
+
+def _dims(partial_shape) -> tuple:
+    return tuple(d.get_length() if d.is_static else None for d in partial_shape)
+
+
+def compile_properties(core: ov.Core, config: DetectorConfig) -> dict[str, object]:
+    """The properties ``compile_model`` gets for ``config`` on this machine.
+
+    Raises
+    ------
+    ModelError
+        The device is not present.
+    """
+    device = config.device
+    base = device.split(":")[0].split(".")[0]
+    if base not in _VIRTUAL and device not in core.available_devices and base not in core.available_devices:
+        raise ModelError(f"OpenVINO device {device!r} is not present here (have {core.available_devices}); "
+                         f"set detector.device")
+    precision = "f32" if config.inference_precision == "auto" else config.inference_precision
+    props: dict[str, object] = {"PERFORMANCE_HINT": "LATENCY"}
+    if base in _VIRTUAL:
+        logger.warning("OpenVINO device %s: precision %s cannot be pinned through a virtual device; "
+                       "name the device (CPU, GPU, NPU) to be sure", device, precision)
+    else:
+        supported = core.get_property(base, "SUPPORTED_PROPERTIES")
+        if "INFERENCE_PRECISION_HINT" in supported:
+            props["INFERENCE_PRECISION_HINT"] = precision
+        else:
+            logger.warning("OpenVINO device %s has no precision hint; it runs at its own precision", device)
+        if "INFERENCE_NUM_THREADS" in supported:
+            props["INFERENCE_NUM_THREADS"] = config.threads
+    if config.cache_dir:
+        cache = Path(config.cache_dir).expanduser()
+        try:
+            cache.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise ModelError(f"cannot create OpenVINO cache dir {cache}: {e.strerror}") from None
+        props["CACHE_DIR"] = str(cache)
+    return props
+
+
+class OpenVinoEngine:
+    """A compiled OpenVINO model whose input tensor shares memory with :attr:`input`.
+
+    Parameters
+    ----------
+    path : path
+        .xml (IR) or .onnx artefact, already checked against its card's hash.
+    card : ModelCard
+    config : DetectorConfig
+        ``device``, ``inference_precision``, ``threads`` and ``cache_dir`` are used.
+
+    Raises
+    ------
+    ModelError
+        Corrupt files, a missing device, load or compile failure, or tensors that
+        disagree with the card.
+    """
+
+    def __init__(self, path: Path, card: ModelCard, config: DetectorConfig) -> None:
+        check_model_file(path)
+        core = ov.Core()
+        try:
+            model = core.read_model(str(path))
+        except Exception as e:  # the runtime's errors carry no common class; all mean "bad model"
+            raise ModelError(f"OpenVINO cannot read {path}: {type(e).__name__}: {str(e).strip()[:300]}") from None
+        if len(model.inputs) != 1 or len(model.outputs) != 1:
+            raise ModelError(f"model {path} has {len(model.inputs)} inputs and {len(model.outputs)} outputs; "
+                             f"an exported YOLOv8 detector has one of each")
+        if model.input().get_element_type() != ov.Type.f32:
+            raise ModelError(f"model {path} input is {model.input().get_element_type()}; its card says "
+                             f"{card.input_dtype}")
+        in_ps = model.input().get_partial_shape()
+        out_ps = model.output().get_partial_shape()
+        check_card_against_io(card, _dims(in_ps), _dims(out_ps) if out_ps.rank.is_static else None,
+                              source=path)
+        shape = [1, 3, card.imgsz, card.imgsz]
+        if in_ps.is_dynamic:
+            model.reshape({model.input(): ov.PartialShape(shape)})
+        props = compile_properties(core, config)
+        try:
+            compiled = core.compile_model(model, config.device, props)
+        except Exception as e:  # as above
+            raise ModelError(f"OpenVINO cannot compile {path} for {config.device}: {type(e).__name__}: "
+                             f"{str(e).strip()[:300]}") from None
+        self._request = compiled.create_infer_request()
+        self.input = np.zeros(shape, np.float32)
+        self._request.set_input_tensor(ov.Tensor(self.input, shared_memory=True))
+        self.precision = self._compiled_precision(compiled)
+        self.name = f"openvino {config.device} {self.precision}"
+        self._path = path
+        logger.info("OpenVINO %s: %s on %s, precision %s, %s", ov.__version__, path.name,
+                    config.device, self.precision, {k: v for k, v in props.items() if k != "CACHE_DIR"})
+
+    @staticmethod
+    def _compiled_precision(compiled) -> str:
+        try:
+            return str(compiled.get_property("INFERENCE_PRECISION_HINT"))
+        except RuntimeError:  # virtual devices do not report one
+            return "device default"
+
+    def run(self) -> np.ndarray:
+        """Infer on :attr:`input`; a view of the runtime's output tensor."""
+        try:
+            self._request.infer()
+        except RuntimeError as e:
+            raise ModelError(f"OpenVINO failed on {self._path.name}: {str(e).strip()[:300]}") from None
+        return self._request.get_output_tensor(0).data
+
+
+def create(config: DetectorConfig, **_context) -> YoloDetector:
+    """Registry entry: the YOLO detector on OpenVINO, warmed up."""
+    return open_yolo_detector(config, OpenVinoEngine, DEFAULT_MODELS)

@@ -1,0 +1,213 @@
+"""Letterbox and input-tensor filling, shared by every detector backend.
+
+The geometry follows ultralytics' ``LetterBox(auto=False, center=True)`` to the
+pixel (same scale, same rounding of each side, same split of the padding), so that
+our boxes match ultralytics' predictions on the same weights. Pure NumPy/OpenCV:
+no runtime is needed to use or test this module.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+logger = logging.getLogger(__name__)
+
+_INV_255 = np.float32(1.0 / 255.0)
+
+
+@dataclass(frozen=True)
+class LetterboxGeometry:
+    """Where an image of ``src_hw`` lands inside a square ``imgsz`` network input.
+
+    ``resized_hw`` is the size of the scaled image (each side rounded, at least 1);
+    ``top`` and ``left`` are the padding before it. Boxes go back to the source
+    image as ``(x - left) / gain_x`` and ``(y - top) / gain_y``, where the gains are
+    per axis because each side is rounded on its own (ultralytics' ``scale_boxes``).
+    """
+
+    src_hw: tuple[int, int]
+    imgsz: int
+    resized_hw: tuple[int, int]
+    top: int
+    left: int
+
+    @property
+    def gain_x(self) -> float:
+        return self.resized_hw[1] / self.src_hw[1]
+
+    @property
+    def gain_y(self) -> float:
+        return self.resized_hw[0] / self.src_hw[0]
+
+
+def letterbox_geometry(src_hw: tuple[int, int], imgsz: int) -> LetterboxGeometry:
+    """Compute the letterbox of an image of size ``src_hw`` into ``imgsz`` x ``imgsz``.
+
+    Parameters
+    ----------
+    src_hw : tuple of int
+        Source image (height, width) in pixels, both > 0.
+    imgsz : int
+        Side of the square network input in pixels.
+
+    Returns
+    -------
+    LetterboxGeometry
+
+    Notes
+    -----
+    Mirrors ultralytics ``LetterBox.get_params`` with ``auto=False``,
+    ``scale_fill=False``, ``scaleup=True``, ``center=True``: ``r = min(S/h, S/w)``,
+    each side ``max(round(side * r), 1)``, padding halves ``round(d/2 - 0.1)`` before
+    and ``round(d/2 + 0.1)`` after. Python's ``round`` (half to even) is used on
+    purpose, as ultralytics does.
+
+    Examples
+    --------
+    >>> g = letterbox_geometry((720, 1280), 640)
+    >>> g.resized_hw, g.top, g.left
+    ((360, 640), 140, 0)
+    """
+    h, w = int(src_hw[0]), int(src_hw[1])
+    if h <= 0 or w <= 0:
+        raise ValueError(f"image size must be positive, got {h}x{w}")
+    if imgsz <= 0:
+        raise ValueError(f"imgsz must be positive, got {imgsz}")
+    r = min(imgsz / h, imgsz / w)
+    new_w, new_h = max(round(w * r), 1), max(round(h * r), 1)
+    dw, dh = (imgsz - new_w) / 2, (imgsz - new_h) / 2
+    return LetterboxGeometry(src_hw=(h, w), imgsz=imgsz, resized_hw=(new_h, new_w),
+                             top=round(dh - 0.1), left=round(dw - 0.1))
+
+
+def _check_bgr(bgr: np.ndarray) -> None:
+    if not isinstance(bgr, np.ndarray) or bgr.ndim != 3 or bgr.shape[2] != 3 or bgr.dtype != np.uint8:
+        shape = getattr(bgr, "shape", None)
+        dtype = getattr(bgr, "dtype", type(bgr).__name__)
+        raise ValueError(f"bgr must be (H, W, 3) uint8, got {shape} {dtype}")
+
+
+def letterbox(bgr: np.ndarray, imgsz: int, *, pad_value: int = 114,
+              out: np.ndarray | None = None) -> tuple[np.ndarray, LetterboxGeometry]:
+    """Resize ``bgr`` into a square canvas, keeping its aspect ratio, and pad it.
+
+    Parameters
+    ----------
+    bgr : ndarray, shape (H, W, 3), uint8
+        Source image.
+    imgsz : int
+        Side of the output canvas.
+    pad_value : int, optional
+        Grey level of the padding (ultralytics: 114).
+    out : ndarray, shape (imgsz, imgsz, 3), uint8, optional
+        Canvas to write into; allocated when not given.
+
+    Returns
+    -------
+    canvas : ndarray, shape (imgsz, imgsz, 3), uint8
+        The letterboxed image, still BGR.
+    geometry : LetterboxGeometry
+
+    Notes
+    -----
+    Bilinear resize (``cv2.INTER_LINEAR``) and no resize at all when the size does
+    not change, as ultralytics does, so both give byte-identical canvases.
+
+    Examples
+    --------
+    >>> canvas, g = letterbox(np.zeros((720, 1280, 3), np.uint8), 640)
+    >>> canvas.shape, int(canvas[0, 0, 0]), int(canvas[320, 320, 0])
+    ((640, 640, 3), 114, 0)
+    """
+    _check_bgr(bgr)
+    geo = letterbox_geometry(bgr.shape[:2], imgsz)
+    if out is None:
+        out = np.empty((imgsz, imgsz, 3), np.uint8)
+    elif out.shape != (imgsz, imgsz, 3) or out.dtype != np.uint8:
+        raise ValueError(f"out must be ({imgsz}, {imgsz}, 3) uint8, got {out.shape} {out.dtype}")
+    out[...] = pad_value
+    rh, rw = geo.resized_hw
+    roi = out[geo.top:geo.top + rh, geo.left:geo.left + rw]
+    if (rh, rw) == geo.src_hw:
+        roi[...] = bgr
+    else:
+        # dst is a view with a row stride: OpenCV writes into it in place.
+        cv2.resize(bgr, (rw, rh), dst=roi, interpolation=cv2.INTER_LINEAR)
+    return out, geo
+
+
+class InputWriter:
+    """Letterbox frames straight into a preallocated NCHW float32 RGB tensor.
+
+    The tensor is usually the runtime's own input buffer, so a frame costs one
+    resize and one scaled copy, and no allocation. The padding is written only when
+    the frame size changes (a camera gives the same size every frame).
+
+    Parameters
+    ----------
+    tensor : ndarray, shape (1, 3, S, S), float32, C-contiguous
+        Network input to fill: RGB, ``x / 255``, letterboxed.
+    pad_value : int, optional
+        Grey level of the padding before normalisation.
+    """
+
+    def __init__(self, tensor: np.ndarray, *, pad_value: int = 114) -> None:
+        if (tensor.ndim != 4 or tensor.shape[0] != 1 or tensor.shape[1] != 3
+                or tensor.shape[2] != tensor.shape[3] or tensor.dtype != np.float32):
+            raise ValueError(f"tensor must be (1, 3, S, S) float32, got {tensor.shape} {tensor.dtype}")
+        if not tensor.flags.c_contiguous:
+            raise ValueError("tensor must be C-contiguous")
+        self.tensor = tensor
+        self.imgsz = int(tensor.shape[2])
+        self.pad_value = int(pad_value)
+        self._geometry: LetterboxGeometry | None = None
+        self._resized: np.ndarray | None = None
+        self._planes: list[np.ndarray] = []
+        self._dst: list[np.ndarray] = []
+
+    def _prepare(self, src_hw: tuple[int, int]) -> LetterboxGeometry:
+        geo = letterbox_geometry(src_hw, self.imgsz)
+        rh, rw = geo.resized_hw
+        self.tensor[...] = np.float32(self.pad_value) * _INV_255
+        self._resized = np.empty((rh, rw, 3), np.uint8)
+        self._planes = [np.empty((rh, rw), np.uint8) for _ in range(3)]
+        # Network channel c is RGB, i.e. BGR plane 2 - c.
+        self._dst = [self.tensor[0, 2 - p, geo.top:geo.top + rh, geo.left:geo.left + rw] for p in range(3)]
+        self._geometry = geo
+        logger.debug("letterbox %s -> %d: resized %s, top %d, left %d",
+                     src_hw, self.imgsz, geo.resized_hw, geo.top, geo.left)
+        return geo
+
+    def write(self, bgr: np.ndarray) -> LetterboxGeometry:
+        """Fill the tensor from one BGR frame and return the geometry used.
+
+        Parameters
+        ----------
+        bgr : ndarray, shape (H, W, 3), uint8
+
+        Returns
+        -------
+        LetterboxGeometry
+        """
+        _check_bgr(bgr)
+        geo = self._geometry
+        if geo is None or geo.src_hw != bgr.shape[:2]:
+            geo = self._prepare(bgr.shape[:2])
+        rh, rw = geo.resized_hw
+        src = bgr
+        if (rh, rw) != geo.src_hw:
+            cv2.resize(bgr, (rw, rh), dst=self._resized, interpolation=cv2.INTER_LINEAR)
+            src = self._resized
+        elif not bgr.flags.c_contiguous:
+            np.copyto(self._resized, bgr)
+            src = self._resized
+        # Split to contiguous planes first: scaling a strided channel view is about
+        # twice as slow as two contiguous passes.
+        cv2.split(src, self._planes)
+        for plane, dst in zip(self._planes, self._dst, strict=True):
+            np.multiply(plane, _INV_255, out=dst)
+        return geo

@@ -1,0 +1,80 @@
+"""Where the shipped default models live.
+
+They ship in the repository's ``models/`` folder, installed as the package
+``tomato_edge_models`` (a generic name like ``models`` must not land in
+site-packages as it is). Each backend names its default file per precision.
+"""
+
+from __future__ import annotations
+
+import importlib.resources
+import logging
+from pathlib import Path
+
+from edge.errors import ModelError
+
+logger = logging.getLogger(__name__)
+
+SHIPPED_PACKAGE = "tomato_edge_models"
+
+_HOW_TO_MAKE = (
+    "train and export one (pip install \"tomato-edge[train]\"; tomato-edge model train; "
+    "tomato-edge model export; tomato-edge model quantise) and put it there with its card, "
+    "or set detector.model_path to an exported .onnx or .xml")
+
+
+def shipped_models_dir() -> Path:
+    """The folder of the installed ``tomato_edge_models`` package.
+
+    Raises
+    ------
+    ModelError
+        The package is not installed.
+    """
+    try:
+        root = importlib.resources.files(SHIPPED_PACKAGE)
+    except ModuleNotFoundError:
+        raise ModelError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
+                         f"(install tomato-edge from a checkout, or set detector.model_path)") from None
+    return Path(str(root))
+
+
+def shipped_model_path(filename: str) -> Path:
+    """Path of the shipped artefact ``filename``, which must exist.
+
+    Raises
+    ------
+    ModelError
+        The file is not there; the message says how to make one.
+    """
+    path = shipped_models_dir() / filename
+    if not path.is_file():
+        raise ModelError(f"no shipped model {filename} in {path.parent}: {_HOW_TO_MAKE}")
+    return path
+
+
+def resolve_model_path(config, default_models: dict[str, str]) -> Path:
+    """The artefact a config asks for: ``model_path``, else the backend's shipped default.
+
+    Parameters
+    ----------
+    config : DetectorConfig
+    default_models : dict
+        Precision ("int8", "fp32") -> file name in the shipped models folder.
+
+    Raises
+    ------
+    ModelError
+        No such file, or no shipped default for the precision.
+    """
+    if config.model_path is not None:
+        path = Path(config.model_path).expanduser()
+        if not path.is_file():
+            raise ModelError(f"model file not found: {path} (detector.model_path)")
+        return path
+    try:
+        filename = default_models[config.precision]
+    except KeyError:
+        raise ModelError(f"backend {config.backend!r} ships no {config.precision} model; "
+                         f"set detector.model_path") from None
+    return shipped_model_path(filename)

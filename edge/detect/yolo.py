@@ -1,0 +1,136 @@
+"""The YOLOv8 detector: shared pre- and postprocessing around any inference engine.
+
+Every runtime backend builds an :class:`~edge.detect.protocol.InferenceEngine` and
+hands it to :func:`open_yolo_detector`, which does what all of them share: find the
+artefact, check it against its card and the config, warm up, and check the output.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from edge.detect.card import ModelCard, check_card_against_config, expected_anchors, load_card
+from edge.detect.postprocess import postprocess
+from edge.detect.preprocess import InputWriter, LetterboxGeometry
+from edge.detect.protocol import InferenceEngine
+from edge.detect.settings import DetectorConfig
+from edge.detect.shipped import resolve_model_path
+from edge.errors import ModelError
+from edge.types import Detections
+
+logger = logging.getLogger(__name__)
+
+#: Builds the engine of one backend: (artefact, its card, config) -> engine.
+EngineOpener = Callable[[Path, ModelCard, DetectorConfig], InferenceEngine]
+
+_SUPPORTED_NORMALISATION = "x/255"
+
+
+class YoloDetector:
+    """A :class:`~edge.detect.protocol.Detector` for exported YOLOv8 heads.
+
+    Parameters
+    ----------
+    engine : InferenceEngine
+        The compiled network; its ``input`` buffer is filled in place per frame.
+    card : ModelCard
+        The artefact's card (input size, classes, padding value).
+    config : DetectorConfig
+        Thresholds and warm-up runs.
+    source : path, optional
+        The artefact, for messages.
+
+    Notes
+    -----
+    ``detect`` is ``postprocess(infer(), preprocess(bgr))``; the three stages are
+    public so that a benchmark can time them apart. The constructor warms up, so
+    the first frame is not slow (the service reports ready only afterwards), and
+    checks the real output layout against the card.
+    """
+
+    def __init__(self, engine: InferenceEngine, card: ModelCard, config: DetectorConfig, *,
+                 source: str | Path = "") -> None:
+        self.engine = engine
+        self.card = card
+        self.config = config
+        self.source = str(source)
+        self.imgsz = card.imgsz
+        self.nc = len(card.class_names)
+        if tuple(engine.input.shape) != (1, 3, card.imgsz, card.imgsz):
+            raise ModelError(f"engine input {engine.input.shape} does not match card imgsz {card.imgsz}")
+        self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value)
+        self._expected_out = (1, 4 + self.nc, expected_anchors(card.imgsz, card.strides))
+        self._warm_up(config.warmup_runs)
+
+    def _warm_up(self, runs: int) -> None:
+        grey = np.full((self.imgsz, self.imgsz, 3), self.card.letterbox_pad_value, np.uint8)
+        self._writer.write(grey)
+        # At least one run: it is also the check of the real output layout.
+        for _ in range(max(1, runs)):
+            raw = self.engine.run()
+        if not isinstance(raw, np.ndarray) or raw.dtype != np.float32:
+            raise ModelError(f"model {self.source} gives {getattr(raw, 'dtype', type(raw))} output, "
+                             f"expected float32")
+        if tuple(raw.shape) != self._expected_out:
+            raise ModelError(f"model {self.source} output is {tuple(raw.shape)}, expected "
+                             f"{self._expected_out} from its card (imgsz {self.imgsz}, "
+                             f"{self.nc} classes, strides {self.card.strides})")
+        if not np.all(np.isfinite(raw)):
+            raise ModelError(f"model {self.source} gives non-finite outputs on a grey frame: "
+                             f"corrupt weights")
+        logger.info("detector ready: %s on %s, imgsz %d, %d classes, %d warm-up runs",
+                    Path(self.source).name, self.engine.name, self.imgsz, self.nc, runs)
+
+    def preprocess(self, bgr: np.ndarray) -> LetterboxGeometry:
+        """Letterbox ``bgr`` into the engine's input buffer."""
+        return self._writer.write(bgr)
+
+    def infer(self) -> np.ndarray:
+        """Run the network on the input buffer; the raw (1, 4 + nc, A) output."""
+        return self.engine.run()
+
+    def postprocess(self, raw: np.ndarray, geometry: LetterboxGeometry) -> Detections:
+        """Decode, NMS and rescale ``raw`` to the frame described by ``geometry``."""
+        cfg = self.config
+        return postprocess(raw, geometry, conf_threshold=cfg.conf_threshold,
+                           iou_threshold=cfg.iou_threshold, max_det=cfg.max_detections, nc=self.nc)
+
+    def detect(self, bgr: np.ndarray) -> Detections:
+        """Detect stems in one BGR (H, W, 3) uint8 frame; boxes in its pixels."""
+        geometry = self.preprocess(bgr)
+        return self.postprocess(self.infer(), geometry)
+
+
+def open_yolo_detector(config: DetectorConfig, open_engine: EngineOpener,
+                       default_models: dict[str, str]) -> YoloDetector:
+    """Resolve, check and open the artefact a config names, then warm up.
+
+    Parameters
+    ----------
+    config : DetectorConfig
+    open_engine : callable
+        The backend's engine builder.
+    default_models : dict
+        The backend's shipped file name per precision.
+
+    Raises
+    ------
+    ModelError
+        Missing artefact or card; hash, input size, classes or layout mismatch;
+        corrupt file; runtime failure.
+    """
+    path = resolve_model_path(config, default_models)
+    card = load_card(path)
+    if config.model_path is None and card.precision != config.precision:
+        raise ModelError(f"shipped model {path.name} has a {card.precision} card but "
+                         f"detector.precision is {config.precision}")
+    if card.normalisation != _SUPPORTED_NORMALISATION:
+        raise ModelError(f"model card of {path} asks for normalisation {card.normalisation!r}; "
+                         f"only {_SUPPORTED_NORMALISATION!r} is implemented")
+    check_card_against_config(card, config, source=path)
+    engine = open_engine(path, card, config)
+    return YoloDetector(engine, card, config, source=path)

@@ -1,0 +1,45 @@
+"""The synthetic D455's colour camera: intrinsics and projection.
+
+Projection follows librealsense's ``rs2_project_point_to_pixel`` for the
+Brown-Conrady model, so a point rendered here deprojects back through
+``rs2_deproject_pixel_to_point`` (and through edge.picking's own deprojection) to
+where it came from. Pixel coordinates are pixel centres at integers, as in
+librealsense and OpenCV drawing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from edge.types import Intrinsics
+
+# A D455 colour module at 1280x720 reports fx, fy near 640 and a few tenths of a
+# percent of radial distortion; these values are of that order (not one unit's).
+D455_COLOUR_1280x720 = Intrinsics(
+    width_px=1280, height_px=720,
+    fx_px=641.2, fy_px=640.4, cx_px=643.9, cy_px=362.1,
+    coeffs=(-0.0556, 0.0652, -0.0003, 0.0007, -0.0209),
+    model="brown_conrady",
+)
+
+
+def project_points(xyz_cam_mm: np.ndarray, intr: Intrinsics = D455_COLOUR_1280x720) -> np.ndarray:
+    """Project camera-frame points (N, 3) in mm to pixels (N, 2) as (u, v).
+
+    Points at or behind the camera (Z <= 1 mm) come out as NaN.
+    """
+    p = np.asarray(xyz_cam_mm, dtype=np.float64).reshape(-1, 3)
+    z = p[:, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = p[:, 0] / z
+        y = p[:, 1] / z
+    if intr.model == "brown_conrady":
+        k1, k2, p1, p2, k3 = intr.coeffs
+        r2 = x * x + y * y
+        f = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2
+        xd = x * f + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
+        yd = y * f + 2 * p2 * x * y + p1 * (r2 + 2 * y * y)
+        x, y = xd, yd
+    uv = np.stack([x * intr.fx_px + intr.cx_px, y * intr.fy_px + intr.cy_px], axis=1)
+    uv[z <= 1.0] = np.nan
+    return uv

@@ -1,0 +1,113 @@
+"""What a D455 makes of the true depth: the sensor's artefacts, each switchable.
+
+The D455 is an active stereo camera (baseline 95 mm). Its error model, used here:
+
+* **Noise that grows with z squared**: RMS error = z^2 * s / (f * B) for subpixel
+  disparity error s (about 0.08 px), focal length f in px and baseline B in mm.
+* **Invalid (0)** nearer than min-Z and beyond the maximum range, and where no
+  surface returns anything (open sky above the greenhouse).
+* **Flying pixels**: at depth edges, stereo matching blends foreground and
+  background, giving points between the two surfaces.
+* **Thin structures** a few pixels wide are often not matched at all: the depth
+  there is a hole, or the disparity of the background behind them is read through.
+  This is the failure the paper's secondary extraction (section 2.3.7, Table 5)
+  corrects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+
+@dataclass(frozen=True)
+class DepthModel:
+    noise: bool = True
+    subpixel_px: float = 0.08
+    baseline_mm: float = 95.0
+    focal_px: float = 640.0
+    min_z_mm: float = 380.0   # D455 min-Z at 848x480 depth, the stream aligned to colour
+    max_z_mm: float = 6000.0
+    flying_pixels: bool = True
+    flying_fraction: float = 0.35
+    flying_edge_mm: float = 40.0
+    thin_structures: bool = True
+    thin_width_px: float = 6.0  # structures narrower than this may be lost
+
+    def sigma_mm(self, z_mm: np.ndarray | float) -> np.ndarray | float:
+        """RMS depth error at z, in mm."""
+        return np.asarray(z_mm) ** 2 * self.subpixel_px / (self.focal_px * self.baseline_mm)
+
+
+@dataclass(frozen=True)
+class ThinStructure:
+    """One thin object: its id, and the depth behind it captured just before it was drawn.
+
+    ``behind_mm`` is the depth patch under ``window`` (row0, row1, col0, col1) at that
+    moment; the object's visible pixels are found at the end from the id image.
+    """
+
+    obj_id: int
+    window: tuple[int, int, int, int]
+    behind_mm: np.ndarray
+    width_px: float
+
+
+def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStructure],
+                      model: DepthModel, rng: np.random.Generator) -> np.ndarray:
+    """Turn true depth (float32 mm, 0 = nothing) into a D455-like uint16 depth image."""
+    z = true_mm.copy()
+    if model.thin_structures:
+        for t in thin:
+            _lose_thin(z, ids, t, model, rng)
+    if model.flying_pixels:
+        _flying(z, model, rng)
+    if model.noise:
+        from edge.sim.photometry import bank_crop
+
+        h, w = z.shape
+        unit = bank_crop(rng, h, w, 1).astype(np.float32)
+        unit -= 128.0
+        unit *= np.float32(model.subpixel_px / (model.focal_px * model.baseline_mm) / 16.0)
+        z += unit * z * z
+    z[(z < model.min_z_mm) | (z > model.max_z_mm)] = 0.0
+    return np.clip(np.round(z), 0, 65535).astype(np.uint16)
+
+
+def _lose_thin(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,
+               rng: np.random.Generator) -> None:
+    # How likely the object is lost grows as it gets thinner than the matcher's window.
+    p_lost = float(np.clip((model.thin_width_px - t.width_px) / model.thin_width_px, 0.0, 1.0))
+    p_lost = 0.15 + 0.8 * p_lost
+    if rng.random() > p_lost:
+        return
+    r0, r1, c0, c1 = t.window
+    rows, cols = np.nonzero(ids[r0:r1, c0:c1] == t.obj_id)
+    if rows.size == 0:
+        return
+    frac = rng.uniform(0.4, 1.0)            # share of the object's pixels affected
+    hit = rng.random(rows.size) < frac
+    r, c = rows[hit], cols[hit]
+    patch = z[r0:r1, c0:c1]
+    if rng.random() < 0.5:
+        patch[r, c] = 0.0                    # a hole
+    else:
+        patch[r, c] = t.behind_mm[r, c]      # the background read through
+
+
+def _flying(z: np.ndarray, model: DepthModel, rng: np.random.Generator) -> None:
+    k = np.ones((3, 3), np.uint8)
+    valid = z > 0
+    zmax = cv2.dilate(z, k)
+    big = np.where(valid, z, np.float32(1e9))
+    zmin = cv2.erode(big, k)
+    edge = valid & (zmax - zmin > model.flying_edge_mm) & (zmin < 1e8)
+    rows, cols = np.nonzero(edge)
+    if rows.size == 0:
+        return
+    pick = rng.random(rows.size) < model.flying_fraction
+    r, c = rows[pick], cols[pick]
+    t = rng.random(r.size).astype(np.float32)
+    z[r, c] = zmin[r, c] + t * (zmax[r, c] - zmin[r, c])

@@ -1,0 +1,128 @@
+"""A small painter's-algorithm rasteriser for synthetic plant scenes.
+
+Every primitive writes colour, true depth (float32 mm, 0 = no surface) and an
+object id into one :class:`Canvas`. Primitives are drawn far to near, so nearer
+ones overwrite what they occlude; that is exact for the scenes here, where objects
+do not interpenetrate except where a stem meets its vine. OpenCV's rasteriser is
+used with 4 bits of sub-pixel precision because thin stems are 1 to 8 px wide and
+integer rounding would quantise their width.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from edge.sim.camera_model import project_points
+from edge.types import Intrinsics
+
+_SHIFT = 4
+_ONE = 1 << _SHIFT
+# Cylinder depth is drawn as three concentric rings: ring i covers |d| <= r * _RING_FRAC[i]
+# and takes the surface depth at the middle of its band, sqrt(1 - d^2) of the radius.
+_RING_FRAC = (1.0, 2.0 / 3.0, 1.0 / 3.0)
+_RING_DEPTH = tuple(float(np.sqrt(1 - m * m)) for m in (5 / 6, 3 / 6, 1 / 6))
+_RING_SHADE = (0.62, 0.85, 1.0)
+
+
+@dataclass
+class Canvas:
+    bgr: np.ndarray        # (H, W, 3) uint8
+    depth_mm: np.ndarray   # (H, W) float32, 0 where no surface (sky, open roof)
+    ids: np.ndarray        # (H, W) int32 object id, 0 = background
+    intr: Intrinsics
+
+    @classmethod
+    def new(cls, intr: Intrinsics) -> Canvas:
+        h, w = intr.height_px, intr.width_px
+        return cls(np.zeros((h, w, 3), np.uint8), np.zeros((h, w), np.float32),
+                   np.zeros((h, w), np.int32), intr)
+
+
+def _fixed(uv: np.ndarray) -> np.ndarray:
+    return np.round(uv * _ONE).astype(np.int32)
+
+
+def draw_tube(cv: Canvas, axis_mm: np.ndarray, radius_mm: float, bgr: tuple[float, float, float],
+              obj_id: int) -> None:
+    """A cylinder of constant radius along a 3-D polyline (N, 3), shaded round."""
+    uv = project_points(axis_mm, cv.intr)
+    if not np.all(np.isfinite(uv)):
+        return
+    z = axis_mm[:, 2]
+    fx = cv.intr.fx_px
+    pts = _fixed(uv)
+    base = np.asarray(bgr, dtype=np.float64)
+    for frac, dfrac, shade in zip(_RING_FRAC, _RING_DEPTH, _RING_SHADE):
+        colour = tuple(float(c) for c in np.clip(base * shade, 0, 255))
+        for i in range(len(pts) - 1):
+            zm = 0.5 * (z[i] + z[i + 1])
+            thick = max(1, int(round(2.0 * radius_mm * frac * fx / zm)))
+            if frac < 1.0 and thick < 2:
+                break  # sub-pixel rings add nothing but cost
+            p, q = tuple(pts[i]), tuple(pts[i + 1])
+            cv2.line(cv.bgr, p, q, colour, thick, cv2.LINE_8, _SHIFT)
+            cv2.line(cv.depth_mm, p, q, float(zm - radius_mm * dfrac), thick, cv2.LINE_8, _SHIFT)
+            cv2.line(cv.ids, p, q, int(obj_id), thick, cv2.LINE_8, _SHIFT)
+
+
+def tube_mask(intr: Intrinsics, axis_mm: np.ndarray, radius_mm: float) -> np.ndarray:
+    """Every pixel the tube would cover were nothing in front of it (bool (H, W))."""
+    m = np.zeros((intr.height_px, intr.width_px), np.uint8)
+    uv = project_points(axis_mm, intr)
+    if not np.all(np.isfinite(uv)):
+        return m.astype(bool)
+    pts = _fixed(uv)
+    z = axis_mm[:, 2]
+    for i in range(len(pts) - 1):
+        thick = max(1, int(round(2.0 * radius_mm * intr.fx_px / (0.5 * (z[i] + z[i + 1])))))
+        cv2.line(m, tuple(pts[i]), tuple(pts[i + 1]), 1, thick, cv2.LINE_8, _SHIFT)
+    return m.astype(bool)
+
+
+def draw_sphere(cv: Canvas, centre_mm: np.ndarray, radius_mm: float, bgr: tuple[float, float, float],
+                obj_id: int, light_dir: np.ndarray) -> None:
+    """A shaded sphere with a specular highlight; true per-pixel depth."""
+    c = np.asarray(centre_mm, dtype=np.float64)
+    uv = project_points(c[None], cv.intr)[0]
+    if not np.all(np.isfinite(uv)):
+        return
+    rpx = radius_mm * cv.intr.fx_px / c[2]
+    h, w = cv.depth_mm.shape
+    x0, x1 = int(np.floor(uv[0] - rpx)), int(np.ceil(uv[0] + rpx)) + 1
+    y0, y1 = int(np.floor(uv[1] - rpx)), int(np.ceil(uv[1] + rpx)) + 1
+    cx0, cx1, cy0, cy1 = max(x0, 0), min(x1, w), max(y0, 0), min(y1, h)
+    if cx0 >= cx1 or cy0 >= cy1:
+        return
+    yy, xx = np.mgrid[cy0:cy1, cx0:cx1].astype(np.float32)
+    nx = (xx - uv[0]) / rpx
+    ny = (yy - uv[1]) / rpx
+    d2 = nx * nx + ny * ny
+    inside = d2 <= 1.0
+    nz = np.sqrt(np.clip(1.0 - d2, 0.0, 1.0))
+    lam = np.clip(-(nx * light_dir[0] + ny * light_dir[1]) + nz * light_dir[2], 0.0, 1.0)
+    spec = np.clip(lam, 0, 1) ** 24 * 110.0
+    shade = 0.35 + 0.65 * lam
+    col = np.clip(np.asarray(bgr, np.float32)[None, None, :] * shade[..., None] + spec[..., None], 0, 255)
+    sl = (slice(cy0, cy1), slice(cx0, cx1))
+    cv.bgr[sl][inside] = col[inside].astype(np.uint8)
+    cv.depth_mm[sl][inside] = (c[2] - radius_mm * nz[inside]).astype(np.float32)
+    cv.ids[sl][inside] = obj_id
+
+
+def draw_polygon(cv: Canvas, poly_mm: np.ndarray, bgr: tuple[float, float, float], obj_id: int,
+                 vein_bgr: tuple[float, float, float] | None = None) -> None:
+    """A flat polygon (a leaflet) at the mean depth of its vertices, with a midrib."""
+    uv = project_points(poly_mm, cv.intr)
+    if not np.all(np.isfinite(uv)):
+        return
+    pts = _fixed(uv)[None]
+    z = float(poly_mm[:, 2].mean())
+    cv2.fillPoly(cv.bgr, pts, bgr, cv2.LINE_8, _SHIFT)
+    cv2.fillPoly(cv.depth_mm, pts, z, cv2.LINE_8, _SHIFT)
+    cv2.fillPoly(cv.ids, pts, int(obj_id), cv2.LINE_8, _SHIFT)
+    if vein_bgr is not None:
+        n = len(pts[0])
+        cv2.line(cv.bgr, tuple(pts[0][0]), tuple(pts[0][n // 2]), vein_bgr, 1, cv2.LINE_AA, _SHIFT)

@@ -1,0 +1,254 @@
+"""Synthetic greenhouse RGB-D scenes with exact ground truth for every stem.
+
+``render_scene(seed)`` builds a high-wire tomato crop in front of a synthetic D455:
+main vines with their support twine, lateral vines, compound leaves, hanging trusses
+(peduncle, rachis, pedicels, 6-16 fruit with calyces), background rows of foliage
+and the greenhouse's structure; it renders colour and depth aligned to colour,
+applies the D455's depth artefacts and the colour sensor's photometry, and
+returns the frame with one :class:`StemTruth` per peduncle. The same seed always
+gives the same scene.
+
+Ground truth follows the paper's definitions (sections 2.1.2 and 2.3.6):
+
+* the box is the bounding box of the peduncle's *visible* pixels (x2, y2 exclusive);
+* the picking point is where the peduncle's centre line crosses the box's
+  horizontal centre line, ``v = (y1 + y2 - 1) / 2`` in pixel-centre coordinates;
+* ``pick_xyz_cam_mm`` is the point on the stem's axis there, in camera mm.
+
+As in the paper, a stem is labelled only when it is long and visible enough to be
+picked: at least ``min_visible_fraction`` of it visible, at least
+``min_length_px`` long on the image, and its picking point itself not hidden.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from edge.sim import plants
+from edge.sim.camera_model import D455_COLOUR_1280x720, project_points
+from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
+from edge.sim.photometry import Lighting, apply_lighting, sample_lighting
+from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
+from edge.types import Frame, Intrinsics
+
+
+@dataclass(frozen=True)
+class SceneOptions:
+    """Switches for everything random about a scene; the defaults are the realistic ones."""
+
+    depth_noise: bool = True
+    depth_holes_thin: bool = True     # thin stems lose their depth (hole or background)
+    flying_pixels: bool = True
+    photometry: bool = True           # lighting, white balance, blur, noise, JPEG
+    occluding_leaves: bool = True
+    min_visible_fraction: float = 0.6
+    min_length_px: float = 15.0
+    intrinsics: Intrinsics = D455_COLOUR_1280x720
+
+    def depth_model(self) -> DepthModel:
+        return DepthModel(noise=self.depth_noise, flying_pixels=self.flying_pixels,
+                          thin_structures=self.depth_holes_thin, focal_px=self.intrinsics.fx_px)
+
+
+@dataclass(frozen=True, eq=False)
+class StemTruth:
+    """Ground truth of one peduncle."""
+
+    box_xyxy_px: tuple[float, float, float, float]
+    mask: np.ndarray = field(repr=False)   # bool (H, W): visible peduncle pixels
+    visible_fraction: float
+    labelled: bool
+    pick_uv_px: tuple[float, float]
+    pick_xyz_cam_mm: tuple[float, float, float]
+    radius_mm: float
+    length_mm: float
+    reason: str = ""                        # why it is not labelled, when it is not
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    seed: int
+    frame: Frame
+    stems: list[StemTruth]
+    depth_true_mm: np.ndarray = field(repr=False)   # float32 (H, W), 0 = no surface
+    lighting: Lighting | None = None
+
+    @property
+    def labelled(self) -> list[StemTruth]:
+        return [s for s in self.stems if s.labelled]
+
+
+def _background(cv: Canvas, rng: np.random.Generator, z0: float) -> None:
+    """Glass roof and far structure (no depth return), then rows of foliage behind.
+
+    Rendered at quarter resolution and scaled up: at 1.3 m and more the background is
+    out of focus anyway, and this is the largest area of the image.
+    """
+    h, w = cv.depth_mm.shape
+    hs, ws = h // 4, w // 4
+    sky = np.array([rng.uniform(190, 245), rng.uniform(185, 235), rng.uniform(165, 225)], np.float32)
+    grad = np.linspace(1.0, 0.7, hs, dtype=np.float32)[:, None, None]
+    small = np.empty((hs, ws, 3), np.float32)
+    small[:] = sky[None, None, :] * grad
+    depth = np.zeros((hs, ws), np.float32)
+    # Greenhouse frame: aluminium posts and gutters, beyond the D455's range.
+    for _ in range(int(rng.integers(1, 4))):
+        x = int(rng.integers(0, ws))
+        cv2.line(small, (x, 0), (x + int(rng.integers(-15, 15)), hs), (150, 150, 145), int(rng.integers(1, 4)))
+    for _ in range(int(rng.integers(0, 3))):
+        y = int(rng.integers(0, hs // 2))
+        cv2.line(small, (0, y), (ws, y + int(rng.integers(-8, 8))), (160, 160, 150), int(rng.integers(1, 3)))
+    # Background crop rows: textured foliage whose depth lies past the working window.
+    coarse = cv2.resize(rng.random((12, 20)).astype(np.float32), (ws, hs), interpolation=cv2.INTER_CUBIC)
+    fine = cv2.resize(rng.random((60, 100)).astype(np.float32), (ws, hs), interpolation=cv2.INTER_LINEAR)
+    cover = coarse * 0.6 + fine * 0.4 > rng.uniform(0.2, 0.5)
+    z_bg = rng.uniform(1300, 2600) + (coarse - 0.5) * 500
+    leaf_bgr = np.array([40, 95, 55], np.float32) * rng.uniform(0.6, 1.2)
+    tone = (0.35 + 0.65 * fine)[..., None] * leaf_bgr[None, None, :]
+    small[cover] = tone[cover]
+    depth[cover] = z_bg[cover]
+    cv.bgr[:] = cv2.resize(np.clip(small, 0, 255).astype(np.uint8), (w, h), interpolation=cv2.INTER_LINEAR)
+    cv.depth_mm[:] = cv2.resize(depth, (w, h), interpolation=cv2.INTER_NEAREST)
+    # Heating pipes low in the view, between the rows (kept inside the field of view,
+    # where the distortion polynomial is valid).
+    for _ in range(int(rng.integers(0, 3))):
+        zp = z0 + rng.uniform(150, 450)
+        y = rng.uniform(0.3, 0.5) * zp
+        xs = np.linspace(-1.05, 1.05, 9) * zp
+        axis = np.stack([xs, np.full(9, y), np.full(9, zp)], 1)
+        draw_tube(cv, axis, 25.0, (195, 195, 190), 0)
+
+
+def _crossing(axis_mm: np.ndarray, intr: Intrinsics, v_c: float, visible: np.ndarray):
+    """First point along the stem where its projected centre line meets row v_c and is visible."""
+    seg = np.linspace(0.0, 1.0, 8, endpoint=False)
+    dense = np.concatenate([a + seg[:, None] * (b - a) for a, b in zip(axis_mm[:-1], axis_mm[1:])] + [axis_mm[-1:]])
+    uv = project_points(dense, intr)
+    dv = uv[:, 1] - v_c
+    h, w = visible.shape
+    for i in np.nonzero(dv[:-1] * dv[1:] <= 0)[0]:
+        t = 0.0 if dv[i] == dv[i + 1] else dv[i] / (dv[i] - dv[i + 1])
+        p_uv = uv[i] + t * (uv[i + 1] - uv[i])
+        p_xyz = dense[i] + t * (dense[i + 1] - dense[i])
+        c, r = int(round(p_uv[0])), int(round(p_uv[1]))
+        if visible[max(r - 1, 0):min(r + 2, h), max(c - 1, 0):min(c + 2, w)].any():
+            return p_uv, p_xyz
+    return None
+
+
+def _truth(cv: Canvas, obj_id: int, tube: plants.Tube, window: tuple[int, int, int, int],
+           opts: SceneOptions) -> StemTruth | None:
+    r0, r1, c0, c1 = window
+    vis_win = cv.ids[r0:r1, c0:c1] == obj_id
+    full_win = tube_mask(cv.intr, tube.axis_mm, tube.radius_mm)[r0:r1, c0:c1]
+    n_vis, n_full = int(np.count_nonzero(vis_win)), int(np.count_nonzero(full_win))
+    length = float(np.linalg.norm(np.diff(tube.axis_mm, axis=0), axis=1).sum())
+    if n_full == 0:
+        return None   # entirely outside the image
+    rows, cols = np.nonzero(vis_win if n_vis else full_win)
+    box = (float(cols.min() + c0), float(rows.min() + r0), float(cols.max() + 1 + c0), float(rows.max() + 1 + r0))
+    visible = np.zeros(cv.ids.shape, bool)
+    visible[r0:r1, c0:c1] = vis_win
+    frac = n_vis / n_full
+    uv_all = project_points(tube.axis_mm, cv.intr)
+    length_px = float(np.linalg.norm(np.diff(uv_all, axis=0), axis=1).sum())
+    v_c = (box[1] + box[3] - 1) / 2
+    hit = _crossing(tube.axis_mm, cv.intr, v_c, visible) if n_vis else None
+    reason = ""
+    if frac < opts.min_visible_fraction:
+        reason = f"visible fraction {frac:.2f} < {opts.min_visible_fraction}"
+    elif length_px < opts.min_length_px:
+        reason = f"length {length_px:.1f} px < {opts.min_length_px}"
+    elif hit is None:
+        reason = "picking point hidden"
+    elif box[0] <= 0 or box[1] <= 0 or box[2] >= cv.intr.width_px or box[3] >= cv.intr.height_px:
+        reason = "cut by the image border"
+    uv, xyz = hit if hit is not None else (np.full(2, np.nan), np.full(3, np.nan))
+    return StemTruth(box, visible, frac, reason == "", (float(uv[0]), float(uv[1])),
+                     (float(xyz[0]), float(xyz[1]), float(xyz[2])), tube.radius_mm, length, reason)
+
+
+def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0,
+                 t_capture_s: float = 0.0) -> Scene:
+    """Render one scene; the same ``seed`` and ``options`` always give the same scene."""
+    opts = options or SceneOptions()
+    rng = np.random.default_rng(seed)
+    cv2.setRNGSeed(int(seed) & 0x7FFFFFFF)   # cv2.randn draws from OpenCV's own RNG
+    intr = opts.intrinsics
+    cv = Canvas.new(intr)
+    z0 = float(rng.uniform(470, 980))        # the crop row: stems end up in 400..1000 mm
+    half_h = 0.62 * z0 * intr.height_px / intr.fx_px
+    _background(cv, rng, z0)
+
+    items: list[tuple[float, str, object]] = []   # (depth key, kind, geometry)
+    n_vines = int(rng.choice([1, 1, 2]))
+    xs = rng.uniform(-0.35, 0.35, n_vines) * z0
+    if n_vines == 2 and abs(xs[0] - xs[1]) < 0.3 * z0:
+        xs[1] = xs[0] + np.sign(xs[1] - xs[0] + 1e-9) * 0.3 * z0
+    for x in xs:
+        zv = z0 + rng.uniform(-20, 60)
+        vine = plants.main_vine(rng, float(x), zv, half_h)
+        items.append((zv, "tube", vine))
+        tw = plants.twine(rng, vine, half_h)
+        items.append((float(tw.axis_mm[:, 2].mean()), "thin", tw))
+        for _ in range(int(rng.integers(0, 3))):
+            lat = plants.lateral(rng, vine, float(rng.uniform(-0.9, 0.6) * half_h))
+            items.append((float(lat.axis_mm[:, 2].mean()), "tube", lat))
+        ys = np.sort(rng.uniform(-0.55, 0.2, int(rng.integers(1, 4))) * half_h)
+        for y in ys:
+            tr = plants.truss(rng, vine, float(y))
+            items.append((float(tr.peduncle.axis_mm[:, 2].mean()), "stem", tr.peduncle))
+            items.append((float(tr.rachis.axis_mm[:, 2].mean()), "tube", tr.rachis))
+            for p in tr.pedicels:
+                items.append((float(p.axis_mm[:, 2].mean()), "tube", p))
+            for f in tr.fruit:
+                items.append((float(f.centre_mm[2]), "fruit", f))
+            for c in tr.calyces:
+                items.append((float(c.centre_mm[2]) - 0.5, "fruit", c))
+    n_leaves = int(rng.integers(5, 14))
+    for _ in range(n_leaves):
+        near = opts.occluding_leaves and rng.random() < 0.3
+        dz = rng.uniform(-180, -40) if near else rng.uniform(40, 350)
+        anchor = np.array([rng.uniform(-0.7, 0.7) * z0, rng.uniform(-0.9, 0.9) * half_h, z0 + dz])
+        for lf in plants.leaf(rng, anchor):
+            items.append((float(lf.poly_mm[:, 2].mean()), "leaf", lf))
+
+    light_dir = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.8, -0.2), 0.6])
+    light_dir /= np.linalg.norm(light_dir)
+    thin: list[ThinStructure] = []
+    stems: list[tuple[int, plants.Tube, tuple[int, int, int, int]]] = []
+    next_id = 1
+    h, w = cv.depth_mm.shape
+    for _, kind, g in sorted(items, key=lambda it: -it[0]):   # far to near
+        oid = next_id
+        next_id += 1
+        if kind in ("stem", "thin"):
+            uv = project_points(g.axis_mm, intr)
+            if np.all(np.isfinite(uv)):
+                pad = 4 + int(2 * g.radius_mm * intr.fx_px / g.axis_mm[:, 2].min())
+                c0 = int(np.clip(np.floor(uv[:, 0].min()) - pad, 0, w))
+                c1 = int(np.clip(np.ceil(uv[:, 0].max()) + pad, 0, w))
+                r0 = int(np.clip(np.floor(uv[:, 1].min()) - pad, 0, h))
+                r1 = int(np.clip(np.ceil(uv[:, 1].max()) + pad, 0, h))
+                width_px = 2 * g.radius_mm * intr.fx_px / float(g.axis_mm[:, 2].mean())
+                thin.append(ThinStructure(oid, (r0, r1, c0, c1), cv.depth_mm[r0:r1, c0:c1].copy(), width_px))
+                if kind == "stem":
+                    stems.append((oid, g, (r0, r1, c0, c1)))
+            draw_tube(cv, g.axis_mm, g.radius_mm, g.bgr, oid)
+        elif kind == "tube":
+            draw_tube(cv, g.axis_mm, g.radius_mm, g.bgr, oid)
+        elif kind == "fruit":
+            draw_sphere(cv, g.centre_mm, g.radius_mm, g.bgr, oid, light_dir)
+        else:
+            draw_polygon(cv, g.poly_mm, g.bgr, oid, g.vein_bgr)
+
+    truths = [t for t in (_truth(cv, oid, tube, win, opts) for oid, tube, win in stems) if t is not None]
+    depth_true = cv.depth_mm
+    depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), rng)
+    light = sample_lighting(rng, enabled=opts.photometry)
+    bgr = apply_lighting(cv.bgr, depth_true, light, rng) if opts.photometry else cv.bgr
+    frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
+    return Scene(seed, frame, truths, depth_true, light if opts.photometry else None)

@@ -1,0 +1,62 @@
+"""``tomato-edge synth``: write a synthetic YOLO data set with depth and ground truth."""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import os
+from concurrent.futures import ProcessPoolExecutor
+from functools import partial
+from pathlib import Path
+
+from tqdm import tqdm
+
+from edge.sim.dataset import prepare, scene_seed, write_scene
+
+logger = logging.getLogger(__name__)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--out", required=True, type=Path, help="output folder (created)")
+    p.add_argument("--count", required=True, type=int, help="number of scenes (split 8:1:1)")
+    p.add_argument("--seed", type=int, default=0, help="base seed; the same seed gives the same set")
+    p.add_argument("--workers", type=int, default=1, help="processes rendering in parallel (default 1)")
+    p.add_argument("--preview", type=int, default=0, metavar="N",
+                   help="also save the first N scenes as PNGs with the ground truth drawn on")
+
+
+def _one(out: Path, seed: int, index: int) -> int:
+    return write_scene(out, index, seed)
+
+
+def main(args: argparse.Namespace) -> int:
+    if args.count < 1:
+        raise SystemExit("tomato-edge synth: --count must be at least 1")
+    if args.workers < 1:
+        raise SystemExit("tomato-edge synth: --workers must be at least 1")
+    out = prepare(args.out)
+    work = partial(_one, out, args.seed)
+    labelled = 0
+    with tqdm(total=args.count, desc="synth", unit="scene") as bar:
+        if args.workers == 1:
+            for i in range(args.count):
+                labelled += work(i)
+                bar.update()
+        else:
+            os.environ.setdefault("OMP_NUM_THREADS", "1")
+            with ProcessPoolExecutor(args.workers) as pool:
+                for n in pool.map(work, range(args.count), chunksize=8):
+                    labelled += n
+                    bar.update()
+    if args.preview:
+        import cv2
+
+        from edge.sim.preview import draw_truth
+        from edge.sim.scene import render_scene
+
+        pdir = out / "preview"
+        pdir.mkdir(exist_ok=True)
+        for i in range(min(args.preview, args.count)):
+            cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(render_scene(scene_seed(args.seed, i))))
+    print(f"wrote {args.count} scenes with {labelled} labelled stems to {out} (data.yaml inside)")
+    return 0

@@ -1,0 +1,20 @@
+"""The README's two commands are the ones CI and users run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+TEST_COMMAND = 'pip install torch==2.14.1 torchvision==0.29.1 && pip install -e ".[appliance,train,dev]" && pytest'
+MAIN_COMMAND = 'pip install ".[appliance]" && tomato-edge run --demo'
+
+
+def test_readme_opens_with_the_two_commands():
+    readme = (ROOT / "README.md").read_text()
+    head = readme[: readme.find("\n## ", 1)]
+    assert MAIN_COMMAND in head and TEST_COMMAND in head
+
+
+def test_ci_runs_the_readme_test_command():
+    ci = (ROOT / ".ci" / "run").read_text().splitlines()
+    assert TEST_COMMAND in ci
