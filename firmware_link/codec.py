@@ -48,7 +48,7 @@ import itertools
 import logging
 import struct
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .cobs import cobs_decode, cobs_encode, crc16_ccitt_false
 from .errors import EncodeError
@@ -85,11 +85,16 @@ _VERSION = SPEC.protocol_version
 
 @dataclass(frozen=True, slots=True)
 class Frame:
-    """One good frame: its header and the decoded message."""
+    """One good frame: its header and the decoded message.
+
+    ``block`` is the COBS block it came in (for the frame ring); it takes no part
+    in comparisons.
+    """
 
     msg_type: int
     seq: int
     message: Message
+    block: bytes = field(default=b"", compare=False, repr=False)
 
 
 @dataclass(frozen=True, slots=True)
@@ -335,7 +340,7 @@ def decode_block(block: bytes) -> Frame | BadFrame:
     result = codec.unpack(body[_HEADER.size :])
     if isinstance(result, str):
         return BadFrame(result, msg_type, seq, head)
-    return Frame(msg_type, seq, result)
+    return Frame(msg_type, seq, result, bytes(block))
 
 
 class Decoder:

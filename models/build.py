@@ -11,10 +11,9 @@ import logging
 from dataclasses import dataclass
 from pathlib import Path
 
-import torch
-
 # Imported for its side effect as well: it registers C2f_Faster and MLCA with ultralytics.
 import tomato_edge_models.fastmlca  # noqa: F401
+import torch
 from tomato_edge_models.archs import arch_yaml
 
 logger = logging.getLogger(__name__)
@@ -64,3 +63,21 @@ def complexity(model: torch.nn.Module, imgsz: int = 640) -> Complexity:
     with torch.no_grad():
         macs, _ = thop.profile(probe, inputs=(im,), verbose=False)
     return Complexity(params=params, gflops=2.0 * float(macs) / 1e9, imgsz=imgsz)
+
+
+def _print_table(imgsz: int = 640) -> None:
+    """Print params and GFLOPs of every architecture: ``python -m tomato_edge_models.build``.
+
+    The paper reports 14.4 GFLOPs for FastMLCA-YOLOv8 at 640, which matches neither the n
+    scale (6.4) nor the s scale (21.6) built from its description.
+    """
+    from tomato_edge_models.archs import ARCHS
+
+    print(f"{'arch':<12}{'params':>12}{'GFLOPs@' + str(imgsz):>14}")
+    for arch in ARCHS:
+        c = complexity(build_model(arch), imgsz)
+        print(f"{arch:<12}{c.params:>12,}{c.gflops:>14.2f}")
+
+
+if __name__ == "__main__":
+    _print_table()

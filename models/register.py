@@ -18,8 +18,8 @@ instead of building a model that silently differs.
 """
 
 from __future__ import annotations
-
 import __future__
+
 import ast
 import importlib
 import inspect
@@ -144,7 +144,6 @@ def register() -> None:
     # Checked on every call, even once patched: a wrong version must never pass quietly.
     version = check_ultralytics_version()
     import torch
-
     from tomato_edge_models import fastmlca
 
     tasks = importlib.import_module("ultralytics.nn.tasks")

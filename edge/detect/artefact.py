@@ -98,3 +98,15 @@ def check_model_file(path: str | Path) -> None:
         check_onnx_file(path)
     else:
         raise ModelError(f"model file {path} is neither .onnx nor OpenVINO .xml")
+
+
+def runtime_message(error: BaseException, limit: int = 300) -> str:
+    """A runtime's exception as one short line: its class and first words.
+
+    Runtime messages can run over many lines of C++ source locations; a log line and
+    a ModelError need the gist.
+    """
+    text = " ".join(str(error).split())
+    if len(text) > limit:
+        text = text[:limit] + "..."
+    return f"{type(error).__name__}: {text}"

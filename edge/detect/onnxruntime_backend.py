@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import onnxruntime as ort
 
-from edge.detect.artefact import check_onnx_file
+from edge.detect.artefact import check_onnx_file, runtime_message
 from edge.detect.card import ModelCard, check_card_against_io
 from edge.detect.settings import DetectorConfig
 from edge.detect.yolo import YoloDetector, open_yolo_detector
@@ -77,8 +77,8 @@ class OrtEngine:
         try:
             self._session = ort.InferenceSession(str(path), sess_options=so, providers=providers)
         except Exception as e:  # its own classes, none shared; all mean "bad model"
-            raise ModelError(f"ONNX Runtime cannot load {path}: {type(e).__name__}: "
-                             f"{str(e).strip()[:300]}") from None
+            raise ModelError(f"ONNX Runtime cannot load {path}: "
+                             f"{runtime_message(e)}") from None
         inputs, outputs = self._session.get_inputs(), self._session.get_outputs()
         if len(inputs) != 1 or len(outputs) != 1:
             raise ModelError(f"model {path} has {len(inputs)} inputs and {len(outputs)} outputs; an "
@@ -92,7 +92,7 @@ class OrtEngine:
         try:
             first = self._session.run([self._out_name], {self._in_name: self.input})[0]
         except Exception as e:  # as above
-            raise ModelError(f"ONNX Runtime cannot run {path}: {type(e).__name__}: {str(e).strip()[:300]}") from None
+            raise ModelError(f"ONNX Runtime cannot run {path}: {runtime_message(e)}") from None
         if not isinstance(first, np.ndarray) or first.dtype != np.float32:
             raise ModelError(f"model {path} output is {getattr(first, 'dtype', type(first))}, expected float32")
         check_card_against_io(card, self.input.shape, first.shape, source=path)
@@ -112,8 +112,8 @@ class OrtEngine:
         try:
             self._session.run_with_iobinding(self._binding)
         except Exception as e:  # as above
-            raise ModelError(f"ONNX Runtime failed on {self._path.name}: {type(e).__name__}: "
-                             f"{str(e).strip()[:300]}") from None
+            raise ModelError(f"ONNX Runtime failed on {self._path.name}: "
+                             f"{runtime_message(e)}") from None
         return self._output
 
 

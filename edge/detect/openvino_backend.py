@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import openvino as ov
 
-from edge.detect.artefact import check_model_file
+from edge.detect.artefact import check_model_file, runtime_message
 from edge.detect.card import ModelCard, check_card_against_io
 from edge.detect.settings import DetectorConfig
 from edge.detect.yolo import YoloDetector, open_yolo_detector
@@ -104,7 +104,7 @@ class OpenVinoEngine:
         try:
             model = core.read_model(str(path))
         except Exception as e:  # the runtime's errors carry no common class; all mean "bad model"
-            raise ModelError(f"OpenVINO cannot read {path}: {type(e).__name__}: {str(e).strip()[:300]}") from None
+            raise ModelError(f"OpenVINO cannot read {path}: {runtime_message(e)}") from None
         if len(model.inputs) != 1 or len(model.outputs) != 1:
             raise ModelError(f"model {path} has {len(model.inputs)} inputs and {len(model.outputs)} outputs; "
                              f"an exported YOLOv8 detector has one of each")
@@ -122,8 +122,8 @@ class OpenVinoEngine:
         try:
             compiled = core.compile_model(model, config.device, props)
         except Exception as e:  # as above
-            raise ModelError(f"OpenVINO cannot compile {path} for {config.device}: {type(e).__name__}: "
-                             f"{str(e).strip()[:300]}") from None
+            raise ModelError(f"OpenVINO cannot compile {path} for {config.device}: "
+                             f"{runtime_message(e)}") from None
         self._request = compiled.create_infer_request()
         self.input = np.zeros(shape, np.float32)
         self._request.set_input_tensor(ov.Tensor(self.input, shared_memory=True))
@@ -136,7 +136,8 @@ class OpenVinoEngine:
     @staticmethod
     def _compiled_precision(compiled) -> str:
         try:
-            return str(compiled.get_property("INFERENCE_PRECISION_HINT"))
+            value = compiled.get_property("INFERENCE_PRECISION_HINT")
+            return value.to_string() if hasattr(value, "to_string") else str(value)
         except RuntimeError:  # virtual devices do not report one
             return "device default"
 
@@ -145,7 +146,7 @@ class OpenVinoEngine:
         try:
             self._request.infer()
         except RuntimeError as e:
-            raise ModelError(f"OpenVINO failed on {self._path.name}: {str(e).strip()[:300]}") from None
+            raise ModelError(f"OpenVINO failed on {self._path.name}: {runtime_message(e)}") from None
         return self._request.get_output_tensor(0).data
 
 

@@ -55,7 +55,7 @@ def decode_yolov8(raw: np.ndarray, *, conf_threshold: float, nc: int | None = No
     >>> raw = np.zeros((1, 5, 3), np.float32)
     >>> raw[0, :, 1] = [50, 40, 20, 10, 0.9]
     >>> xyxy, score, cls = decode_yolov8(raw, conf_threshold=0.25)
-    >>> xyxy.tolist(), score.round(2).tolist(), cls.tolist()
+    >>> xyxy.tolist(), [round(float(s), 2) for s in score], cls.tolist()
     ([[40.0, 35.0, 60.0, 45.0]], [0.9], [0])
     """
     pred = raw[0] if raw.ndim == 3 else raw
@@ -152,18 +152,29 @@ def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None = None,
     if n == 0 or max_det < 1:
         return np.zeros(0, np.int64)
     boxes = xyxy
-    if class_id is not None and n and class_id.max() > 0:
+    if class_id is not None and class_id.max() > 0:
         boxes = xyxy + (class_id.astype(xyxy.dtype) * CLASS_OFFSET_PX)[:, None]
     order = np.argsort(-score, kind="stable")
+    boxes = boxes[order]
+    area = (boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])
+    # Positions in the sorted arrays still in play; each pass keeps the best of them
+    # and drops those it overlaps. Few NumPy calls per pass: their overhead, not the
+    # arithmetic, is the cost at tens to hundreds of candidates.
+    alive = np.arange(n)
     keep = []
-    while order.size and len(keep) < max_det:
-        i = order[0]
+    while alive.size and len(keep) < max_det:
+        i = alive[0]
         keep.append(i)
-        rest = order[1:]
+        rest = alive[1:]
         if not rest.size:
             break
-        order = rest[box_iou(boxes[i], boxes[rest]) <= iou_threshold]
-    return np.asarray(keep, np.int64)
+        others = boxes[rest]
+        wh = np.minimum(others[:, 2:], boxes[i, 2:]) - np.maximum(others[:, :2], boxes[i, :2])
+        np.maximum(wh, 0, out=wh)
+        inter = wh[:, 0] * wh[:, 1]
+        # iou <= t  <=>  inter <= t * union, without dividing (and no 0/0 for empty boxes).
+        alive = rest[inter <= iou_threshold * (area[i] + area[rest] - inter)]
+    return order[np.asarray(keep, np.int64)]
 
 
 def scale_boxes(xyxy: np.ndarray, geometry: LetterboxGeometry) -> np.ndarray:

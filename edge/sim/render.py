@@ -55,7 +55,7 @@ def draw_tube(cv: Canvas, axis_mm: np.ndarray, radius_mm: float, bgr: tuple[floa
     fx = cv.intr.fx_px
     pts = _fixed(uv)
     base = np.asarray(bgr, dtype=np.float64)
-    for frac, dfrac, shade in zip(_RING_FRAC, _RING_DEPTH, _RING_SHADE):
+    for frac, dfrac, shade in zip(_RING_FRAC, _RING_DEPTH, _RING_SHADE, strict=True):
         colour = tuple(float(c) for c in np.clip(base * shade, 0, 255))
         for i in range(len(pts) - 1):
             zm = 0.5 * (z[i] + z[i + 1])

@@ -125,7 +125,7 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float) -> None:
 def _crossing(axis_mm: np.ndarray, intr: Intrinsics, v_c: float, visible: np.ndarray):
     """First point along the stem where its projected centre line meets row v_c and is visible."""
     seg = np.linspace(0.0, 1.0, 8, endpoint=False)
-    dense = np.concatenate([a + seg[:, None] * (b - a) for a, b in zip(axis_mm[:-1], axis_mm[1:])] + [axis_mm[-1:]])
+    dense = np.concatenate([a + seg[:, None] * (b - a) for a, b in zip(axis_mm[:-1], axis_mm[1:], strict=True)] + [axis_mm[-1:]])
     uv = project_points(dense, intr)
     dv = uv[:, 1] - v_c
     h, w = visible.shape

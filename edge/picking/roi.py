@@ -1,0 +1,76 @@
+"""Step 1 of the picking path: the region of interest around one detected stem.
+
+Paper section 2.3.4: each stem box found by the detector is cut out of the image
+as the ROI that the segmentation works on. A small margin around the box keeps
+the stem's ends and a little background in the ROI, which the clustering needs to
+tell the stem from what surrounds it.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+logger = logging.getLogger(__name__)
+
+
+def crop_bounds(box_xyxy_px, image_hw: tuple[int, int], *,
+                margin_px: int = 0) -> tuple[int, int, int, int]:
+    """Integer bounds of the ROI around a box, with a margin, clipped to the image.
+
+    Parameters
+    ----------
+    box_xyxy_px : sequence of 4 float
+        ``(x1, y1, x2, y2)`` in full-image pixels, ``x2`` and ``y2`` exclusive.
+    image_hw : (int, int)
+        Height and width of the image.
+    margin_px : int, optional
+        Pixels added on every side before clipping; must be >= 0.
+
+    Returns
+    -------
+    (c0, r0, c1, r1) : tuple of int
+        Column and row bounds, ``c1`` and ``r1`` exclusive, so that
+        ``image[r0:r1, c0:c1]`` is the ROI (a view, no copy). Empty when the box lies
+        outside the image (``c1 <= c0`` or ``r1 <= r0``).
+
+    Notes
+    -----
+    The box is widened outwards: ``floor`` of the low corner and ``ceil`` of the high
+    one, so a fractional box is never cut short.
+
+    Examples
+    --------
+    >>> crop_bounds((10.2, 5.0, 20.0, 30.5), (40, 64), margin_px=4)
+    (6, 1, 24, 35)
+    >>> crop_bounds((-5, -5, 3, 3), (40, 64), margin_px=2)
+    (0, 0, 5, 5)
+    """
+    if len(box_xyxy_px) != 4:
+        raise ValueError(f"box_xyxy_px must have 4 values, got {len(box_xyxy_px)}")
+    if margin_px < 0:
+        raise ValueError(f"margin_px must be >= 0, got {margin_px}")
+    x1, y1, x2, y2 = (float(v) for v in box_xyxy_px)
+    if not all(math.isfinite(v) for v in (x1, y1, x2, y2)):
+        raise ValueError(f"box_xyxy_px must be finite, got {tuple(box_xyxy_px)}")
+    h, w = int(image_hw[0]), int(image_hw[1])
+    c0 = max(math.floor(x1) - margin_px, 0)
+    r0 = max(math.floor(y1) - margin_px, 0)
+    c1 = min(math.ceil(x2) + margin_px, w)
+    r1 = min(math.ceil(y2) + margin_px, h)
+    return c0, r0, max(c1, c0), max(r1, r0)
+
+
+def centre_row(box_xyxy_px) -> float:
+    """The box's horizontal centre line, in full-image pixel-centre coordinates.
+
+    With ``y2`` exclusive the box covers rows ``y1 .. y2 - 1``, whose middle is
+    ``(y1 + y2 - 1) / 2`` (paper section 2.3.6: the picking point lies where the
+    skeleton crosses this line).
+
+    Examples
+    --------
+    >>> centre_row((0.0, 10.0, 5.0, 21.0))
+    15.0
+    """
+    return (float(box_xyxy_px[1]) + float(box_xyxy_px[3]) - 1.0) / 2.0

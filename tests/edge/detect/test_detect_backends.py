@@ -1,0 +1,121 @@
+"""ONNX Runtime FP32, OpenVINO FP32 and ultralytics' own predict agree on the same weights."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from edge.detect import Detector, DetectorConfig, build_detector
+from edge.detect.postprocess import box_iou
+
+CONF, IOU, MAX_DET = 0.25, 0.45, 100
+
+
+def _config(backend, path, **kw):
+    return DetectorConfig(backend=backend, model_path=str(path), precision="fp32",
+                          conf_threshold=CONF, iou_threshold=IOU, max_detections=MAX_DET,
+                          threads=1, **kw)
+
+
+def _ultralytics(tiny, bgr):
+    r = tiny.yolo.predict(bgr, imgsz=tiny.imgsz, rect=False, conf=CONF, iou=IOU, max_det=MAX_DET,
+                          device="cpu", verbose=False)[0]
+    return r.boxes.xyxy.numpy(), r.boxes.conf.numpy()
+
+
+def _assert_same(ours, ref_xyxy, ref_score, what):
+    assert len(ours) == len(ref_xyxy), f"{what}: {len(ours)} boxes, ultralytics {len(ref_xyxy)}"
+    for box, score in zip(ref_xyxy, ref_score, strict=True):
+        iou = box_iou(box, ours.xyxy_px)
+        j = int(iou.argmax())
+        assert iou[j] >= 0.95, f"{what}: no box matches {box} (best IoU {iou[j]:.3f})"
+        assert abs(float(ours.score[j]) - float(score)) < 1e-3, f"{what}: score {ours.score[j]} vs {score}"
+
+
+@pytest.fixture(scope="module")
+def detectors(tiny_model):
+    return {
+        "onnxruntime": build_detector(_config("onnxruntime", tiny_model.onnx)),
+        "openvino-ir": build_detector(_config("openvino", tiny_model.openvino)),
+        "openvino-onnx": build_detector(_config("openvino", tiny_model.onnx)),
+    }
+
+
+def test_backends_match_ultralytics_predict(tiny_model, detectors, frames):
+    total = 0
+    for hw, bgr in frames.items():
+        ref_xyxy, ref_score = _ultralytics(tiny_model, bgr)
+        total += len(ref_xyxy)
+        for name, det in detectors.items():
+            ours = det.detect(bgr)
+            _assert_same(ours, ref_xyxy, ref_score, f"{name} on {hw}")
+            assert ours.xyxy_px.max(initial=0) <= max(hw) and ours.xyxy_px.min(initial=0) >= 0
+    assert total >= 10, "the tiny model must give boxes, or this test proves nothing"
+
+
+def test_detectors_are_detectors(detectors):
+    for det in detectors.values():
+        assert isinstance(det, Detector)
+
+
+def test_buffers_are_reused_and_results_repeat(detectors, frames):
+    """The input is written in place each frame; a frame gives the same boxes every time."""
+    a, b = frames[(720, 1280)], frames[(640, 360)]
+    for name, det in detectors.items():
+        ptr = det.engine.input.ctypes.data
+        first = det.detect(a)
+        other = det.detect(b)
+        again = det.detect(a)
+        assert det.engine.input.ctypes.data == ptr, name
+        np.testing.assert_array_equal(first.xyxy_px, again.xyxy_px)
+        assert not np.array_equal(first.xyxy_px, other.xyxy_px[: len(first)]), f"{name} ignores its input"
+
+
+def test_openvino_fp32_really_runs_f32(detectors):
+    for name in ("openvino-ir", "openvino-onnx"):
+        assert detectors[name].engine.precision == "f32", name
+
+
+def test_openvino_bf16_hint_is_applied_where_supported(tiny_model):
+    ov = pytest.importorskip("openvino")
+    if "BF16" not in ov.Core().get_property("CPU", "OPTIMIZATION_CAPABILITIES"):
+        pytest.skip("this CPU has no bf16")
+    det = build_detector(_config("openvino", tiny_model.openvino, inference_precision="bf16"))
+    assert det.engine.precision == "bf16"
+
+
+def test_openvino_cache_dir_is_filled(tiny_model, tmp_path):
+    cache = tmp_path / "ov_cache"
+    build_detector(_config("openvino", tiny_model.openvino, cache_dir=str(cache)))
+    assert any(cache.iterdir()), "OpenVINO wrote nothing to its cache dir"
+
+
+def test_onnxruntime_skips_missing_providers_with_cpu_fallback(tiny_model, caplog):
+    det = build_detector(_config("onnxruntime", tiny_model.onnx,
+                                 providers=["NoSuchExecutionProvider", "CPUExecutionProvider"]))
+    assert det.engine.name == "onnxruntime CPUExecutionProvider"
+    assert "NoSuchExecutionProvider" in caplog.text
+
+
+def test_runtime_path_imports_no_torch(tiny_model):
+    """edge/ never imports torch or ultralytics, even to build and run a detector."""
+    code = (
+        "import socket, sys, numpy as np\n"
+        "def refuse(*a, **k): raise OSError('network access')\n"
+        "socket.socket.connect = refuse\n"
+        "socket.getaddrinfo = refuse\n"
+        "from tomato_edge_tools.bench_detector import no_openvino_telemetry\n"
+        "no_openvino_telemetry()\n"
+        "from edge.detect import DetectorConfig, build_detector\n"
+        f"for be in ('onnxruntime', 'openvino'):\n"
+        f"    d = build_detector(DetectorConfig(backend=be, model_path={str(tiny_model.onnx)!r}, precision='fp32'))\n"
+        "    d.detect(np.zeros((720, 1280, 3), np.uint8))\n"
+        "bad = [m for m in ('torch', 'ultralytics', 'torchvision') if m in sys.modules]\n"
+        "print('imported:', bad)\n"
+        "sys.exit(1 if bad else 0)\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr

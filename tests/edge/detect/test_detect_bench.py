@@ -1,0 +1,41 @@
+"""``tomato-edge bench detector``: one JSON line with every backend and precision."""
+
+from __future__ import annotations
+
+import doctest
+import json
+
+import pytest
+
+from edge.detect import card, postprocess, preprocess
+
+
+@pytest.mark.parametrize("module", [preprocess, postprocess, card])
+def test_docstring_examples(module):
+    result = doctest.testmod(module)
+    assert result.attempted > 0 and result.failed == 0
+
+
+@pytest.mark.slow
+def test_bench_prints_one_json_object_last(tmp_path, capsys):
+    pytest.importorskip("torch")
+    pytest.importorskip("ultralytics")
+    pytest.importorskip("nncf")
+    from edge.cli import main
+
+    rc = main(["bench", "detector", "--json", "--model", "yolov8n", "--imgsz", "160", "--iters", "3",
+               "--warmup", "1", "--ultralytics-iters", "2", "--calib-images", "2", "--threads", "1",
+               "--workdir", str(tmp_path)])
+    assert rc == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    result = json.loads(last)
+    keys = {"name", "precision", "pre_ms_p50", "infer_ms_p50", "post_ms_p50", "total_ms_p50", "total_ms_p95"}
+    got = {(r["name"], r["precision"]) for r in result["backends"]}
+    assert got == {("onnxruntime", "fp32"), ("onnxruntime", "int8"), ("openvino", "fp32"), ("openvino", "int8")}
+    for row in result["backends"]:
+        assert keys <= row.keys()
+        assert 0 < row["total_ms_p50"] <= row["total_ms_p95"]
+        assert row["pre_ms_p50"] + row["infer_ms_p50"] + row["post_ms_p50"] <= row["total_ms_p95"] * 1.5
+    assert result["speedup_vs_ultralytics"] > 0
+    assert result["model"]["random_weights"] is True
+    assert any("int8 made on the fly" in n for n in result["notes"])

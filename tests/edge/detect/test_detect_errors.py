@@ -1,0 +1,256 @@
+"""Every way a model can be wrong gives one clear ModelError, never a traceback."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+
+import numpy as np
+import pytest
+
+from edge.detect import DetectorConfig, build_detector
+from edge.detect import shipped as shipped_mod
+from edge.detect.card import card_path, load_card, make_card, write_card
+from edge.detect.yolo import YoloDetector
+from edge.errors import ModelError
+
+# --- helpers -----------------------------------------------------------------------------
+
+
+def _copy_model(src, dst_dir):
+    """Copy an artefact (and .bin) and its card into dst_dir; the new artefact path."""
+    dst_dir.mkdir(parents=True, exist_ok=True)
+    dst = dst_dir / src.name
+    shutil.copy(src, dst)
+    if src.suffix == ".xml":
+        shutil.copy(src.with_suffix(".bin"), dst.with_suffix(".bin"))
+    shutil.copy(card_path(src), card_path(dst))
+    return dst
+
+
+def _rewrite_card(path, **changes):
+    card = load_card(path, verify_hash=False).model_copy(update=changes)
+    write_card(path, card)
+
+
+def _rehash(path):
+    """Make the card agree with whatever bytes the artefact now has."""
+    _rewrite_card(path, sha256=make_card(path, name="x", arch="x", precision="fp32", imgsz=32,
+                                         class_names=["x"], strides=[8]).sha256)
+
+
+def _build(backend, path, **kw):
+    return build_detector(DetectorConfig(backend=backend, model_path=str(path), precision="fp32",
+                                         threads=1, **kw))
+
+
+BACKENDS_FOR = {".onnx": ["onnxruntime", "openvino"], ".xml": ["openvino"]}
+
+
+def _artefacts(tiny):
+    return [(be, p) for p in (tiny.onnx, tiny.openvino) for be in BACKENDS_FOR[p.suffix]]
+
+
+# --- corrupt and truncated files ---------------------------------------------------------
+
+@pytest.mark.parametrize("damage", ["truncate", "garbage", "empty", "flip"])
+def test_damaged_file_with_stale_card_is_refused_by_hash(tiny_model, tmp_path, damage):
+    for backend, src in _artefacts(tiny_model):
+        path = _copy_model(src, tmp_path / f"{backend}-{src.suffix[1:]}-{damage}")
+        target = path.with_suffix(".bin") if path.suffix == ".xml" else path
+        data = bytearray(target.read_bytes())
+        if damage == "truncate":
+            data = data[: len(data) // 2]
+        elif damage == "garbage":
+            data = bytearray(np.random.default_rng(0).integers(0, 256, len(data), dtype=np.uint8))
+        elif damage == "empty":
+            data = bytearray()
+        else:
+            data[len(data) // 2] ^= 0xFF   # one flipped byte in the weights
+        target.write_bytes(bytes(data))
+        with pytest.raises(ModelError, match="does not match its card"):
+            _build(backend, path)
+
+
+@pytest.mark.parametrize("damage", ["truncate", "garbage", "empty", "zero_tail"])
+def test_damaged_file_with_matching_card_is_refused_before_or_by_the_runtime(tiny_model, tmp_path, damage):
+    """Even when the card was rewritten for the damaged bytes, the load fails cleanly."""
+    for backend, src in _artefacts(tiny_model):
+        for part in ((".xml", ".bin") if src.suffix == ".xml" else (".onnx",)):
+            path = _copy_model(src, tmp_path / f"{backend}-{src.suffix[1:]}-{part[1:]}-{damage}")
+            target = path.with_suffix(part)
+            data = target.read_bytes()
+            if damage == "truncate":
+                data = data[: len(data) * 2 // 3]
+            elif damage == "garbage":
+                data = np.random.default_rng(1).integers(0, 256, len(data), dtype=np.uint8).tobytes()
+            elif damage == "empty":
+                data = b""
+            else:
+                data = data[: len(data) // 2] + bytes(len(data) - len(data) // 2)
+            target.write_bytes(data)
+            _rehash(path)
+            with pytest.raises(ModelError) as err:
+                _build(backend, path)
+            assert path.name in str(err.value) or path.with_suffix(part).name in str(err.value)
+
+
+def test_missing_bin_and_missing_card(tiny_model, tmp_path):
+    path = _copy_model(tiny_model.openvino, tmp_path / "nobin")
+    path.with_suffix(".bin").unlink()
+    with pytest.raises(ModelError, match="cannot read model file"):
+        _build("openvino", path)
+    path = _copy_model(tiny_model.onnx, tmp_path / "nocard")
+    card_path(path).unlink()
+    with pytest.raises(ModelError, match="model card not found"):
+        _build("onnxruntime", path)
+
+
+def test_unreadable_card(tiny_model, tmp_path):
+    path = _copy_model(tiny_model.onnx, tmp_path / "badcard")
+    card_path(path).write_text("{not json")
+    with pytest.raises(ModelError, match="unreadable"):
+        _build("onnxruntime", path)
+    card = json.loads(card_path(tiny_model.onnx).read_text())
+    card["imgsz"] = "big"
+    card_path(path).write_text(json.dumps(card))
+    with pytest.raises(ModelError, match="invalid: imgsz"):
+        _build("onnxruntime", path)
+
+
+def test_missing_model_file():
+    with pytest.raises(ModelError, match="not found"):
+        _build("onnxruntime", "/nonexistent/stem.onnx")
+
+
+# --- card, artefact and config disagree --------------------------------------------------
+
+# (card field changes, message expected) for a card that lies about the artefact
+WRONG_CARDS = [
+    ({"class_names": ["stem", "leaf"]}, "1 classes, but its card lists 2"),     # nc
+    ({"imgsz": 160}, "input height is 320 but its card says imgsz 160"),       # input size
+    ({"strides": [8, 16]}, "anchors"),                                          # head layout
+    ({"normalisation": "(x-mean)/std"}, "normalisation"),                      # preprocessing
+]
+
+
+@pytest.mark.parametrize("changes,message", WRONG_CARDS)
+def test_card_that_disagrees_with_the_artefact(tiny_model, tmp_path, changes, message):
+    for backend, src in _artefacts(tiny_model):
+        path = _copy_model(src, tmp_path / f"{backend}-{src.suffix[1:]}")
+        _rewrite_card(path, **changes)
+        with pytest.raises(ModelError, match=message):
+            _build(backend, path)
+
+
+def test_card_format_must_match_the_file(tiny_model, tmp_path):
+    path = _copy_model(tiny_model.onnx, tmp_path / "fmt")
+    _rewrite_card(path, format="openvino")
+    with pytest.raises(ModelError, match="format 'openvino' but the artefact is onnx"):
+        _build("onnxruntime", path)
+
+
+def test_wrong_input_size_in_config(tiny_model):
+    for backend, path in _artefacts(tiny_model):
+        with pytest.raises(ModelError, match="input size 320 .* detector.imgsz=640"):
+            _build(backend, path, imgsz=640)
+        _build(backend, path, imgsz=tiny_model.imgsz)   # the right size is accepted
+
+
+def test_wrong_classes_in_config(tiny_model):
+    with pytest.raises(ModelError, match="detector.class_names"):
+        _build("onnxruntime", tiny_model.onnx, class_names=["peduncle"])
+
+
+def test_warm_up_runs_and_checks_the_output(tiny_model):
+    """A model whose output is not a YOLOv8 head is refused at warm-up, not on the first frame."""
+
+    class Engine:
+        name = "fake"
+
+        def __init__(self, out_shape):
+            self.input = np.zeros((1, 3, tiny_model.imgsz, tiny_model.imgsz), np.float32)
+            self._out = np.zeros(out_shape, np.float32)
+            self.runs = 0
+
+        def run(self):
+            self.runs += 1
+            return self._out
+
+    card = load_card(tiny_model.onnx)
+    cfg = DetectorConfig(warmup_runs=3)
+    good = Engine((1, 5, 2100))
+    YoloDetector(good, card, cfg)
+    assert good.runs == 3, "warm-up must run at construction"
+    with pytest.raises(ModelError, match=r"output is \(1, 84, 2100\)"):
+        YoloDetector(Engine((1, 84, 2100)), card, cfg)
+    bad = Engine((1, 5, 2100))
+    bad._out[:] = np.nan
+    with pytest.raises(ModelError, match="non-finite"):
+        YoloDetector(bad, card, cfg)
+
+
+# --- missing runtime, device, shipped model, oracle --------------------------------------
+
+@pytest.mark.parametrize("backend,runtime,hint", [
+    ("openvino", "openvino", 'pip install "tomato-edge[appliance]"'),
+    ("onnxruntime", "onnxruntime", "onnxruntime is a core dependency"),
+])
+def test_missing_runtime_names_the_extra(monkeypatch, tmp_path, backend, runtime, hint):
+    monkeypatch.setitem(sys.modules, runtime, None)          # import now raises ModuleNotFoundError
+    monkeypatch.delitem(sys.modules, f"edge.detect.{backend}_backend", raising=False)
+    with pytest.raises(ModelError) as err:
+        _build(backend, tmp_path / "any.onnx")
+    assert f"needs {runtime}, which is not installed" in str(err.value)
+    assert hint in str(err.value)
+
+
+def test_missing_openvino_device(tiny_model):
+    with pytest.raises(ModelError, match="device 'NOSUCHDEVICE' is not present"):
+        _build("openvino", tiny_model.openvino, device="NOSUCHDEVICE")
+
+
+def test_shipped_default_missing_says_how_to_make_one(monkeypatch, tmp_path):
+    monkeypatch.setattr(shipped_mod, "shipped_models_dir", lambda: tmp_path)
+    for backend, precision, name in [("openvino", "int8", "stem_fastmlca_n_int8.xml"),
+                                     ("onnxruntime", "int8", "stem_fastmlca_n_int8.onnx"),
+                                     ("onnxruntime", "fp32", "stem_fastmlca_n_fp32.onnx")]:
+        with pytest.raises(ModelError, match=f"no shipped model {name} .*tomato-edge model export"):
+            build_detector(DetectorConfig(backend=backend, precision=precision))
+
+
+def test_shipped_default_is_found_and_its_precision_checked(monkeypatch, tmp_path, tiny_model):
+    monkeypatch.setattr(shipped_mod, "shipped_models_dir", lambda: tmp_path)
+    shutil.copy(tiny_model.onnx, tmp_path / "stem_fastmlca_n_fp32.onnx")
+    shutil.copy(card_path(tiny_model.onnx), tmp_path / "stem_fastmlca_n_fp32.card.json")
+    det = build_detector(DetectorConfig(backend="onnxruntime", precision="fp32", threads=1))
+    assert det.source.endswith("stem_fastmlca_n_fp32.onnx")
+    shutil.copy(tmp_path / "stem_fastmlca_n_fp32.onnx", tmp_path / "stem_fastmlca_n_int8.onnx")
+    shutil.copy(tmp_path / "stem_fastmlca_n_fp32.card.json", tmp_path / "stem_fastmlca_n_int8.card.json")
+    with pytest.raises(ModelError, match="has a fp32 card but detector.precision is int8"):
+        build_detector(DetectorConfig(backend="onnxruntime", precision="int8", threads=1))
+
+
+def test_shipped_models_dir_is_the_models_package():
+    import tomato_edge_models
+
+    assert shipped_mod.shipped_models_dir().resolve() == \
+        shipped_mod.Path(tomato_edge_models.__file__).parent.resolve()
+
+
+def test_oracle_needs_ground_truth():
+    from edge.types import Detections
+
+    with pytest.raises(ModelError, match="oracle.*ground-truth"):
+        build_detector(DetectorConfig(backend="oracle"))
+    truth = Detections.from_boxes([[1, 2, 3, 4]])
+    det = build_detector(DetectorConfig(backend="oracle"), ground_truth=lambda: truth)
+    assert det.detect(np.zeros((4, 4, 3), np.uint8)) is truth
+
+
+def test_config_rejects_unknown_keys():
+    from pydantic import ValidationError
+
+    with pytest.raises(ValidationError):
+        DetectorConfig(backend="openvino", thread=2)

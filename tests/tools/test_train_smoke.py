@@ -1,0 +1,154 @@
+"""One real (tiny) training run through the CLI: offline, resumable, loadable elsewhere.
+
+Sixteen 160x96 images of coloured rectangles; a run of two epochs with rectangular
+training batches (so MLCA also meets a map that is not a multiple of 5 cells) is
+interrupted after the first, resumed, and its checkpoint loaded in a fresh interpreter.
+"""
+
+import json
+import os
+import socket
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+# Before ultralytics is first imported, in case this module is collected first.
+os.environ.setdefault("YOLO_OFFLINE", "1")
+
+torch = pytest.importorskip("torch")
+pytest.importorskip("ultralytics")
+cv2 = pytest.importorskip("cv2")
+
+from edge import cli  # noqa: E402
+
+pytestmark = [pytest.mark.train, pytest.mark.slow]
+
+IMGSZ = 160
+
+
+def _make_dataset(root, n_train=12, n_val=4, width=IMGSZ, height=96, seed=0):
+    """Bright rectangles (class 0, "stem") on dark noise, with YOLO labels."""
+    rng = np.random.default_rng(seed)
+    for split, count in (("train", n_train), ("val", n_val)):
+        (root / "images" / split).mkdir(parents=True)
+        (root / "labels" / split).mkdir(parents=True)
+        for i in range(count):
+            img = rng.integers(0, 60, (height, width, 3), dtype=np.uint8)
+            rows = []
+            for _ in range(int(rng.integers(1, 4))):
+                w = int(rng.integers(width // 10, width // 3))
+                h = int(rng.integers(height // 6, height // 2))
+                x0, y0 = int(rng.integers(0, width - w)), int(rng.integers(0, height - h))
+                colour = tuple(int(c) for c in rng.integers(120, 255, 3))
+                cv2.rectangle(img, (x0, y0), (x0 + w - 1, y0 + h - 1), colour, -1)
+                rows.append(f"0 {(x0 + w / 2) / width:.6f} {(y0 + h / 2) / height:.6f} "
+                            f"{w / width:.6f} {h / height:.6f}")
+            cv2.imwrite(str(root / "images" / split / f"{i:02d}.png"), img)
+            (root / "labels" / split / f"{i:02d}.txt").write_text("\n".join(rows) + "\n")
+    data = root / "data.yaml"
+    data.write_text(f"path: {root}\ntrain: images/train\nval: images/val\nnames:\n  0: stem\n")
+    return data
+
+
+@pytest.fixture
+def no_network(monkeypatch):
+    """Record (and refuse) every attempt to resolve a host name or open an IP connection."""
+    attempts = []
+
+    def getaddrinfo(host, *args, **kwargs):
+        attempts.append(("getaddrinfo", host))
+        raise socket.gaierror(socket.EAI_NONAME, "network disabled in this test")
+
+    real_connect = socket.socket.connect
+
+    def connect(self, address):
+        if self.family in (socket.AF_INET, socket.AF_INET6):
+            attempts.append(("connect", address))
+            raise OSError("network disabled in this test")
+        return real_connect(self, address)
+
+    monkeypatch.setattr(socket, "getaddrinfo", getaddrinfo)
+    monkeypatch.setattr(socket.socket, "connect", connect)
+    return attempts
+
+
+@pytest.fixture
+def interrupt_after_first_epoch(monkeypatch):
+    """Stop the first run right after it saved epoch 1, as a kill would."""
+    from ultralytics.engine import trainer as trainer_mod
+
+    original = trainer_mod.BaseTrainer.save_model
+    state = {"fired": False, "rect": set()}
+
+    def save_model(self):
+        # Which batches the run used: rectangular for training, square letterbox for val.
+        state["rect"].add(("train", self.train_loader.dataset.rect))
+        state["rect"].add(("val", self.test_loader.dataset.rect))
+        state["train_shapes"] = {tuple(int(v) for v in hw) for hw in self.train_loader.dataset.batch_shapes}
+        saved = original(self)
+        if not state["fired"] and self.epoch == 0:
+            state["fired"] = True
+            raise KeyboardInterrupt
+        return saved
+
+    monkeypatch.setattr(trainer_mod.BaseTrainer, "save_model", save_model)
+    return state
+
+
+def _last_json(text):
+    for line in reversed(text.strip().splitlines()):
+        if line.startswith("{"):
+            return json.loads(line)
+    raise AssertionError(f"no JSON summary in output:\n{text[-2000:]}")
+
+
+def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, interrupt_after_first_epoch):
+    data = _make_dataset(tmp_path / "data")
+    project = tmp_path / "runs"
+    argv = [
+        "model", "train", "--data", str(data), "--arch", "fastmlca-n", "--imgsz", str(IMGSZ),
+        "--epochs", "2", "--batch", "4", "--seed", "0", "--project", str(project), "--name", "smoke",
+        "--threads", "1", "--device", "cpu", "--rect",
+    ]
+    run = project / "smoke"
+    last = run / "weights" / "last.pt"
+
+    assert cli.main(argv) == 130  # interrupted after epoch 1
+    assert interrupt_after_first_epoch["fired"]
+    # --rect shapes the training batches only; validation letterboxes as the appliance does
+    assert interrupt_after_first_epoch["rect"] == {("train", True), ("val", False)}
+    # 96x160 batches: a 3x5 stride-32 map, which MLCA pools adaptively (PyTorch only)
+    assert interrupt_after_first_epoch["train_shapes"] == {(96, 160)}
+    ckpt = torch.load(last, map_location="cpu", weights_only=False)
+    assert ckpt["epoch"] == 0 and ckpt["optimizer"] is not None  # resumable, not stripped
+
+    capsys.readouterr()
+    assert cli.main([*argv, "--resume"]) == 0
+    summary = _last_json(capsys.readouterr().out)
+    assert summary["save_dir"] == str(run)  # the same run continued, not smoke2
+    assert summary["best"] == str(run / "weights" / "best.pt")
+    assert set(summary) >= {"precision", "recall", "mAP50", "mAP50_95"}
+    rows = (run / "results.csv").read_text().strip().splitlines()
+    assert len(rows) == 1 + 2  # header + one row per epoch, across the interruption
+    assert no_network == []  # no font, weights, hub or telemetry fetch was even tried
+
+    # A fresh interpreter that imports only our layers (and torch) can load and run it.
+    code = textwrap.dedent(
+        f"""
+        import sys, torch
+        import tomato_edge_models.fastmlca
+        ckpt = torch.load({str(run / "weights" / "best.pt")!r}, map_location="cpu", weights_only=False)
+        model = ckpt["model"].float().eval()
+        with torch.no_grad():
+            y = model(torch.zeros(1, 3, {IMGSZ}, {IMGSZ}))
+        y = y[0] if isinstance(y, (list, tuple)) else y
+        print(type(model.model[10]).__name__, tuple(y.shape), ckpt["train_args"]["imgsz"])
+        """
+    )
+    env = {**os.environ, "YOLO_OFFLINE": "1"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert out.stdout.split()[-5:] == ["MLCA", "(1,", "5,", f"{(IMGSZ // 8) ** 2 + (IMGSZ // 16) ** 2 + (IMGSZ // 32) ** 2})", str(IMGSZ)]
