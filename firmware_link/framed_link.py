@@ -26,6 +26,7 @@ from __future__ import annotations
 import logging
 import os
 import select
+import termios
 import threading
 import time
 from collections.abc import Callable
@@ -186,7 +187,10 @@ class FramedLink(LinkCore):
                 logger.error("link: thread did not stop within %.1f s", timeout)
         self._close_port()
         super().close()
-        for fd in (self._wake_r, self._wake_w):
+        # Forget the numbers before closing: a closed fd number is soon reused, and
+        # a late _wake() must not write into someone else's file.
+        fds, self._wake_r, self._wake_w = (self._wake_r, self._wake_w), -1, -1
+        for fd in fds:
             try:
                 os.close(fd)
             except OSError:
@@ -194,6 +198,8 @@ class FramedLink(LinkCore):
 
     # -- thread -------------------------------------------------------------------
     def _wake(self) -> None:
+        if self._wake_w < 0:
+            return
         try:
             os.write(self._wake_w, b"\x01")
         except (BlockingIOError, OSError):
@@ -208,12 +214,14 @@ class FramedLink(LinkCore):
             if self._ser is None:
                 try:
                     self._ser = self._serial_factory(cfg)
-                except (serial.SerialException, OSError, ValueError) as exc:
+                except (serial.SerialException, OSError, ValueError, termios.error) as exc:
+                    # termios.error is not an OSError: a tty that refuses the line
+                    # settings (a pty asked for parity) must be retried, not crash us.
                     failures += 1
                     if failures == 1 or backoff >= cfg.reconnect_backoff_max_s:
                         logger.warning(
                             "link: cannot open %s (%s); retrying every %.2f..%.2f s",
-                            cfg.port, exc, cfg.reconnect_backoff_min_s,
+                            cfg.port, str(exc), cfg.reconnect_backoff_min_s,
                             cfg.reconnect_backoff_max_s,
                         )
                     self._stop.wait(backoff)
@@ -458,10 +466,15 @@ class FramedLink(LinkCore):
             return
         clear, last_seq = self._take_clear()
         if clear:
-            self._inflight = None
-            # count 0: the controller drops every target it holds.
-            self._send(Targets(last_seq, 0, ()))
+            # count 0: the controller drops every target it holds. Under the acked
+            # policy the clear is itself acked and retried: a lost clear would leave
+            # the arm holding targets from before a fault.
+            seq, wire = self._send(Targets(last_seq, 0, ()))
             self._count("clears_sent")
+            self._inflight = None
+            if cfg.targets_policy == "acked":
+                self._inflight = _InFlight(seq, wire, now, now + cfg.retry_timeout_s)
+                return
         if cfg.targets_policy == "acked":
             self._service_acked(now)
         else:

@@ -21,16 +21,22 @@ pymodbus 3.16.1 behaviour this module works around (pinned in pyproject):
   0 is rejected. We build ``SimData``/``SimDevice`` directly, from address 0.
 * The serial server does not reopen its port after losing it. ``trace_connect``
   tells us, and we rebuild the server with backoff.
+* ``FramerRTU`` ignores the silence between frames, so undecodable foreign bytes
+  cost our next request; :mod:`firmware_link.modbus_rtu` applies the RTU gap.
+* ``termios.error`` while opening (a tty refusing the line settings) is not an
+  ``OSError`` and escapes pymodbus; we catch it and retry with backoff.
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
+import termios
 import threading
 import time
 from collections.abc import Callable
 
+import serial
 from pymodbus.constants import ExcCodes
 from pymodbus.framer import FramerType
 from pymodbus.pdu import ModbusPDU
@@ -41,6 +47,7 @@ from .api import CommandCallback
 from .core import LinkCore
 from .messages import CommandCode
 from .modbus_map import AGE_NONE, COMMAND_ADDRESS, MAP_SIZE, RegisterImage
+from .modbus_rtu import GapRtuFramer, frame_gap_s
 from .ring import FrameRing
 from .settings import LinkConfig
 
@@ -113,6 +120,21 @@ class ModbusLink(LinkCore):
         with self._lock:
             self._refresh_age_locked(self._clock())
             return list(self._image.words)
+
+    def server_kwargs(self) -> dict[str, object]:
+        """Keyword arguments for ``ModbusSerialServer``, from the config."""
+        cfg = self.config
+        return {
+            "framer": FramerType.RTU,
+            "port": cfg.port,
+            "baudrate": cfg.baud,
+            "bytesize": 8,
+            "parity": cfg.parity,
+            "stopbits": cfg.stopbits,
+            "trace_packet": self._trace_packet,
+            "trace_pdu": self._trace_pdu,  # returning None drops a request
+            "trace_connect": self._trace_connect,
+        }
 
     def start(self) -> None:
         """Start the server thread (idempotent); the port is opened there."""
@@ -277,7 +299,7 @@ class ModbusLink(LinkCore):
             return
         heartbeat = asyncio.create_task(self._heartbeat_task())
         try:
-            await self._serve_until_stopped()
+            await self._serve_until_stopped(self._stop_ev, self._lost_ev)
         finally:
             heartbeat.cancel()
             try:
@@ -285,32 +307,28 @@ class ModbusLink(LinkCore):
             except asyncio.CancelledError:
                 pass
 
-    async def _serve_until_stopped(self) -> None:
+    async def _serve_until_stopped(self, stop_ev: asyncio.Event, lost_ev: asyncio.Event) -> None:
         cfg = self.config
-        assert self._stop_ev is not None and self._lost_ev is not None  # set in _main
         backoff = cfg.reconnect_backoff_min_s
         opened_before = False
-        while not self._stop_ev.is_set():
-            self._lost_ev.clear()
-            server = ModbusSerialServer(
-                self._device,
-                framer=FramerType.RTU,
-                port=cfg.port,
-                baudrate=cfg.baud,
-                bytesize=8,
-                parity=cfg.parity,
-                stopbits=cfg.stopbits,
-                trace_packet=self._trace_packet,
-                trace_pdu=self._trace_pdu,  # type: ignore[arg-type]  # None drops a request
-                trace_connect=self._trace_connect,
-            )
+        while not stop_ev.is_set():
+            lost_ev.clear()
+            server = ModbusSerialServer(self._device, **self.server_kwargs())
+            # The handler builds its framer from this class (see modbus_rtu.py).
+            server.framer = type("RtuFramer", (GapRtuFramer,), {"gap_s": frame_gap_s(cfg.baud)})
             try:
                 await server.serve_forever(background=True)
-            except RuntimeError as exc:
+            except (RuntimeError, OSError, serial.SerialException, termios.error) as exc:
+                # pymodbus catches only OSError while opening; termios.error (a tty
+                # refusing the line settings) would otherwise end this thread.
+                # str(exc), not exc: the traceback holds pymodbus's half-built
+                # transport with the port open and locked, and a log handler that
+                # keeps records would keep the lock, failing every retry.
                 logger.warning("link: cannot serve Modbus on %s (%s); retry in %.2f s",
-                               cfg.port, exc, backoff)
+                               cfg.port, str(exc), backoff)
+                del exc
                 await server.shutdown()
-                await self._sleep_unless_stopped(backoff)
+                await self._sleep_unless_stopped(stop_ev, backoff)
                 backoff = min(backoff * 2, cfg.reconnect_backoff_max_s)
                 continue
             if opened_before:
@@ -319,14 +337,14 @@ class ModbusLink(LinkCore):
                         cfg.baud, cfg.parity, cfg.stopbits)
             opened_before = True
             backoff = cfg.reconnect_backoff_min_s
-            await self._first_of(self._stop_ev, self._lost_ev)
-            lost = self._lost_ev.is_set() and not self._stop_ev.is_set()
+            await self._first_of(stop_ev, lost_ev)
+            lost = lost_ev.is_set() and not stop_ev.is_set()
             await server.shutdown()
             if lost:
                 logger.error("link: lost Modbus port %s; last %d packets:\n%s", cfg.port,
                              len(self._ring), self._ring.dump())
                 self._set_down()
-                await self._sleep_unless_stopped(backoff)
+                await self._sleep_unless_stopped(stop_ev, backoff)
 
     async def _first_of(self, *events: asyncio.Event) -> None:
         tasks = [asyncio.ensure_future(e.wait()) for e in events]
@@ -337,10 +355,9 @@ class ModbusLink(LinkCore):
                 t.cancel()
             await asyncio.gather(*tasks, return_exceptions=True)
 
-    async def _sleep_unless_stopped(self, seconds: float) -> None:
-        assert self._stop_ev is not None  # set in _main
+    async def _sleep_unless_stopped(self, stop_ev: asyncio.Event, seconds: float) -> None:
         try:
-            await asyncio.wait_for(self._stop_ev.wait(), seconds)
+            await asyncio.wait_for(stop_ev.wait(), seconds)
         except asyncio.TimeoutError:
             pass
 

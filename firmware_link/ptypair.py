@@ -65,7 +65,8 @@ class PtyPair:
             ends.append(spec)
         self.proc = subprocess.Popen([exe, "-d", "-d", *ends], stdin=subprocess.DEVNULL,
                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        assert self.proc.stderr is not None  # PIPE was asked for
+        if self.proc.stderr is None:  # cannot happen with stderr=PIPE; keeps types exact
+            raise LinkError("socat started without a stderr pipe")
         fd = self.proc.stderr.fileno()
         paths: list[str] = []
         text = b""

@@ -349,3 +349,16 @@ def test_wire_bytes_are_what_the_codec_makes(link_and_controller) -> None:
     link.publish(51, 5, [(1, 2, 3, 0.5)])
     frame = ctrl.wait_for(is_targets(51))
     assert b"\x00" + frame.block + b"\x00" == encode(frame.message, frame.seq)
+
+
+def test_a_clear_is_acked_and_retried_like_targets(link_and_controller, wait_until) -> None:
+    link, ctrl = link_and_controller
+    ctrl.ack_targets = False
+    assert link.wait_up(3.0)
+    link.clear()
+    wait_until(lambda: link.counters().targets_given_up == 1, what="clear given up")
+    empties = [f for f in ctrl.of_type(Targets) if not f.message.targets]
+    assert len(empties) == 3 and len({f.seq for f in empties}) == 1  # sent + 2 resends
+    ctrl.ack_targets = True
+    link.clear()
+    wait_until(lambda: link.counters().targets_acked == 1, what="clear acked")

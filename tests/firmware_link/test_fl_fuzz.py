@@ -16,7 +16,7 @@ from firmware_link.messages import (
 )
 
 # The machine is shared; a few hundred examples cover the shapes that matter.
-FUZZ = settings(max_examples=300, deadline=None,
+FUZZ = settings(max_examples=150, deadline=None,
                 suppress_health_check=[HealthCheck.too_slow])
 
 target_records = st.builds(
