@@ -67,14 +67,13 @@ def synthetic_frame(seed: int, hw: tuple[int, int] = FRAME_HW) -> np.ndarray:
     return img
 
 
-def bench_frame() -> tuple[np.ndarray, str]:
-    """The timed frame: a rendered synthetic D455 scene (1280x720), else :func:`synthetic_frame`."""
+def scene_frames(n: int, seed: int = 0) -> tuple[list[np.ndarray], str]:
+    """``n`` 1280x720 frames: rendered synthetic D455 scenes, else :func:`synthetic_frame`."""
     try:
         from edge.sim.scene import render_scene
     except ImportError:
-        return synthetic_frame(0), "drawn"
-    bgr = render_scene(0).frame.bgr
-    return np.ascontiguousarray(bgr), "edge.sim scene 0"
+        return [synthetic_frame(seed + i) for i in range(n)], "drawn"
+    return [np.ascontiguousarray(render_scene(seed + i).frame.bgr) for i in range(n)], "edge.sim scenes"
 
 
 # --- a random-weight model that still gives boxes -----------------------------------------
@@ -171,8 +170,6 @@ def build_random_yolo(yaml_path: str | Path, workdir: str | Path, *, imgsz: int,
         logger.debug("tomato_edge_models.fastmlca not importable; plain YOLOv8 only")
     from ultralytics import YOLO
 
-    from edge.detect.preprocess import InputWriter
-
     cfg = yaml.safe_load(Path(yaml_path).read_text(encoding="utf-8"))
     cfg["nc"] = 1
     stem = Path(yaml_path).stem
@@ -193,12 +190,7 @@ def build_random_yolo(yaml_path: str | Path, workdir: str | Path, *, imgsz: int,
     net.pt_path = str(workdir / f"{name}.pt")
     if frames is None:
         frames = [synthetic_frame(seed + i) for i in range(4)]
-    tensors = []
-    for bgr in frames:
-        t = np.zeros((1, 3, imgsz, imgsz), np.float32)
-        InputWriter(t).write(bgr)
-        tensors.append(torch.from_numpy(t))
-    batch = torch.cat(tensors)
+    batch = torch.from_numpy(np.concatenate(calibration_tensors(imgsz, frames)))
     for m in net.modules():
         if isinstance(m, torch.nn.BatchNorm2d):
             m.reset_running_stats()
@@ -234,7 +226,7 @@ def export_fp32(yolo, *, imgsz: int, formats: tuple[str, ...] = ("onnx",)) -> di
         Format ("onnx", "openvino") -> artefact path (.onnx, .xml).
     """
     _offline()
-    from edge.detect.card import make_card, write_card
+    from edge.detect.card import write_card
 
     out: dict[str, Path] = {}
     for fmt in formats:
@@ -242,22 +234,20 @@ def export_fp32(yolo, *, imgsz: int, formats: tuple[str, ...] = ("onnx",)) -> di
         f = Path(yolo.export(format=fmt, imgsz=imgsz, dynamic=False, half=False, device="cpu",
                              verbose=False, **kwargs))
         path = f if f.suffix == ".onnx" else next(f.glob("*.xml"))
-        write_card(path, card_for(yolo, path, imgsz=imgsz, precision="fp32", make=make_card))
+        write_card(path, card_for(yolo, path, imgsz=imgsz, precision="fp32"))
         out[fmt] = path
     return out
 
 
-def card_for(yolo, path: Path, *, imgsz: int, precision: str, make=None, notes: str = ""):
+def card_for(yolo, path: Path, *, imgsz: int, precision: str):
     """A model card for an artefact exported from ``yolo``."""
     from edge.detect.card import make_card
 
-    make = make or make_card
-    head = yolo.model.model[-1]
     names = [yolo.names[i] for i in range(len(yolo.names))]
-    return make(path, name=Path(path).stem, arch=str(yolo.model.yaml.get("yaml_file", "?")),
-                precision=precision, imgsz=imgsz, class_names=names,
-                strides=[int(s) for s in head.stride.tolist()],
-                notes=notes or "random weights, for tests and benchmarks only")
+    return make_card(path, name=Path(path).stem, arch=str(yolo.model.yaml.get("yaml_file", "?")),
+                     precision=precision, imgsz=imgsz, class_names=names,
+                     strides=[int(st) for st in yolo.model.model[-1].stride.tolist()],
+                     notes="random weights, for tests and benchmarks only")
 
 
 # --- INT8 on the fly ---------------------------------------------------------------------
@@ -270,23 +260,27 @@ def _head_prefix(names: list[str]) -> str:
 
 
 def decode_node_names(names: list[str]) -> list[str]:
-    """Nodes of the head's box decode: the head's nodes outside its cv2/cv3 conv branches.
+    """Nodes INT8 must leave float: the head's output convolutions and its box decode.
 
-    They turn distances into pixels (DFL softmax, anchors, strides) and apply the
-    class sigmoid; in INT8 one scale would span 0..640 px and 0..1 scores at once.
+    The decode (DFL softmax, anchors, strides, class sigmoid) turns logits into
+    pixels and scores; in INT8 one scale would span 0..640 px and 0..1 at once. The
+    last 1x1 convolution of each box and class branch (``cv2.k.2``, ``cv3.k.2``) makes
+    those logits: quantising its output would round them before the decode. Both are
+    a small share of the time.
     """
     head = _head_prefix(names)
-    return [n for n in names if head in n and "/cv2." not in n and "/cv3." not in n]
+    return [n for n in names if head in n and (re.search(r"/cv[23]\.\d+\.2/", n)
+                                               or ("/cv2." not in n and "/cv3." not in n))]
 
 
-def calibration_tensors(imgsz: int, n: int, seed: int = 100) -> list[np.ndarray]:
-    """Letterboxed synthetic frames, preprocessed exactly as the detector does."""
+def calibration_tensors(imgsz: int, frames: list[np.ndarray]) -> list[np.ndarray]:
+    """``frames`` letterboxed and normalised exactly as the detector does."""
     from edge.detect.preprocess import InputWriter
 
     out = []
-    for i in range(n):
+    for bgr in frames:
         t = np.zeros((1, 3, imgsz, imgsz), np.float32)
-        InputWriter(t).write(synthetic_frame(seed + i))
+        InputWriter(t).write(bgr)
         out.append(t)
     return out
 
@@ -339,54 +333,94 @@ def quantise_openvino(fp32: Path, out_xml: Path, calib: list[np.ndarray]) -> Pat
 
 # --- timing ------------------------------------------------------------------------------
 
-def _stats(values_ms: list[float]) -> tuple[float, float]:
-    a = np.asarray(values_ms)
-    return float(np.percentile(a, 50)), float(np.percentile(a, 95))
+class Timer:
+    """Collects per-frame stage times of one contender; ``run()`` does one frame.
+
+    ``run`` returns ((pre_ms, infer_ms, post_ms), what it produced); the total is
+    timed around it.
+    """
+
+    def __init__(self, run) -> None:
+        self.run = run
+        self.ms: dict[str, list[float]] = {"pre": [], "infer": [], "post": [], "total": []}
+        self.last = None
+
+    def step(self, record: bool = True) -> None:
+        t0 = time.perf_counter()
+        stages, self.last = self.run()
+        total = (time.perf_counter() - t0) * 1e3
+        if record:
+            for key, ms in zip(self.ms, (*stages, total), strict=True):
+                self.ms[key].append(ms)
 
 
-def time_detector(detector, frame: np.ndarray, *, iters: int, warmup: int) -> dict[str, float]:
-    """Median pre/infer/post and median/p95 total of ``detector`` on ``frame``, in ms."""
-    pre, inf, post, total = [], [], [], []
-    clock = time.perf_counter
-    for i in range(warmup + iters):
+def detector_timer(det, frame: np.ndarray) -> Timer:
+    def run():
+        clock = time.perf_counter
         t0 = clock()
-        geo = detector.preprocess(frame)
+        geo = det.preprocess(frame)
         t1 = clock()
-        raw = detector.infer()
+        raw = det.infer()
         t2 = clock()
-        dets = detector.postprocess(raw, geo)
+        dets = det.postprocess(raw, geo)
         t3 = clock()
-        if i >= warmup:
-            pre.append((t1 - t0) * 1e3)
-            inf.append((t2 - t1) * 1e3)
-            post.append((t3 - t2) * 1e3)
-            total.append((t3 - t0) * 1e3)
-    p50, p95 = _stats(total)
-    return {"pre_ms_p50": _stats(pre)[0], "infer_ms_p50": _stats(inf)[0],
-            "post_ms_p50": _stats(post)[0], "total_ms_p50": p50, "total_ms_p95": p95,
-            "detections": len(dets)}
+        return ((t1 - t0) * 1e3, (t2 - t1) * 1e3, (t3 - t2) * 1e3), (raw, dets)
+
+    return Timer(run)
 
 
-def time_ultralytics(yolo, frame: np.ndarray, *, imgsz: int, threads: int, iters: int,
-                     warmup: int) -> dict[str, float]:
-    """ultralytics' own PyTorch CPU ``predict`` on ``frame``, with its default arguments."""
+def detector_summary(timer: Timer, det) -> dict:
+    """Medians, and the boxes above the score threshold (``candidates``) and kept by NMS
+    (``detections``): the postprocess time grows with both."""
+    from edge.detect.postprocess import decode_yolov8
+
+    raw, dets = timer.last
+    candidates = decode_yolov8(raw, conf_threshold=det.config.conf_threshold)[1].size
+    return {**_medians(timer.ms), "candidates": int(candidates), "detections": len(dets)}
+
+
+def ultralytics_timer(yolo, frame: np.ndarray, *, imgsz: int, rect: bool) -> Timer:
+    """ultralytics' own PyTorch CPU ``predict``. ``rect=True`` is its default: the frame
+    is letterboxed to the smallest stride multiple (640x384 for 1280x720), less work
+    than our square input; ``rect=False`` gives it the same square input as ours."""
+    def run():
+        r = yolo.predict(frame, imgsz=imgsz, device="cpu", conf=0.25, iou=0.45, rect=rect,
+                         verbose=False)[0]
+        return (r.speed["preprocess"], r.speed["inference"], r.speed["postprocess"]), r
+
+    return Timer(run)
+
+
+def ultralytics_summary(timer: Timer, *, rect: bool) -> dict:
     import torch
 
-    torch.set_num_threads(threads)
-    total, pre, inf, post = [], [], [], []
+    return {"name": "ultralytics-pytorch", "precision": "fp32", "rect": rect, **_medians(timer.ms),
+            "detections": len(timer.last.boxes), "torch": torch.__version__}
+
+
+def _medians(ms: dict[str, list[float]]) -> dict[str, float]:
+    total = np.asarray(ms["total"])
+    return {"pre_ms_p50": float(np.median(ms["pre"])), "infer_ms_p50": float(np.median(ms["infer"])),
+            "post_ms_p50": float(np.median(ms["post"])), "total_ms_p50": float(np.median(total)),
+            "total_ms_p95": float(np.percentile(total, 95)), "total_ms_min": float(total.min())}
+
+
+def run_interleaved(timers: list, *, iters: int, warmup: int, every: dict | None = None) -> None:
+    """Step every timer once per round, ``warmup`` rounds untimed, then ``iters`` timed.
+
+    Round-robin rather than one backend after the other, so that a load change on a
+    shared machine hits every contender alike and their ratios stay fair. A timer in
+    ``every`` (timer -> k) steps only every k-th round (slow references).
+    """
+    every = every or {}
     for i in range(warmup + iters):
-        t0 = time.perf_counter()
-        r = yolo.predict(frame, imgsz=imgsz, device="cpu", conf=0.25, iou=0.45, verbose=False)[0]
-        t1 = time.perf_counter()
-        if i >= warmup:
-            total.append((t1 - t0) * 1e3)
-            pre.append(r.speed["preprocess"])
-            inf.append(r.speed["inference"])
-            post.append(r.speed["postprocess"])
-    p50, p95 = _stats(total)
-    return {"name": "ultralytics-pytorch", "precision": "fp32", "pre_ms_p50": _stats(pre)[0],
-            "infer_ms_p50": _stats(inf)[0], "post_ms_p50": _stats(post)[0], "total_ms_p50": p50,
-            "total_ms_p95": p95, "detections": len(r.boxes), "torch": torch.__version__}
+        for t in timers:
+            k = every.get(id(t), 1)
+            if i < warmup:
+                if i == 0 or k == 1:
+                    t.step(record=False)
+            elif (i - warmup) % k == 0:
+                t.step()
 
 
 # --- which artefacts ---------------------------------------------------------------------
@@ -415,7 +449,16 @@ def shipped_artefacts() -> dict[tuple[str, str], Path]:
     return found
 
 
-def plan_artefacts(args, workdir: Path, frame: np.ndarray, notes: list[str]):
+def _torch_weights(args):
+    if not args.weights:
+        return None
+    _offline()
+    from ultralytics import YOLO
+
+    return YOLO(args.weights)
+
+
+def plan_artefacts(args, workdir: Path, frames: list[np.ndarray], notes: list[str]):
     """Decide the artefact of every (backend, precision), making what is missing.
 
     Returns
@@ -427,95 +470,75 @@ def plan_artefacts(args, workdir: Path, frame: np.ndarray, notes: list[str]):
     source : dict
         What the model is, for the JSON.
     """
-    from edge.detect.card import load_card, write_card
+    from edge.detect.card import load_card, sha256_of, write_card
 
-    yolo = None
-    artefacts: dict[tuple[str, str], Path] = {}
     model = args.model
     if model and Path(model).suffix in (".onnx", ".xml"):
         path = Path(model)
         card = load_card(path)
-        for backend in BACKENDS:
-            if backend == "openvino" or path.suffix == ".onnx":
-                artefacts[(backend, card.precision)] = path
+        artefacts = {(b, card.precision): path for b in BACKENDS if b == "openvino" or path.suffix == ".onnx"}
         fp32_onnx = path if (path.suffix == ".onnx" and card.precision == "fp32") else None
         source = {"model": str(path), "arch": card.arch, "random_weights": False}
-        if args.weights:
-            _offline()
-            from ultralytics import YOLO
-
-            yolo = YOLO(args.weights)
+        yolo = _torch_weights(args)
     elif model is None and (shipped := shipped_artefacts()):
-        artefacts.update(shipped)
+        artefacts = dict(shipped)
         fp32_onnx = shipped.get(("onnxruntime", "fp32"))
         source = {"model": "shipped", "files": sorted({p.name for p in shipped.values()}),
                   "random_weights": False}
-        if args.weights:
-            _offline()
-            from ultralytics import YOLO
-
-            yolo = YOLO(args.weights)
+        yolo = _torch_weights(args)
     else:
         yaml_path, scale = model_yaml(model)
-        yolo = build_random_yolo(yaml_path, workdir, imgsz=args.imgsz, scale=scale,
-                                 frames=[frame])
+        yolo = build_random_yolo(yaml_path, workdir, imgsz=args.imgsz, scale=scale, frames=frames)
         fp32_onnx = export_fp32(yolo, imgsz=args.imgsz)["onnx"]
-        for backend in BACKENDS:
-            artefacts[(backend, "fp32")] = fp32_onnx
+        artefacts = {(b, "fp32"): fp32_onnx for b in BACKENDS}
         source = {"model": yaml_path.name, "scale": scale, "random_weights": True}
     if yolo is None:
         notes.append("no PyTorch weights (--weights) for this model: no ultralytics comparison")
 
     need_int8 = [b for b in BACKENDS if (b, "int8") not in artefacts]
-    if "int8" in args.precisions and need_int8:
-        if fp32_onnx is None:
-            notes.append(f"no FP32 ONNX to quantise: INT8 not benched on {need_int8}")
-        else:
-            calib = calibration_tensors(args.imgsz, args.calib_images)
-            fp32_card = load_card(fp32_onnx)
-            made = {"onnxruntime": (quantise_onnx, workdir / "int8_qdq.onnx"),
-                    "openvino": (quantise_openvino, workdir / "int8_nncf.xml")}
-            for backend in need_int8:
-                fn, out = made[backend]
-                try:
-                    fn(fp32_onnx, out, calib)
-                except ImportError as e:
-                    notes.append(f"INT8 for {backend} not made ({e.name} missing)")
-                    continue
-                card = fp32_card.model_copy(update={"precision": "int8", "format": "onnx" if out.suffix == ".onnx" else "openvino"})
-                write_card(out, card.model_copy(update={"sha256": _sha(out)}))
-                artefacts[(backend, "int8")] = out
-                notes.append(f"{backend} int8 made on the fly from {fp32_onnx.name} "
-                             f"({args.calib_images} synthetic calibration frames)")
+    if "int8" not in args.precisions or not need_int8:
+        return artefacts, yolo, source
+    if fp32_onnx is None:
+        notes.append(f"no FP32 ONNX to quantise: INT8 not benched on {need_int8}")
+        return artefacts, yolo, source
+    calib = calibration_tensors(args.imgsz, scene_frames(args.calib_images, seed=1000)[0])
+    fp32_card = load_card(fp32_onnx)
+    made = {"onnxruntime": (quantise_onnx, workdir / "int8_qdq.onnx"),
+            "openvino": (quantise_openvino, workdir / "int8_nncf.xml")}
+    for backend in need_int8:
+        quantise, out = made[backend]
+        try:
+            quantise(fp32_onnx, out, calib)
+        except ImportError as e:
+            notes.append(f"INT8 for {backend} not made ({e.name} missing)")
+            continue
+        fmt = "openvino" if out.suffix == ".xml" else "onnx"
+        write_card(out, fp32_card.model_copy(update={"precision": "int8", "format": fmt,
+                                                     "sha256": sha256_of(out)}))
+        artefacts[(backend, "int8")] = out
+        notes.append(f"{backend} int8 made on the fly from {fp32_onnx.name} "
+                     f"({len(calib)} calibration frames)")
     return artefacts, yolo, source
-
-
-def _sha(path: Path) -> str:
-    from edge.detect.card import sha256_of
-
-    return sha256_of(path)
 
 
 # --- command -----------------------------------------------------------------------------
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--json", action="store_true", help="print only the JSON object")
-    parser.add_argument("--model", default=None,
-                        help="FP32 .onnx or .xml with its card, a model YAML, or an arch name "
-                             "(default: the shipped artefacts, else a random-weight FastMLCA-n)")
-    parser.add_argument("--weights", default=None,
-                        help="PyTorch checkpoint of the same weights, for the ultralytics comparison "
-                             "when --model is an artefact")
-    parser.add_argument("--imgsz", type=int, default=640, help="network input size (default 640)")
-    parser.add_argument("--threads", type=int, default=2, help="runtime threads (default 2)")
-    parser.add_argument("--iters", type=int, default=100, help="timed frames per backend (default 100)")
-    parser.add_argument("--warmup", type=int, default=10, help="untimed frames first (default 10)")
-    parser.add_argument("--ultralytics-iters", type=int, default=30,
-                        help="timed frames of ultralytics predict (default 30)")
-    parser.add_argument("--backends", default=",".join(BACKENDS), help="comma list (default: both)")
-    parser.add_argument("--precisions", default=",".join(PRECISIONS), help="comma list (default: fp32,int8)")
-    parser.add_argument("--calib-images", type=int, default=16, help="INT8 calibration frames (default 16)")
-    parser.add_argument("--workdir", default=None, help="keep the made artefacts here (default: a temp dir)")
+    arg = parser.add_argument
+    arg("--json", action="store_true", help="print only the JSON object")
+    arg("--model", default=None, help="FP32 .onnx or .xml with its card, a model YAML, or an arch name "
+        "(default: the shipped artefacts, else a random-weight FastMLCA-n)")
+    arg("--weights", default=None, help="PyTorch checkpoint of the same weights, for the ultralytics "
+        "comparison when --model is an artefact")
+    arg("--imgsz", type=int, default=640, help="network input size (default 640)")
+    arg("--threads", type=int, default=2, help="runtime threads (default 2)")
+    arg("--iters", type=int, default=100, help="timed frames per backend (default 100)")
+    arg("--warmup", type=int, default=10, help="untimed frames first (default 10)")
+    arg("--ultralytics-iters", type=int, default=30, help="timed frames of ultralytics predict (default 30)")
+    arg("--backends", default=",".join(BACKENDS), help="comma list (default: both)")
+    arg("--precisions", default=",".join(PRECISIONS), help="comma list (default: fp32,int8)")
+    arg("--calib-images", type=int, default=16, help="INT8 calibration frames (default 16)")
+    arg("--workdir", default=None, help="keep the made artefacts here (default: a temp dir)")
 
 
 def run_bench(args) -> dict:
@@ -526,12 +549,18 @@ def run_bench(args) -> dict:
 
     args.precisions = [p for p in str(args.precisions).split(",") if p]
     backends = [b for b in str(args.backends).split(",") if b]
+    unknown = sorted(set(backends) - set(BACKENDS)) + sorted(set(args.precisions) - set(PRECISIONS))
+    if unknown:
+        raise SystemExit(f"bench detector: unknown backend or precision {unknown}; "
+                         f"backends {list(BACKENDS)}, precisions {list(PRECISIONS)}")
     notes: list[str] = []
-    frame, frame_source = bench_frame()
+    load_before = os.getloadavg()[0]
+    frames, frame_source = scene_frames(1)
+    frame = frames[0]
     with tempfile.TemporaryDirectory(prefix="bench-detector-") as tmp:
         workdir = Path(args.workdir) if args.workdir else Path(tmp)
-        artefacts, yolo, source = plan_artefacts(args, workdir, frame, notes)
-        rows = []
+        artefacts, yolo, source = plan_artefacts(args, workdir, frames, notes)
+        timers, metas = [], []
         for backend in backends:
             for precision in args.precisions:
                 path = artefacts.get((backend, precision))
@@ -545,28 +574,41 @@ def run_bench(args) -> dict:
                 except ModelError as e:
                     notes.append(f"{backend} {precision}: {e}")
                     continue
-                row = {"name": backend, "precision": precision, "model": path.name}
-                row.update(time_detector(det, frame, iters=args.iters, warmup=args.warmup))
+                meta = {"name": backend, "precision": precision, "model": path.name}
                 if hasattr(det.engine, "precision"):
-                    row["runtime_precision"] = det.engine.precision
-                rows.append(row)
-                logger.info("%s %s: %.2f ms p50", backend, precision, row["total_ms_p50"])
-                del det
-        ref = None
+                    meta["runtime_precision"] = det.engine.precision
+                timers.append(detector_timer(det, frame))
+                metas.append((meta, det))
+        refs, every = [], {}
         if yolo is not None:
-            ref = time_ultralytics(yolo, frame, imgsz=args.imgsz, threads=args.threads,
-                                   iters=args.ultralytics_iters, warmup=3)
+            import torch
+
+            torch.set_num_threads(args.threads)
+            refs = [ultralytics_timer(yolo, frame, imgsz=args.imgsz, rect=rect) for rect in (True, False)]
+            k = max(1, args.iters // max(1, args.ultralytics_iters))
+            every = {id(r): k for r in refs}
+        run_interleaved(timers + refs, iters=args.iters, warmup=args.warmup, every=every)
+        rows = [{**meta, **detector_summary(t, det)} for (meta, det), t in zip(metas, timers, strict=True)]
+        ref, ref_square = ((ultralytics_summary(refs[0], rect=True), ultralytics_summary(refs[1], rect=False))
+                           if refs else (None, None))
     fastest = min(rows, key=lambda r: r["total_ms_p50"]) if rows else None
     speedup = (ref["total_ms_p50"] / fastest["total_ms_p50"]) if (ref and fastest) else None
     return {
-        "backends": [{k: (round(v, 3) if isinstance(v, float) else v) for k, v in r.items()} for r in rows],
+        "backends": [_rounded(r) for r in rows],
         "speedup_vs_ultralytics": None if speedup is None else round(speedup, 2),
         "fastest": None if fastest is None else f"{fastest['name']} {fastest['precision']}",
-        "ultralytics": None if ref is None else {k: (round(v, 3) if isinstance(v, float) else v)
-                                                 for k, v in ref.items() if v is not None},
+        "ultralytics": None if ref is None else _rounded(ref),
+        "ultralytics_square_input": None if ref_square is None else _rounded(ref_square),
+        "speedup_vs_ultralytics_square_input": (
+            None if not (ref_square and fastest) else round(ref_square["total_ms_p50"] / fastest["total_ms_p50"], 2)),
         "model": source, "imgsz": args.imgsz, "threads": args.threads, "iters": args.iters,
-        "frame_hw": list(frame.shape[:2]), "frame": frame_source, "machine": _machine(), "notes": notes,
+        "frame_hw": list(frame.shape[:2]), "frame": frame_source, "machine": _machine(),
+        "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)], "notes": notes,
     }
+
+
+def _rounded(row: dict) -> dict:
+    return {k: (round(v, 3) if isinstance(v, float) else v) for k, v in row.items()}
 
 
 def _machine() -> dict:
@@ -582,12 +624,10 @@ def _machine() -> dict:
 def main(args) -> int:
     result = run_bench(args)
     if not args.json:
-        for r in result["backends"]:
-            print(f"{r['name']:12s} {r['precision']:5s} pre {r['pre_ms_p50']:6.2f}  infer "
-                  f"{r['infer_ms_p50']:7.2f}  post {r['post_ms_p50']:5.2f}  total {r['total_ms_p50']:7.2f} "
-                  f"(p95 {r['total_ms_p95']:7.2f}) ms")
-        if result["ultralytics"]:
-            print(f"ultralytics  fp32  total {result['ultralytics']['total_ms_p50']:.2f} ms; speed-up "
-                  f"of {result['fastest']}: {result['speedup_vs_ultralytics']}x")
+        for r in result["backends"] + [r for r in (result["ultralytics"], result["ultralytics_square_input"]) if r]:
+            name = r["name"] + {True: " rect", False: " square"}.get(r.get("rect"), "")
+            print(f"{name:26s} {r['precision']:4s} pre {r['pre_ms_p50']:6.2f} infer {r['infer_ms_p50']:7.2f} "
+                  f"post {r['post_ms_p50']:5.2f} total {r['total_ms_p50']:7.2f} (p95 {r['total_ms_p95']:7.2f}) ms")
+        print(f"speed-up of {result['fastest']} over ultralytics predict: {result['speedup_vs_ultralytics']}x")
     print(json.dumps(result))
     return 0 if result["backends"] else 1

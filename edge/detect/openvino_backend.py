@@ -54,7 +54,8 @@ def compile_properties(core: ov.Core, config: DetectorConfig) -> dict[str, objec
     """
     device = config.device
     base = device.split(":")[0].split(".")[0]
-    if base not in _VIRTUAL and device not in core.available_devices and base not in core.available_devices:
+    available = core.available_devices  # e.g. ["CPU", "GPU.0", "GPU.1"]
+    if base not in _VIRTUAL and device not in available and base not in {d.split(".")[0] for d in available}:
         raise ModelError(f"OpenVINO device {device!r} is not present here (have {core.available_devices}); "
                          f"set detector.device")
     precision = "f32" if config.inference_precision == "auto" else config.inference_precision
@@ -144,7 +145,8 @@ class OpenVinoEngine:
     def run(self) -> np.ndarray:
         """Infer on :attr:`input`; a view of the runtime's output tensor."""
         try:
-            self._request.infer()
+            # share_outputs: without it infer() copies every output into a new array.
+            self._request.infer(share_outputs=True)
         except RuntimeError as e:
             raise ModelError(f"OpenVINO failed on {self._path.name}: {runtime_message(e)}") from None
         return self._request.get_output_tensor(0).data

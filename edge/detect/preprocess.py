@@ -206,8 +206,10 @@ class InputWriter:
             np.copyto(self._resized, bgr)
             src = self._resized
         # Split to contiguous planes first: scaling a strided channel view is about
-        # twice as slow as two contiguous passes.
+        # twice as slow. Then cast and scale in place: np.multiply(uint8, f32, out=)
+        # would allocate a cast buffer on every call.
         cv2.split(src, self._planes)
         for plane, dst in zip(self._planes, self._dst, strict=True):
-            np.multiply(plane, _INV_255, out=dst)
+            np.copyto(dst, plane)
+            dst *= _INV_255
         return geo

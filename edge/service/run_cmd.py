@@ -59,7 +59,6 @@ def main(args: argparse.Namespace) -> int:
     logging.getLogger().setLevel(args.log_level or cfg.service.log_level)
 
     from edge.detect.registry import build_detector
-    from edge.picking.pipeline import pick
 
     current: dict = {}
 
@@ -76,8 +75,25 @@ def main(args: argparse.Namespace) -> int:
         cfg = cfg.model_copy(update={"detector": cfg.detector.model_copy(update={"backend": "oracle"})})
         detector = build_detector(cfg.detector, ground_truth=truth)
 
+    from firmware_link.api import open_link
+
     totals = {"frames": 0, "detections": 0, "targets": 0}
     reasons: dict[str, int] = {}
+    link = open_link(cfg.link)
+    link.start()
+    try:
+        _loop(cfg, limit, detector, link, current, totals, reasons)
+    finally:
+        link.close()
+    counters = link.counters()
+    print(json.dumps({"summary": totals, "no_target_reasons": reasons, "backend": cfg.detector.backend,
+                      "link": {"protocol": cfg.link.protocol, "targets_published": counters.targets_published}}))
+    return 0
+
+
+def _loop(cfg, limit, detector, link, current, totals, reasons) -> None:
+    from edge.picking.pipeline import pick
+
     for scene in _frames(cfg, limit):
         current["scene"] = scene
         frame = scene.frame
@@ -92,8 +108,10 @@ def main(args: argparse.Namespace) -> int:
         totals["frames"] += 1
         totals["detections"] += len(dets)
         totals["targets"] += len(targets)
+        # The link takes at most 8 per frame; the best-scored go first.
+        best = sorted(targets, key=lambda t: -t.score)[:8]
+        link.publish(frame.seq, int(frame.t_capture_s * 1e6),
+                     [(*t.xyz_base_mm, t.score, t.flags) for t in best])
         print(json.dumps({"seq": frame.seq, "detections": len(dets), "targets": [
             {"xyz_base_mm": [round(c, 1) for c in t.xyz_base_mm], "score": round(t.score, 3)} for t in targets],
             "ms": round(ms, 1)}), flush=True)
-    print(json.dumps({"summary": totals, "no_target_reasons": reasons, "backend": cfg.detector.backend}))
-    return 0

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+
 from tomato_edge_tools.bench_detector import no_openvino_telemetry
 
 os.environ.setdefault("YOLO_OFFLINE", "1")
@@ -98,3 +99,10 @@ def frames():
     from tomato_edge_tools.bench_detector import synthetic_frame
 
     return {hw: synthetic_frame(7, hw) for hw in [(720, 1280), (480, 640), (301, 517), (640, 360)]}
+
+
+def pytest_collection_modifyitems(items):
+    # Tests on the tiny model need the train extra (torch, ultralytics) to build it.
+    for item in items:
+        if "tiny_model" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.train)

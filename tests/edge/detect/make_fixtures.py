@@ -29,10 +29,11 @@ SETTINGS = [(0.25, 0.45, 32), (0.05, 0.7, 300)]
 
 def main() -> int:
     import torch
-    from tomato_edge_tools.bench_detector import build_random_yolo, model_yaml, synthetic_frame
     from ultralytics.data.augment import LetterBox
     from ultralytics.utils import ops
     from ultralytics.utils.nms import non_max_suppression
+
+    from tomato_edge_tools.bench_detector import build_random_yolo, model_yaml, synthetic_frame
 
     yaml_path, scale = model_yaml("yolov8n")
     with tempfile.TemporaryDirectory() as tmp:

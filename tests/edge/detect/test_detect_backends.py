@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import tracemalloc
 
 import numpy as np
 import pytest
@@ -72,6 +73,26 @@ def test_buffers_are_reused_and_results_repeat(detectors, frames):
         assert det.engine.input.ctypes.data == ptr, name
         np.testing.assert_array_equal(first.xyxy_px, again.xyxy_px)
         assert not np.array_equal(first.xyxy_px, other.xyxy_px[: len(first)]), f"{name} ignores its input"
+
+
+def test_no_per_frame_allocation(detectors, frames):
+    """Beyond the runtime's own: no new input, resize or output buffers per frame.
+
+    At 320 the input tensor is 1.2 MB, the resized 720p frame 170 kB, the raw output
+    42 kB and a uint8-to-float cast buffer 32 kB; the small arrays of the candidate
+    boxes are all a frame may allocate.
+    """
+    bgr = frames[(720, 1280)]
+    for name, det in detectors.items():
+        det.detect(bgr)   # the first frame of a size prepares the letterbox buffers
+        tracemalloc.start()
+        try:
+            for _ in range(3):
+                det.detect(bgr)
+            _, peak = tracemalloc.get_traced_memory()
+        finally:
+            tracemalloc.stop()
+        assert peak < 24 * 1024, f"{name}: {peak} bytes allocated per frame"
 
 
 def test_openvino_fp32_really_runs_f32(detectors):

@@ -17,6 +17,7 @@ def test_docstring_examples(module):
 
 
 @pytest.mark.slow
+@pytest.mark.train
 def test_bench_prints_one_json_object_last(tmp_path, capsys):
     pytest.importorskip("torch")
     pytest.importorskip("ultralytics")

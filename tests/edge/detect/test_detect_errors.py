@@ -211,13 +211,16 @@ def test_missing_openvino_device(tiny_model):
         _build("openvino", tiny_model.openvino, device="NOSUCHDEVICE")
 
 
-def test_shipped_default_missing_says_how_to_make_one(monkeypatch, tmp_path):
+@pytest.mark.parametrize("backend,precision,name", [
+    ("openvino", "int8", "stem_fastmlca_n_int8.xml"),
+    ("onnxruntime", "int8", "stem_fastmlca_n_int8.onnx"),
+    ("onnxruntime", "fp32", "stem_fastmlca_n_fp32.onnx"),
+])
+def test_shipped_default_missing_says_how_to_make_one(monkeypatch, tmp_path, backend, precision, name):
+    pytest.importorskip(backend)
     monkeypatch.setattr(shipped_mod, "shipped_models_dir", lambda: tmp_path)
-    for backend, precision, name in [("openvino", "int8", "stem_fastmlca_n_int8.xml"),
-                                     ("onnxruntime", "int8", "stem_fastmlca_n_int8.onnx"),
-                                     ("onnxruntime", "fp32", "stem_fastmlca_n_fp32.onnx")]:
-        with pytest.raises(ModelError, match=f"no shipped model {name} .*tomato-edge model export"):
-            build_detector(DetectorConfig(backend=backend, precision=precision))
+    with pytest.raises(ModelError, match=f"no shipped model {name} .*tomato-edge model export"):
+        build_detector(DetectorConfig(backend=backend, precision=precision))
 
 
 def test_shipped_default_is_found_and_its_precision_checked(monkeypatch, tmp_path, tiny_model):
