@@ -34,7 +34,8 @@ logger = logging.getLogger(__name__)
 
 #: Shipped default artefact per precision (in ``tomato_edge_models``); OpenVINO reads
 #: the FP32 ONNX as it is.
-DEFAULT_MODELS = {"int8": "stem_fastmlca_n_int8.xml", "fp32": "stem_fastmlca_n_fp32.onnx"}
+# The IR is named apart from the INT8 ONNX: a card is named after its artefact's stem.
+DEFAULT_MODELS = {"int8": "stem_fastmlca_n_int8_ov.xml", "fp32": "stem_fastmlca_n_fp32.onnx"}
 
 #: Virtual devices that take a list of real ones and have no precision of their own.
 _VIRTUAL = ("AUTO", "MULTI", "HETERO", "BATCH")

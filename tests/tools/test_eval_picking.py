@@ -1,0 +1,73 @@
+"""`tomato-edge eval picking`, `bench picking` and `calibrate-k` on a handful of synthetic stems."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from edge.cli import main
+
+pytest.importorskip("edge.sim.scene", reason="the scene generator (edge.sim.scene) is not importable yet")
+
+
+def last_json(out: str) -> dict:
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def test_eval_picking_json(capsys):
+    assert main(["eval", "picking", "--count", "4", "--seed", "4000", "--json"]) == 0
+    cap = capsys.readouterr()
+    d = last_json(cap.out)
+    assert d["n_stems"] == 4
+    for key in ("pick_success", "point_on_mask", "depth_within_2_5mm", "secondary_used", "picked"):
+        assert 0.0 <= d[key] <= 1.0
+    assert d["pick_success"] <= min(d["point_on_mask"], d["point_within_10mm"])
+    assert sum(d["status_counts"].values()) == 4
+    assert set(d["status_counts"]) >= {"ok", "no_valid_depth", "no_stem_pixels", "roi_too_small"}
+    if d["status_counts"]["ok"]:
+        assert d["depth_abs_err_mm_median"] <= d["depth_abs_err_mm_p95"]
+    assert "eval picking" in cap.err                  # the progress bar goes to stderr
+
+
+def test_eval_picking_overrides_reach_the_config(capsys):
+    assert main(["eval", "picking", "--count", "2", "--seed", "4000", "--json", "--no-progress",
+                 "--feature-space", "bgr", "--no-surface-to-axis", "--set", "secondary_k_mm=12.5",
+                 "--no-holes"]) == 0
+    d = last_json(capsys.readouterr().out)
+    assert d["config"]["feature_space"] == "bgr" and d["config"]["surface_to_axis"] is False
+    assert d["config"]["secondary_k_mm"] == 12.5 and d["scene_options"]["depth_holes_thin"] is False
+
+
+def test_eval_picking_bad_override_is_a_config_error(capsys):
+    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", "sample_px=3"]) == 78
+    assert "sample_px" in capsys.readouterr().err
+
+
+def test_bench_picking_json(capsys):
+    assert main(["bench", "picking", "--rois", "2", "--repeat", "1", "--seed", "4000", "--json"]) == 0
+    d = last_json(capsys.readouterr().out)
+    assert d["n_rois"] == 2 and d["threads"] == "1"
+    assert 0 < d["lean_ms_p50"] <= d["lean_ms_p95"]
+    assert d["reference_ms_p50"] > 0 and d["speedup_p50"] == pytest.approx(
+        d["reference_ms_p50"] / d["lean_ms_p50"], rel=0.05)
+    assert 0.0 <= d["same_k_as_reference"] <= 1.0
+
+
+def test_calibrate_k_synthetic(capsys):
+    assert main(["calibrate-k", "--count", "3", "--seed", "4000"]) == 0
+    out = capsys.readouterr().out
+    d = last_json(out)
+    assert d["n"] == 3 and d["min_mm"] <= d["mean_mm"] <= d["max_mm"] and d["k_mm"] == round(d["mean_mm"], 2)
+    assert "mean" in out and "min" in out and "max" in out
+
+
+def test_calibrate_k_max_rule(capsys):
+    assert main(["calibrate-k", "--count", "3", "--seed", "4000", "--rule", "max", "--json"]) == 0
+    d = last_json(capsys.readouterr().out)
+    assert d["k_mm"] == round(d["max_mm"], 2) and d["rule"] == "max"
+
+
+def test_calibrate_k_from_a_recording_says_it_is_not_there_yet(capsys):
+    assert main(["calibrate-k", "--source", "recording"]) == 69
+    assert "not implemented yet" in capsys.readouterr().err

@@ -1,0 +1,184 @@
+"""``tomato-edge eval picking``: the picking path alone, on synthetic scenes, with oracle boxes.
+
+Scenes from ``edge.sim.scene`` are rendered from ``--seed`` upwards until ``--count``
+labelled stems are collected; the ground-truth boxes of the labelled stems go to
+:func:`edge.picking.pick` as the detections (an oracle detector), so the figures
+measure this path and nothing before it. The last line on stdout is one JSON object;
+a progress bar goes to stderr.
+
+Metrics (over the labelled stems unless said otherwise):
+
+* ``pick_success``: OK, the point within 2 px of the true stem mask and within
+  10 mm in 3-D of the true point on the stem's axis;
+* ``point_on_mask`` and ``point_within_10mm``: the two halves of that;
+* ``depth_abs_err_mm_median`` / ``_p95`` and ``depth_within_2_5mm``: |dz| of the
+  picked (OK) stems against the true point's Z;
+* ``secondary_used``: share of the stems given a depth where D1 was chosen;
+* ``status_counts``: how many stems ended in each status (the no-target reasons).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+import time
+from collections import Counter
+
+import numpy as np
+
+logger = logging.getLogger(__name__)
+
+ON_MASK_PX = 2.0
+WITHIN_3D_MM = 10.0
+DZ_MM = 2.5
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--count", type=int, default=500, help="labelled stems to evaluate (default 500)")
+    parser.add_argument("--seed", type=int, default=1000, help="seed of the first scene (default 1000)")
+    parser.add_argument("--config", default=None, help="YAML config whose picking/geometry sections are used")
+    parser.add_argument("--json", action="store_true", help="print only the JSON summary on stdout")
+    parser.add_argument("--feature-space", choices=["bgr", "lab", "hsv"], default=None,
+                        help="override picking.feature_space")
+    parser.add_argument("--no-surface-to-axis", action="store_true", help="set picking.surface_to_axis false")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="override a picking field, e.g. --set secondary_k_mm=4.2 (repeatable)")
+    parser.add_argument("--no-depth-noise", action="store_true", help="scenes without depth noise")
+    parser.add_argument("--no-holes", action="store_true", help="scenes without thin-stem depth loss")
+    parser.add_argument("--no-flying", action="store_true", help="scenes without flying pixels")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+
+
+def build_config(args):
+    """The AppConfig of a run: file (or defaults) plus the command-line overrides."""
+    import yaml
+
+    from edge.config import load_config, parse_config
+
+    base = load_config(args.config)
+    data = base.model_dump()
+    pick = data["picking"]
+    if getattr(args, "feature_space", None):
+        pick["feature_space"] = args.feature_space
+    if getattr(args, "no_surface_to_axis", False):
+        pick["surface_to_axis"] = False
+    for item in getattr(args, "set", []) or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise SystemExit(f"--set wants KEY=VALUE, got {item!r}")
+        pick[key.strip()] = yaml.safe_load(value)
+    return parse_config(data)
+
+
+def scene_options(args):
+    from edge.sim.scene import SceneOptions
+
+    return SceneOptions(depth_noise=not getattr(args, "no_depth_noise", False),
+                        depth_holes_thin=not getattr(args, "no_holes", False),
+                        flying_pixels=not getattr(args, "no_flying", False))
+
+
+def iter_stems(count: int, seed: int, options, *, max_scenes: int | None = None):
+    """Yield ``(scene, labelled_stems)`` from ``seed`` upwards until ``count`` stems are given."""
+    from edge.sim.scene import render_scene
+
+    given = 0
+    s = seed
+    limit = max_scenes if max_scenes is not None else 20 * count + 100
+    while given < count and s < seed + limit:
+        scene = render_scene(s, options, seq=s)
+        stems = scene.labelled[: count - given]
+        s += 1
+        if stems:
+            given += len(stems)
+            yield scene, stems
+
+
+def _mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
+    rows, cols = np.nonzero(mask)
+    if rows.size == 0:
+        return float("inf")
+    return float(np.sqrt(np.min((rows - v) ** 2 + (cols - u) ** 2)))
+
+
+def evaluate(count: int, seed: int, config, options, *, progress: bool = True) -> dict:
+    """Run the picking path on ``count`` labelled synthetic stems and summarise it."""
+    from tqdm import tqdm
+
+    from edge.picking import pick
+    from edge.types import Detections, PickStatus
+
+    status = Counter()
+    rules = Counter()
+    n = success = on_mask = within = fallback = eroded_skip = with_depth = d1_used = 0
+    dz: list[float] = []
+    times: list[float] = []
+    bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc="eval picking", unit="stem")
+    for scene, stems in iter_stems(count, seed, options):
+        dets = Detections.from_boxes([s.box_xyxy_px for s in stems])
+        for truth, res in zip(stems, pick(scene.frame, dets, config), strict=True):
+            n += 1
+            status[res.status.value] += 1
+            times.append(res.debug.get("t_ms", float("nan")))
+            fallback += bool(res.debug.get("k_fallback"))
+            eroded_skip += bool(res.debug.get("erosion_skipped"))
+            if res.depth_source is not None:
+                with_depth += 1
+                d1_used += res.depth_source == "D1"
+            if res.status is not PickStatus.OK:
+                continue
+            rules[res.rule] += 1
+            near = _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
+            err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
+            close = float(np.linalg.norm(err)) <= WITHIN_3D_MM
+            on_mask += near
+            within += close
+            success += near and close
+            dz.append(abs(float(err[2])))
+        bar.update(len(stems))
+    bar.close()
+    dz_a = np.asarray(dz)
+    t_a = np.asarray(times, dtype=np.float64)
+
+    def share(x: int, d: int) -> float:
+        return round(x / d, 4) if d else 0.0
+
+    return {
+        "n_stems": n,
+        "pick_success": share(success, n),
+        "point_on_mask": share(on_mask, n),
+        "point_within_10mm": share(within, n),
+        "picked": share(status.get("ok", 0), n),
+        "depth_abs_err_mm_median": round(float(np.median(dz_a)), 3) if dz_a.size else None,
+        "depth_abs_err_mm_p95": round(float(np.percentile(dz_a, 95)), 3) if dz_a.size else None,
+        "depth_within_2_5mm": share(int(np.sum(dz_a <= DZ_MM)), dz_a.size),
+        "secondary_used": share(d1_used, with_depth),
+        "status_counts": {s.value: status.get(s.value, 0) for s in PickStatus},
+        "rules": dict(rules),
+        "k_fallback": share(fallback, n),
+        "erosion_skipped": share(eroded_skip, n),
+        "roi_ms_p50": round(float(np.nanmedian(t_a)), 3) if t_a.size else None,
+        "seed": seed,
+        "config": {k: v for k, v in config.picking.model_dump().items() if k != "debug_dir"},
+        "scene_options": {"depth_noise": options.depth_noise, "depth_holes_thin": options.depth_holes_thin,
+                          "flying_pixels": options.flying_pixels},
+    }
+
+
+def main(args) -> int:
+    if args.count < 1:
+        print("tomato-edge eval picking: --count must be >= 1", file=sys.stderr)
+        return 64
+    config = build_config(args)
+    options = scene_options(args)
+    t0 = time.perf_counter()
+    out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress)
+    out["wall_s"] = round(time.perf_counter() - t0, 1)
+    if not args.json:
+        for key in ("n_stems", "pick_success", "depth_within_2_5mm", "depth_abs_err_mm_median",
+                    "depth_abs_err_mm_p95", "secondary_used", "status_counts"):
+            print(f"{key}: {out[key]}")
+    print(json.dumps(out, sort_keys=True))
+    return 0

@@ -1,0 +1,306 @@
+"""``tomato-edge model eval``: P, R, mAP50 and mAP50-95 of an ONNX or OpenVINO artefact.
+
+The model runs through the appliance's own detector (``edge.detect``: card check,
+letterbox, runtime backend, decode, NMS, rescale), so the numbers are those of the
+code that runs on the harvester, not of a PyTorch stand-in. Predictions are
+matched to the labels and scored as ultralytics' ``val`` does
+(:mod:`tomato_edge_tools._eval_metrics`), with its thresholds: confidence 0.001,
+NMS IoU 0.7, at most 300 boxes per image. The runtime's own ``conf_threshold``
+(0.25) is for picking, not for a precision-recall curve.
+
+Where boxes are compared (``--boxes``):
+
+- ``input`` (default): in the letterboxed network input, unclipped, as
+  ultralytics' val does. The runtime's letterbox, inference, decode and NMS run
+  unchanged; only its final rescale to the frame is left out, and the labels are
+  letterboxed instead. Use ultralytics' val with ``rect=False`` (square
+  letterbox, as here) to compare: the two agree to well within 0.01.
+- ``image``: in frame pixels, exactly the :class:`~edge.types.Detections` the
+  appliance reports, boxes clipped to the frame. A box that reaches past the
+  frame edge overlaps its label more once clipped, so mAP can come out a little
+  higher than ultralytics'.
+
+The last stdout line is one JSON object with ``precision``, ``recall``, ``mAP50``,
+``mAP50_95``, ``images``, ``backend``, ``model`` and ``split``. Needs no torch.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from edge.errors import ConfigError
+from tomato_edge_tools._eval_data import DataSet, load_data_yaml, read_labels, xywhn_to_xyxy
+from tomato_edge_tools._eval_metrics import DetectionStats
+
+logger = logging.getLogger(__name__)
+
+#: ultralytics' val defaults: a full precision-recall curve needs nearly every box.
+EVAL_CONF = 0.001
+EVAL_IOU = 0.7
+EVAL_MAX_DET = 300
+
+BOX_SPACES = ("input", "image")
+
+#: Artefact suffix -> the backend that runs it when --backend is auto.
+AUTO_BACKEND = {".onnx": "onnxruntime", ".xml": "openvino"}
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add this command's options to ``parser`` (the CLI's ``model eval`` subparser)."""
+    parser.add_argument("--model", required=True, type=Path,
+                        help="the .onnx or OpenVINO .xml artefact, with its card beside it")
+    parser.add_argument("--data", required=True, type=Path, help="data set YAML (YOLO format)")
+    parser.add_argument("--split", default="val", help="split to evaluate on (default: val)")
+    parser.add_argument("--backend", default="auto", choices=["auto", "onnxruntime", "openvino"],
+                        help="runtime backend; auto: onnxruntime for .onnx, openvino for .xml")
+    parser.add_argument("--threads", type=int, default=2, help="runtime intra-op threads (default: 2)")
+    parser.add_argument("--device", default="CPU", help="OpenVINO device (default: CPU)")
+    parser.add_argument("--conf", type=float, default=EVAL_CONF,
+                        help=f"score threshold (default: {EVAL_CONF}, as ultralytics val)")
+    parser.add_argument("--iou", type=float, default=EVAL_IOU,
+                        help=f"NMS IoU threshold (default: {EVAL_IOU}, as ultralytics val)")
+    parser.add_argument("--max-det", type=int, default=EVAL_MAX_DET,
+                        help=f"boxes kept per image (default: {EVAL_MAX_DET})")
+    parser.add_argument("--boxes", choices=BOX_SPACES, default="input",
+                        help="compare boxes in the letterboxed input as ultralytics does (default), or "
+                             "in frame pixels as the appliance reports them")
+    parser.add_argument("--limit", type=int, default=None,
+                        help="evaluate only the first N images of the split (quick checks)")
+    parser.add_argument("--json", action="store_true", help="print only the JSON result")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def resolve_backend(model: Path, backend: str) -> str:
+    """The backend that runs ``model``: ``backend`` itself, or by suffix when "auto".
+
+    Raises
+    ------
+    ConfigError
+        Auto with a suffix that is neither .onnx nor .xml, or ONNX Runtime asked to
+        run OpenVINO IR.
+    """
+    suffix = model.suffix.lower()
+    if backend == "auto":
+        try:
+            return AUTO_BACKEND[suffix]
+        except KeyError:
+            raise ConfigError(f"--model {str(model)!r}: expected an .onnx or OpenVINO .xml artefact") from None
+    if backend == "onnxruntime" and suffix != ".onnx":
+        raise ConfigError(f"--backend onnxruntime runs .onnx artefacts, not {str(model)!r}")
+    return backend
+
+
+def _check_thresholds(conf: float, iou: float, max_det: int, threads: int) -> None:
+    if not (math.isfinite(conf) and 0.0 <= conf <= 1.0):
+        raise ConfigError(f"--conf must be in [0, 1], got {conf}")
+    if not (math.isfinite(iou) and 0.0 <= iou <= 1.0):
+        raise ConfigError(f"--iou must be in [0, 1], got {iou}")
+    if not 1 <= max_det <= EVAL_MAX_DET:
+        raise ConfigError(f"--max-det must be in 1..{EVAL_MAX_DET}, got {max_det}")
+    if not 1 <= threads <= 64:
+        raise ConfigError(f"--threads must be in 1..64, got {threads}")
+
+
+def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = "CPU",
+                  conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET):
+    """The runtime's detector for ``model``, with evaluation thresholds.
+
+    Raises
+    ------
+    ModelError
+        Missing runtime, missing or mismatching card, corrupt artefact.
+    """
+    from edge.detect.registry import build_detector
+    from edge.detect.settings import DetectorConfig
+
+    if backend == "openvino":
+        from tomato_edge_tools._quant_openvino import no_openvino_telemetry
+
+        no_openvino_telemetry()
+    cfg = DetectorConfig(backend=backend, model_path=str(model), threads=threads, device=device,
+                         conf_threshold=conf, iou_threshold=iou, max_detections=max_det,
+                         warmup_runs=1)
+    return build_detector(cfg)
+
+
+def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str = "val",
+                   backend: str = "auto", threads: int = 2, device: str = "CPU",
+                   conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
+                   boxes: str = "input", limit: int | None = None, progress: bool = True) -> dict:
+    """Run ``model`` over a split with the runtime's detector and score it.
+
+    Parameters
+    ----------
+    model : path
+        .onnx or .xml artefact with its card.
+    data : DataSet or path
+        The data set, or its YAML.
+    split : str
+        "train", "val" or "test".
+    backend : str
+        "auto", "onnxruntime" or "openvino".
+    threads, device
+        Runtime settings (see ``DetectorConfig``).
+    conf, iou, max_det
+        Decode and NMS settings; the defaults are ultralytics' val defaults.
+    boxes : str
+        "input" (letterboxed, as ultralytics) or "image" (frame pixels, clipped).
+    limit : int, optional
+        Only the first ``limit`` images.
+    progress : bool
+        Show a progress bar on stderr.
+
+    Returns
+    -------
+    dict
+        ``precision``, ``recall``, ``mAP50``, ``mAP50_95``, ``images``, ``labels``,
+        ``predictions``, ``backend``, ``model``, ``split``, ``imgsz``, ``seconds``.
+
+    Raises
+    ------
+    ConfigError
+        Bad data set or split, or classes that disagree with the card.
+    ModelError
+        The artefact cannot be loaded or run.
+    """
+    import cv2
+    from tqdm import tqdm
+
+    model = Path(model)
+    if not model.is_file():
+        raise ConfigError(f"--model {str(model)!r}: no such file")
+    _check_thresholds(conf, iou, max_det, threads)
+    if boxes not in BOX_SPACES:
+        raise ConfigError(f"--boxes must be one of {BOX_SPACES}, got {boxes!r}")
+    backend = resolve_backend(model, backend)
+    ds = data if isinstance(data, DataSet) else load_data_yaml(data)
+    images = ds.images(split)
+    if limit is not None:
+        if limit < 1:
+            raise ConfigError(f"--limit must be at least 1, got {limit}")
+        images = images[:limit]
+    detector = open_detector(model, backend, threads=threads, device=device, conf=conf, iou=iou,
+                             max_det=max_det)
+    card = detector.card
+    if len(card.class_names) != len(ds.names):
+        raise ConfigError(f"model {model} has {len(card.class_names)} classes {card.class_names} but "
+                          f"data set {ds.yaml_path} has {len(ds.names)}: {ds.names}")
+    if card.class_names != ds.names:
+        logger.warning("class names differ: model %s, data set %s (matched by id)", card.class_names, ds.names)
+
+    nc = len(card.class_names)
+    stats = DetectionStats()
+    skipped = 0
+    t0 = time.perf_counter()
+    bar = tqdm(images, desc=f"eval {model.name} ({backend})", unit="img", file=sys.stderr,
+               disable=not progress, dynamic_ncols=True)
+    for image in bar:
+        bgr = cv2.imread(str(image), cv2.IMREAD_COLOR)
+        if bgr is None:
+            logger.warning("cannot read image %s: skipped", image)
+            skipped += 1
+            continue
+        cls, xywhn = read_labels(image, len(ds.names))
+        geometry = detector.preprocess(bgr)
+        raw = detector.infer()
+        if boxes == "image":
+            dets = detector.postprocess(raw, geometry)
+            h, w = bgr.shape[:2]
+            stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
+        else:
+            stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
+                      labels_in_input(xywhn, geometry), cls)
+    bar.close()
+    seconds = time.perf_counter() - t0
+    result = stats.summary()
+    result.update({
+        "backend": backend,
+        "runtime": detector.engine.name,
+        "model": str(model),
+        "model_precision": card.precision,
+        "split": split,
+        "data": str(ds.yaml_path),
+        "imgsz": card.imgsz,
+        "conf": conf,
+        "iou": iou,
+        "boxes": boxes,
+        "skipped_images": skipped,
+        "seconds": round(seconds, 2),
+    })
+    logger.info("%s on %s/%s (%d images): P %.4f R %.4f mAP50 %.4f mAP50-95 %.4f",
+                model.name, ds.yaml_path.name, split, result["images"], result["precision"],
+                result["recall"], result["mAP50"], result["mAP50_95"])
+    return result
+
+
+def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det: int,
+                            nc: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The runtime's decode and NMS of one raw output, boxes left in input pixels.
+
+    Returns
+    -------
+    xyxy : ndarray, shape (K, 4)
+    score : ndarray, shape (K,)
+    class_id : ndarray, shape (K,)
+        Best score first, as ultralytics' NMS gives them.
+    """
+    from edge.detect.postprocess import decode_yolov8, nms
+
+    xyxy, score, class_id = decode_yolov8(raw, conf_threshold=conf, nc=nc)
+    if not score.size:
+        return xyxy, score, class_id
+    keep = nms(xyxy, score, class_id, iou_threshold=iou, max_det=max_det)
+    return xyxy[keep], score[keep], class_id[keep]
+
+
+def labels_in_input(xywhn: np.ndarray, geometry) -> np.ndarray:
+    """Normalised labels of a frame as [x1, y1, x2, y2] pixels of its letterboxed input.
+
+    As ultralytics' val: scaled to the resized image, shifted by the padding.
+
+    Examples
+    --------
+    >>> from edge.detect.preprocess import letterbox_geometry
+    >>> g = letterbox_geometry((720, 1280), 640)
+    >>> labels_in_input(np.array([[0.5, 0.5, 0.5, 0.5]]), g).tolist()
+    [[160.0, 230.0, 480.0, 410.0]]
+    """
+    rh, rw = geometry.resized_hw
+    xyxy = xywhn_to_xyxy(xywhn, rw, rh)
+    xyxy[:, 0::2] += geometry.left
+    xyxy[:, 1::2] += geometry.top
+    return xyxy
+
+
+def main(args: argparse.Namespace) -> int:
+    """Evaluate; print the JSON result as the last stdout line; 0 on success."""
+    model = Path(args.model)
+    if not model.is_file():
+        raise ConfigError(f"--model {str(model)!r}: no such file")
+    _check_thresholds(args.conf, args.iou, args.max_det, args.threads)
+    resolve_backend(model, args.backend)
+    data = load_data_yaml(args.data)
+    result = evaluate_model(model, data, split=args.split, backend=args.backend,
+                            threads=args.threads, device=args.device, conf=args.conf,
+                            iou=args.iou, max_det=args.max_det, boxes=args.boxes, limit=args.limit,
+                            progress=not args.no_progress)
+    if not args.json:
+        print(f"{model.name} on {data.yaml_path.name}/{args.split}: {result['images']} images, "
+              f"{result['labels']} labels | P {result['precision']:.4f}  R {result['recall']:.4f}  "
+              f"mAP50 {result['mAP50']:.4f}  mAP50-95 {result['mAP50_95']:.4f} ({result['runtime']})")
+    print(json.dumps({k: (round(v, 6) if isinstance(v, float) else v) for k, v in result.items()}))
+    return 0
+
+
+def metrics_for_card(result: dict) -> dict[str, float]:
+    """The evaluation figures a model card keeps (``ModelCard.metrics``)."""
+    keys = ("precision", "recall", "mAP50", "mAP50_95", "images")
+    return {k: round(float(result[k]), 6) for k in keys if k in result and np.isfinite(result[k])}
