@@ -18,3 +18,14 @@ def test_readme_opens_with_the_two_commands():
 def test_ci_runs_the_readme_test_command():
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
     assert TEST_COMMAND in ci
+
+
+def test_readme_config_reference_is_generated_from_the_config():
+    from edge.config import config_reference_markdown
+
+    readme = (ROOT / "README.md").read_text()
+    start, end = "<!-- config-reference:start -->\n", "<!-- config-reference:end -->"
+    assert start in readme and end in readme
+    block = readme[readme.index(start) + len(start):readme.index(end)]
+    assert block.strip() == config_reference_markdown().strip(), (
+        "README config reference is stale: regenerate it with `tomato-edge config --reference`")

@@ -212,7 +212,7 @@ def test_missing_openvino_device(tiny_model):
 
 
 @pytest.mark.parametrize("backend,precision,name", [
-    ("openvino", "int8", "stem_fastmlca_n_int8.xml"),
+    ("openvino", "int8", "stem_fastmlca_n_int8_ov.xml"),
     ("onnxruntime", "int8", "stem_fastmlca_n_int8.onnx"),
     ("onnxruntime", "fp32", "stem_fastmlca_n_fp32.onnx"),
 ])
