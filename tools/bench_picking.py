@@ -96,14 +96,20 @@ def _rois(count: int, seed: int):
     return out[:count]
 
 
-def _time(fn, repeat: int) -> tuple[float, object]:
-    best = float("inf")
+def _time(fn, repeat: int) -> tuple[float, float, object]:
+    """Best wall-clock and best thread-CPU time of ``repeat`` calls, in ms, and the last result.
+
+    On a shared machine the wall clock also counts the time the thread waited for a
+    core; the thread's CPU time does not, so both are reported.
+    """
+    best = best_cpu = float("inf")
     res = None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         res = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best * 1e3, res
+        c1, t1 = time.thread_time(), time.perf_counter()
+        best, best_cpu = min(best, t1 - t0), min(best_cpu, c1 - c0)
+    return best * 1e3, best_cpu * 1e3, res
 
 
 def _iou(a: np.ndarray | None, b: np.ndarray | None) -> float | None:
@@ -120,15 +126,17 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
     from edge.picking.pipeline import pick_one
 
     T = geometry.check_rigid(config.geometry.T_base_cam)
-    lean_ms, ref_ms, same_k, ious = [], [], [], []
+    lean_ms, ref_ms, lean_cpu, ref_cpu, same_k, ious = [], [], [], [], [], []
     for frame, box in tqdm(rois, file=sys.stderr, disable=not progress, desc="bench picking", unit="roi"):
-        t, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T), repeat)
+        t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T), repeat)
         lean_ms.append(t)
+        lean_cpu.append(c)
         if not reference:
             continue
-        t, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T, segment_fn=reference_segment,
-                                                     thin_fn=reference_thin), 1)
+        t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T, segment_fn=reference_segment,
+                                                        thin_fn=reference_thin), 1)
         ref_ms.append(t)
+        ref_cpu.append(c)
         # Untimed runs keeping the masks, to compare what the two paths found.
         lean = pick_one(frame, box, 1.0, config, T, keep_images=True)
         ref = pick_one(frame, box, 1.0, config, T, keep_images=True, segment_fn=reference_segment,
@@ -149,6 +157,9 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
         "reference_ms_p50": pct(ref_ms, 50),
         "reference_ms_p95": pct(ref_ms, 95),
         "speedup_p50": round(pct(ref_ms, 50) / pct(lean_ms, 50), 1) if ref_ms else None,
+        "lean_cpu_ms_p50": pct(lean_cpu, 50),
+        "lean_cpu_ms_p95": pct(lean_cpu, 95),
+        "reference_cpu_ms_p50": pct(ref_cpu, 50),
         "same_k_as_reference": round(float(np.mean(same_k)), 4) if same_k else None,
         "stem_iou_vs_reference_median": round(float(np.median(ious)), 4) if ious else None,
         "stem_iou_vs_reference_ge_0_95": round(float(np.mean(np.asarray(ious) >= 0.95)), 4) if ious else None,

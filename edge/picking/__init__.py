@@ -1,1 +1,10 @@
-"""picking."""
+"""The picking path (paper sections 2.3.4 to 2.3.7): boxes in, 3-D picking points out.
+
+``pick(frame, detections, config)`` is the entry point; the steps live in their own
+modules (roi, segment/kmeans, stem, morphology, point, depth, geometry) so each can
+be tested and timed alone.
+"""
+
+from edge.picking.pipeline import pick, pick_one
+
+__all__ = ["pick", "pick_one"]

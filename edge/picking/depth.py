@@ -27,7 +27,7 @@ import numpy as np
 logger = logging.getLogger(__name__)
 
 K_RULES = frozenset({"mean", "max"})
-D1_STATISTICS = frozenset({"mean", "median"})
+D1_STATISTICS = frozenset({"mean", "median", "surface"})
 
 
 @dataclass(frozen=True)
@@ -72,8 +72,99 @@ def valid_depths(depth_mm: np.ndarray, mask: np.ndarray, window_mm: tuple[float,
     return n0[(n0 >= lo) & (n0 <= hi)].astype(np.float32)
 
 
+def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, iterations: int = 6) -> float:
+    """Depth of the stem's surface at ``s = 0`` from depths seen along it, robust to see-through.
+
+    Parameters
+    ----------
+    z_mm : (n,) float
+        Valid depths of stem pixels.
+    s_px : (n,) float
+        Each pixel's position along the stem relative to the picking point, in pixels.
+    trim_mm : float
+        A depth more than this behind the fitted line is dropped as not the stem's.
+    iterations : int
+        Fit-and-trim rounds at most.
+
+    Returns
+    -------
+    float
+        The fitted line's depth at ``s = 0``.
+
+    Notes
+    -----
+    Stereo matching fails on thin stems by reporting what is *behind* them (the
+    background read through, or flying pixels between stem and background), never
+    something in front. So a straight line ``z = a + b s`` (a stem is straight over a
+    few pixels, but may lean in depth) is fitted by least squares, the depths more than
+    ``trim_mm`` behind it are dropped, and the fit is repeated: each round moves the
+    line towards the nearest surface. A line needs a spread of s; with fewer than 3
+    points or no spread only the level ``a`` is fitted. The result is clipped to the
+    range of the depths kept.
+
+    Examples
+    --------
+    >>> s = np.arange(-5.0, 6.0)
+    >>> z = 600.0 + 0.5 * s
+    >>> z[::2] += 80.0                           # half the pixels see the leaf behind
+    >>> round(surface_depth(z, s), 2)
+    600.0
+    """
+    z = np.asarray(z_mm, dtype=np.float64)
+    s = np.asarray(s_px, dtype=np.float64)
+    keep = np.ones(z.size, bool)
+    a = float(np.mean(z))
+    for _ in range(iterations):
+        zs, ss = z[keep], s[keep]
+        if zs.size >= 3 and np.ptp(ss) >= 2.0:
+            sm, zm = ss.mean(), zs.mean()
+            b = float(np.dot(ss - sm, zs - zm) / np.dot(ss - sm, ss - sm))
+            a = zm - b * sm
+            pred = a + b * s
+        else:
+            a = float(np.mean(zs))
+            pred = np.full(z.size, a)
+        new = keep & (z - pred <= trim_mm)
+        if new.sum() < 2 or np.array_equal(new, keep):
+            break
+        keep = new
+    # Never extrapolate beyond the depths that were kept: a steep line fitted on a
+    # few pixels far from the point says little about the point.
+    zs = z[keep]
+    return float(np.clip(a, zs.min(), zs.max()))
+
+
+def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndarray | None = None,
+                trim_mm: float = 2.0) -> float | None:
+    """D1 from the valid depths under the eroded mask; None when there are none.
+
+    ``statistic`` is "mean" (the paper), "median", or "surface" (:func:`surface_depth`,
+    which needs ``s_px``, the positions along the stem).
+
+    Examples
+    --------
+    >>> d1_estimate(np.array([600.0, 602.0, 700.0]))
+    634.0
+    >>> d1_estimate(np.array([600.0, 602.0, 700.0]), statistic="median")
+    602.0
+    """
+    if statistic not in D1_STATISTICS:
+        raise ValueError(f"statistic must be one of {sorted(D1_STATISTICS)}, got {statistic!r}")
+    if depths_n1.size == 0:
+        return None
+    if statistic == "mean":
+        return float(np.mean(depths_n1, dtype=np.float64))
+    if statistic == "median":
+        return float(np.median(depths_n1))
+    if s_px is None or s_px.shape != depths_n1.shape:
+        raise ValueError("statistic 'surface' needs s_px, one position per depth")
+    return surface_depth(depths_n1, s_px, trim_mm=trim_mm)
+
+
 def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
-                         window_mm: tuple[float, float], d1_statistic: str = "mean") -> DepthResult:
+                         window_mm: tuple[float, float], d1_statistic: str = "mean",
+                         s_px: np.ndarray | None = None, trim_mm: float = 2.0,
+                         d_behind_mm: float | None = None) -> DepthResult:
     """Choose between the point's depth D and the mask's depth D1 (paper section 2.3.7).
 
     Parameters
@@ -86,8 +177,15 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
         Reference value k; D is kept while ``|D1 - D| <= k``.
     window_mm : (lo, hi)
         Depths kept as valid.
-    d1_statistic : {"mean", "median"}
-        How D1 summarises the valid depths; the paper uses the mean.
+    d1_statistic : {"mean", "median", "surface"}
+        How D1 summarises the valid depths (:func:`d1_estimate`); the paper uses the mean.
+    s_px : (n,) float, optional
+        Positions of the depths along the stem, for "surface".
+    trim_mm : float
+        See :func:`surface_depth`.
+    d_behind_mm : float, optional
+        Beyond the paper: a D more than this behind D1 is taken as seen through the
+        stem and not used. None (the paper) applies only the k rule.
 
     Returns
     -------
@@ -103,23 +201,18 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     >>> secondary_extraction(0.0, np.array([]), k_mm=215.68, window_mm=(400, 1000)).reason
     'no valid depth at the point or under the eroded stem mask'
     """
-    if d1_statistic not in D1_STATISTICS:
-        raise ValueError(f"d1_statistic must be one of {sorted(D1_STATISTICS)}, got {d1_statistic!r}")
     if not k_mm > 0:
         raise ValueError(f"k_mm must be > 0, got {k_mm}")
     lo, hi = window_mm
     d_ok = lo <= d_mm <= hi and d_mm > 0
     d = float(d_mm) if d_ok else None
     n = int(depths_n1.size)
-    if n:
-        d1 = float(np.mean(depths_n1, dtype=np.float64) if d1_statistic == "mean" else np.median(depths_n1))
-    else:
-        d1 = None
+    d1 = d1_estimate(depths_n1, statistic=d1_statistic, s_px=s_px, trim_mm=trim_mm)
     if d is None and d1 is None:
         return DepthResult(None, None, None, None, 0, "no valid depth at the point or under the eroded stem mask")
     if d1 is None:
         return DepthResult(d, "D", d, None, 0)
-    if d is None or abs(d1 - d) > k_mm:
+    if d is None or abs(d1 - d) > k_mm or (d_behind_mm is not None and d - d1 > d_behind_mm):
         return DepthResult(d1, "D1", d, d1, n)
     return DepthResult(d, "D", d, d1, n)
 

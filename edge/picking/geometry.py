@@ -67,9 +67,11 @@ def deproject(intr: Intrinsics, u_px, v_px, depth_mm) -> np.ndarray:
     if intr.model not in DISTORTION_MODELS:
         raise ValueError(f"distortion model must be one of {sorted(DISTORTION_MODELS)}, got {intr.model!r}")
     f32 = np.float32
-    u = np.asarray(u_px, dtype=f32)
-    v = np.asarray(v_px, dtype=f32)
-    d = np.asarray(depth_mm, dtype=f32)
+    # np.float32() keeps a scalar a scalar (one point costs scalar arithmetic, not
+    # 0-d array operations) and turns a sequence into a float32 array.
+    u = f32(u_px)
+    v = f32(v_px)
+    d = f32(depth_mm)
     x = (u - f32(intr.cx_px)) / f32(intr.fx_px)
     y = (v - f32(intr.cy_px)) / f32(intr.fy_px)
     if intr.model != "none":

@@ -42,6 +42,19 @@ logger = logging.getLogger(__name__)
 
 _BIG = np.float32(1e30)   # distance to an unused centre slot: never the nearest
 
+# Scratch memory of the Lloyd loop, grown when a larger batch comes and then reused, so
+# that the per-ROI hot path does not allocate its two largest arrays every time. The
+# picking path runs in the service's one main-loop thread.
+_SCRATCH: dict[str, np.ndarray] = {}
+
+
+def _scratch(name: str, size: int, dtype) -> np.ndarray:
+    buf = _SCRATCH.get(name)
+    if buf is None or buf.size < size or buf.dtype != dtype:
+        buf = np.empty(max(size, 1), dtype)
+        _SCRATCH[name] = buf
+    return buf[:size]
+
 
 @dataclass(frozen=True)
 class Clustering:
@@ -97,48 +110,72 @@ def sample_indices(n_px: int, sample_px: int, u: np.ndarray) -> np.ndarray:
     return idx
 
 
-def kmeans_pp_seeds(x: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
-    """K-means++ seeding of ``len(u)`` restarts at once [Art07]_.
+def squared_distances(x: np.ndarray) -> np.ndarray:
+    """Squared Euclidean distances between all points, (n, n) float32, >= 0.
+
+    Computed as ``|a|^2 + |b|^2 - 2 a.b`` after centring the points, which keeps the
+    cancellation error of float32 far below a colour step. The K-means++ seeding and
+    the silhouette share this one matrix.
+    """
+    xc = x - x.mean(axis=0, dtype=np.float32)
+    sq = np.einsum("ij,ij->i", xc, xc)
+    d2 = xc @ np.ascontiguousarray(xc.T)     # not xc @ xc.T: NumPy's A A^T path is slow for tiny d
+    d2 *= -2.0
+    d2 += sq[:, None]
+    d2 += sq[None, :]
+    np.maximum(d2, 0.0, out=d2)
+    np.fill_diagonal(d2, 0.0)
+    return d2
+
+
+def kmeans_pp_indices(d2: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
+    """K-means++ seeding of ``len(u)`` restarts at once [Art07]_, as point indices.
 
     Parameters
     ----------
-    x : (n, d) float32
-        The points.
+    d2 : (n, n) float
+        Squared distances between the points (:func:`squared_distances`).
     k : int
         Centres per restart.
     u : (r, >= k) float
-        Uniform draws: ``u[:, 0]`` picks the first centre, ``u[:, j]`` the j-th by the
-        D^2 weighting.
+        Uniform draws: ``u[:, 0]`` picks the first centre uniformly, ``u[:, j]`` the
+        j-th with probability proportional to the squared distance to the nearest
+        centre chosen so far.
 
     Returns
     -------
-    (r, k, d) float32
-        The seeds. Where fewer than k distinct points exist, the missing centres repeat
-        the first one.
+    (r, k) intp
+        Indices of the seeds. Where fewer than k distinct points exist, the missing
+        centres repeat the first one.
+
+    Examples
+    --------
+    >>> x = np.array([[0.0], [0.1], [10.0]], np.float32)
+    >>> kmeans_pp_indices(squared_distances(x), 2, np.array([[0.0, 0.5]])).tolist()
+    [[0, 2]]
     """
-    n = x.shape[0]
+    n = d2.shape[0]
     r = u.shape[0]
-    sq = np.einsum("ij,ij->i", x, x)
-    seeds = np.empty((r, k, x.shape[1]), np.float32)
-    first = np.minimum((u[:, 0] * n).astype(np.intp), n - 1)
-    seeds[:, 0] = x[first]
-    # D^2 to the nearest chosen centre, for every restart: (r, n).
-    d2 = sq[None, :] - 2.0 * (seeds[:, 0] @ x.T) + sq[first][:, None]
-    np.maximum(d2, 0.0, out=d2)
+    idx = np.empty((r, k), np.intp)
+    idx[:, 0] = np.minimum((u[:, 0] * n).astype(np.intp), n - 1)
+    near = d2[idx[:, 0]]                       # (r, n): squared distance to the nearest seed
     for j in range(1, k):
-        cum = np.cumsum(d2, axis=1)
-        target = u[:, j] * cum[:, -1]
+        cum = np.cumsum(near, axis=1)
+        total = cum[:, -1]
         # First index whose cumulative weight passes the target; a restart whose points
-        # all coincide with its centres (total 0) falls back to its first centre.
-        pick = (cum <= target[:, None]).sum(axis=1)
-        pick = np.where(cum[:, -1] > 0, np.minimum(pick, n - 1), first)
-        seeds[:, j] = x[pick]
-        np.minimum(d2, sq[None, :] - 2.0 * (seeds[:, j] @ x.T) + sq[pick][:, None], out=d2)
-        np.maximum(d2, 0.0, out=d2)
-    return seeds
+        # all coincide with its seeds (total 0) falls back to its first seed.
+        pick = np.minimum((cum <= (u[:, j] * total)[:, None]).sum(axis=1), n - 1)
+        idx[:, j] = np.where(total > 0, pick, idx[:, 0])
+        np.minimum(near, d2[idx[:, j]], out=near)
+    return idx
 
 
-def _augment(x: np.ndarray) -> np.ndarray:
+def kmeans_pp_seeds(x: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
+    """K-means++ seeds of ``len(u)`` restarts, (r, k, d) float32 (see :func:`kmeans_pp_indices`)."""
+    return x[kmeans_pp_indices(squared_distances(x), k, u)]
+
+
+def augment(x: np.ndarray) -> np.ndarray:
     """(n, d) -> (d + 1, n) float32: the points as columns with a row of ones."""
     xa = np.empty((x.shape[1] + 1, x.shape[0]), np.float32)
     xa[:-1] = x.T
@@ -146,18 +183,22 @@ def _augment(x: np.ndarray) -> np.ndarray:
     return xa
 
 
-def _centre_rows(centres: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """(r, k, d) centres -> (r * k, d + 1) rows [-2c, |c|^2] so that rows @ [x; 1] = |x - c|^2 - |x|^2."""
-    r, k, d = centres.shape
-    rows = np.empty((r, k, d + 1), np.float32)
-    rows[..., :d] = -2.0 * centres
-    rows[..., d] = np.einsum("rkd,rkd->rk", centres, centres)
-    rows[..., d][~valid] = _BIG
-    return rows.reshape(r * k, d + 1)
+def _centre_rows(centres: np.ndarray, pad: np.ndarray) -> np.ndarray:
+    """(m, d) centres -> (m, d + 1) rows [-2c, |c|^2 + pad] so that rows @ [x; 1] = |x - c|^2 - |x|^2.
+
+    ``pad`` is 0 for a used centre slot and a huge value for an unused one, which
+    then is never the nearest.
+    """
+    m, d = centres.shape
+    rows = np.empty((m, d + 1), np.float32)
+    np.multiply(centres, -2.0, out=rows[:, :d])
+    np.einsum("ij,ij->i", centres, centres, out=rows[:, d])
+    rows[:, d] += pad
+    return rows
 
 
 def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: int = 300,
-          tol: float = 1e-4) -> tuple[np.ndarray, np.ndarray, int]:
+          tol: float = 1e-4) -> tuple[np.ndarray, np.ndarray, int, np.ndarray]:
     """Lloyd's iterations for a batch of runs sharing the same points.
 
     Parameters
@@ -180,48 +221,67 @@ def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: in
         Sum of squared distances of the points to their nearest centre.
     n_iter : int
         Iterations made (the most any run needed).
+    dist : (r, k, n) float32
+        ``|x - c|^2 - |x|^2`` for the final centres (huge for unused slots).
 
     Notes
     -----
-    An empty cluster keeps its centre. Ties go to every nearest centre in the update
-    (only duplicate centres can tie on real data; they then stay duplicates).
+    One iteration for all active runs is two matrix products: ``[-2c, |c|^2] @ [x; 1]``
+    gives every squared distance (less the constant ``|x|^2``), the minimum over the k
+    slots marks each point's cluster, and ``membership @ [x, 1]`` gives the sums and the
+    counts of the new means at once. Converged runs leave the batch, so late
+    iterations cost only what the slow runs need. An empty cluster keeps its centre.
+    Ties go to every nearest centre in the update (only duplicate centres can tie on
+    real data; they then stay duplicates).
     """
     r, k, d = centres.shape
     n = x.shape[0]
-    xa = _augment(x)
-    x1 = np.empty((n, d + 1), np.float32)   # points with a column of ones: sums and counts in one product
-    x1[:, :d] = x
-    x1[:, d] = 1.0
+    xa = augment(x)
+    x1 = np.ascontiguousarray(xa.T)            # (n, d + 1): points with a column of ones
     tol_abs = float(tol * np.mean(np.var(x, axis=0)))
-    centres = centres.astype(np.float32, copy=True)
+    flat = centres.astype(np.float32).reshape(r * k, d)
+    pad = np.where(np.asarray(valid, bool).reshape(-1), np.float32(0), _BIG).astype(np.float32)
     active = np.arange(r)
+    is_near = _scratch("near", r * k * n, np.bool_)        # viewed at the active size below
+    member_buf = _scratch("member", r * k * n, np.float32)
     it = 0
-    for it in range(1, max_iter + 1):
-        c_act = centres[active]
-        dist = (_centre_rows(c_act, valid[active]) @ xa).reshape(active.size, k, n)
-        nearest = dist.min(axis=1)
-        member = np.equal(dist, nearest[:, None, :], out=np.empty_like(dist), casting="unsafe")
-        sums = (member.reshape(-1, n) @ x1).reshape(active.size, k, d + 1)
-        counts = sums[..., d:]
-        new = np.where(counts > 0, sums[..., :d] / np.maximum(counts, 1.0), c_act)
-        shift = ((new - c_act) ** 2).sum(axis=(1, 2))
-        centres[active] = new
+    while it < max_iter:
+        it += 1
+        a = active.size
+        slots = (active[:, None] * k + np.arange(k)).reshape(-1)
+        c_act = flat[slots]
+        dist = (_centre_rows(c_act, pad[slots]) @ xa).reshape(a, k, n)
+        near = is_near[: a * k * n].reshape(a, k, n)
+        np.equal(dist, dist.min(axis=1)[:, None, :], out=near)
+        member = member_buf[: a * k * n].reshape(a * k, n)
+        np.copyto(member, near.reshape(a * k, n), casting="unsafe")
+        sums = member @ x1                                          # (a * k, d + 1)
+        counts = sums[:, d:]
+        new = sums[:, :d] / np.maximum(counts, 1.0)
+        empty = counts[:, 0] == 0
+        if empty.any():
+            new[empty] = c_act[empty]
+        shift = np.square(new - c_act).reshape(a, k * d).sum(axis=1)
+        flat[slots] = new
         active = active[shift > tol_abs]
         if active.size == 0:
             break
-    dist = (_centre_rows(centres, valid) @ xa).reshape(r, k, n)
+    dist = (_centre_rows(flat, pad) @ xa).reshape(r, k, n)
     sq = np.einsum("ij,ij->i", x, x).astype(np.float64)
     inertia = np.maximum(dist.min(axis=1) + sq[None, :], 0.0).sum(axis=1)
-    return centres, inertia, it
+    return flat.reshape(r, k, d), inertia, it, dist
 
 
-def predict(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
+def predict(x: np.ndarray, centres: np.ndarray, *, x_aug: np.ndarray | None = None) -> np.ndarray:
     """Label of the nearest centre for every point (ties to the lowest label).
 
     Parameters
     ----------
     x : (n, d) float32
     centres : (k, d) float32
+    x_aug : (d + 1, n) float32, optional
+        ``x`` as columns with a row of ones, when the caller labels the same points
+        more than once (see :func:`augment`).
 
     Returns
     -------
@@ -233,27 +293,14 @@ def predict(x: np.ndarray, centres: np.ndarray) -> np.ndarray:
     ...         np.array([[1, 1], [8, 8]], np.float32)).tolist()
     [0, 1, 0]
     """
-    rows = _centre_rows(centres[None], np.ones((1, centres.shape[0]), bool))
-    dist = rows @ _augment(x)
+    rows = _centre_rows(np.ascontiguousarray(centres, np.float32), np.zeros(centres.shape[0], np.float32))
+    dist = rows @ (augment(x) if x_aug is None else x_aug)
     return dist.argmin(axis=0).astype(np.int32)
 
 
 def pairwise_distances(x: np.ndarray) -> np.ndarray:
-    """Euclidean distances between all points, (n, n) float32 (for the silhouette).
-
-    Computed as ``sqrt(|a|^2 + |b|^2 - 2 a.b)`` after centring the points, which keeps
-    the cancellation error of float32 far below a colour step.
-    """
-    xc = x - x.mean(axis=0, dtype=np.float32)
-    sq = np.einsum("ij,ij->i", xc, xc)
-    d = xc @ xc.T
-    d *= -2.0
-    d += sq[:, None]
-    d += sq[None, :]
-    np.maximum(d, 0.0, out=d)
-    np.sqrt(d, out=d)
-    np.fill_diagonal(d, 0.0)
-    return d
+    """Euclidean distances between all points, (n, n) float32 (for the silhouette)."""
+    return np.sqrt(squared_distances(x))
 
 
 def silhouette_means(dist: np.ndarray, labels: np.ndarray, ks: np.ndarray) -> np.ndarray:
@@ -360,20 +407,21 @@ def cluster(x: np.ndarray, *, k_min: int = 2, k_max: int = 6, n_init: int = 10,
     if u_init is None:
         u_init = random_table(seed, 1, n_init, k_max)[1]
     k_top = int(ks[-1])
-    seeds = kmeans_pp_seeds(x, k_top, np.asarray(u_init)[:n_init, :k_top])   # (n_init, k_top, d)
+    d2 = squared_distances(x)
+    seeds = x[kmeans_pp_indices(d2, k_top, np.asarray(u_init)[:n_init, :k_top])]   # (n_init, k_top, d)
     # Run (k, i) starts from the first k seeds of restart i.
     starts = np.broadcast_to(seeds, (ks.size,) + seeds.shape).reshape(-1, k_top, x.shape[1])
     valid = (np.arange(k_top)[None, :] < np.repeat(ks, n_init)[:, None])
-    centres, inertia, n_iter = lloyd(x, starts, valid, max_iter=max_iter, tol=tol)
+    centres, inertia, n_iter, dist = lloyd(x, starts, valid, max_iter=max_iter, tol=tol)
     best = inertia.reshape(ks.size, n_init).argmin(axis=1) + np.arange(ks.size) * n_init
-    labels = np.stack([predict(x, centres[b, :k]) for b, k in zip(best, ks)])
-    sil = silhouette_means(pairwise_distances(x), labels, ks)
+    labels = dist[best].argmin(axis=1).astype(np.int32)                # (m, n), the final E-step
+    sil = silhouette_means(np.sqrt(d2, out=d2), labels, ks)
     scores = np.full(k_max - k_min + 1, np.nan)
     scores[: ks.size] = sil
     if np.all(np.isnan(sil)):
         return Clustering(1, x[:1].copy(), 0.0, scores, k_min, np.zeros(n, np.int32), n_iter)
     i = int(np.nanargmax(sil))
     k = int(ks[i])
-    by_k = tuple(centres[b, :kk].copy() for b, kk in zip(best, ks))
+    by_k = tuple(centres[b, :kk].copy() for b, kk in zip(best, ks, strict=True))
     return Clustering(k, by_k[i], float(inertia[best[i]]), scores, k_min,
                       labels[i].astype(np.int32), n_iter, by_k)

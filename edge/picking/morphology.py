@@ -393,7 +393,7 @@ def prune_spurs(skeleton: np.ndarray, *, length_px: int) -> np.ndarray:
     return thin(img, method="skimage")
 
 
-def skeletonize(mask: np.ndarray, *, method: str = "skimage", prune_px: int = 0) -> np.ndarray:
+def skeletonize(mask: np.ndarray, *, method: str = "skimage", prune_px: int = 0, thin_fn=None) -> np.ndarray:
     """Thin, remove 2x2 blocks, prune spurs: the skeleton the picking point is read from.
 
     Parameters
@@ -403,6 +403,9 @@ def skeletonize(mask: np.ndarray, *, method: str = "skimage", prune_px: int = 0)
         Thinning table, see :func:`thin`.
     prune_px : int, optional
         Spur length below which branches are pruned, see :func:`prune_spurs`.
+    thin_fn : callable, optional
+        Replaces :func:`thin` (``thin_fn(mask) -> bool array``); the benchmark's
+        reference path passes skimage's here.
 
     Returns
     -------
@@ -415,4 +418,5 @@ def skeletonize(mask: np.ndarray, *, method: str = "skimage", prune_px: int = 0)
     >>> np.argwhere(skeletonize(m))[:, 1].tolist()
     [4, 4, 4, 4, 4]
     """
-    return prune_spurs(remove_blocks(thin(mask, method=method)), length_px=prune_px)
+    thinned = thin(mask, method=method) if thin_fn is None else np.asarray(thin_fn(mask), bool)
+    return prune_spurs(remove_blocks(thinned), length_px=prune_px)

@@ -57,7 +57,8 @@ def main_branch(skeleton: np.ndarray) -> np.ndarray:
     return labels == best
 
 
-def pick_point(skeleton: np.ndarray, centre_row: float, centre_col: float) -> PickPoint | None:
+def pick_point(skeleton: np.ndarray, centre_row: float, centre_col: float, *,
+               main: np.ndarray | None = None) -> PickPoint | None:
     """Find the picking point on a skeleton.
 
     Parameters
@@ -66,6 +67,8 @@ def pick_point(skeleton: np.ndarray, centre_row: float, centre_col: float) -> Pi
         The pruned skeleton of the stem, in ROI pixels.
     centre_row, centre_col : float
         The box's horizontal and vertical centre lines, in ROI pixel coordinates.
+    main : (H, W) bool, optional
+        The skeleton's main branch, when the caller already has it.
 
     Returns
     -------
@@ -81,11 +84,12 @@ def pick_point(skeleton: np.ndarray, centre_row: float, centre_col: float) -> Pi
     >>> pick_point(s, 4.0, 4.0).rule
     'nearest_to_centre'
     """
-    main = main_branch(skeleton)
+    if main is None:
+        main = main_branch(skeleton)
     rows, cols = np.nonzero(main)
     if rows.size == 0:
         return None
-    v_c = int(round(centre_row))
+    v_c = int(np.floor(centre_row + 0.5))
     on_row = cols[rows == v_c]
     if on_row.size:
         u = int(on_row[np.argmin(np.abs(on_row - centre_col))])
@@ -94,3 +98,65 @@ def pick_point(skeleton: np.ndarray, centre_row: float, centre_col: float) -> Pi
     key = np.abs(rows - centre_row) * 1e6 + np.abs(cols - centre_col)
     i = int(np.argmin(key))
     return PickPoint(int(cols[i]), int(rows[i]), "nearest_to_centre", int(rows.size))
+
+
+def stem_direction(skeleton: np.ndarray, u: int, v: int, *, half_window_px: int = 6) -> tuple[float, float]:
+    """Unit direction ``(tx, ty)`` of the skeleton near (u, v), by its principal axis.
+
+    Falls back to vertical ``(0, 1)`` with fewer than three skeleton pixels near the
+    point. The sign is arbitrary.
+
+    Examples
+    --------
+    >>> s = np.zeros((20, 20), bool); s[np.arange(20), np.arange(20)] = True
+    >>> [round(abs(c), 3) for c in stem_direction(s, 10, 10)]
+    [0.707, 0.707]
+    """
+    h, w = skeleton.shape
+    r0, r1 = max(v - half_window_px, 0), min(v + half_window_px + 1, h)
+    c0, c1 = max(u - half_window_px, 0), min(u + half_window_px + 1, w)
+    rows, cols = np.nonzero(skeleton[r0:r1, c0:c1])
+    if rows.size < 3:
+        return 0.0, 1.0
+    pts = np.stack([cols, rows], 1).astype(np.float64)
+    pts -= pts.mean(axis=0)
+    _, vecs = np.linalg.eigh(pts.T @ pts)
+    return float(vecs[0, 1]), float(vecs[1, 1])
+
+
+def stem_width_px(mask: np.ndarray, skeleton: np.ndarray, u: int, v: int, *, half_window_px: int = 6,
+                  direction: tuple[float, float] | None = None) -> float:
+    """Width of the stem across its direction at skeleton pixel (u, v), in pixels.
+
+    The direction comes from :func:`stem_direction`; the mask's run through the
+    point along the row and along the column are chords of the stem, and
+    ``chord * |sin|`` of the angle between the chord and the stem gives the width.
+    The shorter estimate wins (a chord nearly parallel to the stem says little).
+
+    ``direction`` may be passed when already known.
+
+    Returns 0.0 when the point is not on the mask.
+
+    Examples
+    --------
+    >>> m = np.zeros((20, 20), bool); m[:, 8:12] = True
+    >>> s = np.zeros_like(m); s[:, 9] = True
+    >>> stem_width_px(m, s, 9, 10)
+    4.0
+    """
+    h, w = mask.shape
+    if not (0 <= v < h and 0 <= u < w) or not mask[v, u]:
+        return 0.0
+    if direction is None:
+        direction = stem_direction(skeleton, u, v, half_window_px=half_window_px)
+    tx, ty = abs(direction[0]), abs(direction[1])
+    row = mask[v]
+    left = u - (np.flatnonzero(~row[:u][::-1])[:1].tolist() or [u])[0]
+    right = u + (np.flatnonzero(~row[u + 1:])[:1].tolist() or [w - u - 1])[0]
+    col = mask[:, u]
+    up = v - (np.flatnonzero(~col[:v][::-1])[:1].tolist() or [v])[0]
+    down = v + (np.flatnonzero(~col[v + 1:])[:1].tolist() or [h - v - 1])[0]
+    chord_row = float(right - left + 1)
+    chord_col = float(down - up + 1)
+    # A row chord crosses a stem of direction (tx, ty) at |sin| = ty, a column chord at tx.
+    return float(min(chord_row * ty if ty > 1e-3 else np.inf, chord_col * tx if tx > 1e-3 else np.inf))

@@ -54,8 +54,8 @@ def crop_bounds(box_xyxy_px, image_hw: tuple[int, int], *,
     if not all(math.isfinite(v) for v in (x1, y1, x2, y2)):
         raise ValueError(f"box_xyxy_px must be finite, got {tuple(box_xyxy_px)}")
     h, w = int(image_hw[0]), int(image_hw[1])
-    c0 = max(math.floor(x1) - margin_px, 0)
-    r0 = max(math.floor(y1) - margin_px, 0)
+    c0 = min(max(math.floor(x1) - margin_px, 0), w)
+    r0 = min(max(math.floor(y1) - margin_px, 0), h)
     c1 = min(math.ceil(x2) + margin_px, w)
     r1 = min(math.ceil(y2) + margin_px, h)
     return c0, r0, max(c1, c0), max(r1, r0)

@@ -12,25 +12,39 @@ class PickingConfig(BaseModel):
 
     roi_margin_px: int = Field(4, ge=0, le=64, description="Margin added around each detection box before cropping the ROI, in pixels.")
     min_roi_px: int = Field(6, ge=2, le=64, description="A box narrower or shorter than this (after the margin) gives no target.")
-    feature_space: Literal["bgr", "lab", "hsv"] = Field("lab", description="Colour space the K-means clusters pixels in.")
+    feature_space: Literal["bgr", "lab", "hsv"] = Field("lab", description="Colour space the K-means clusters pixels in: bgr (the paper's raw values), lab (CIE L*a*b*), hsv (the HSV cone, so that red hue does not wrap). Equal within noise on 1200 synthetic stems (pick_success bgr 0.828, lab 0.825, hsv 0.823; see edge.picking.segment).")
     k_min: int = Field(2, ge=2, le=10, description="Smallest number of clusters tried.")
     k_max: int = Field(6, ge=2, le=10, description="Largest number of clusters tried; k is chosen by the largest mean silhouette.")
     n_init: int = Field(10, ge=1, le=50, description="K-means++ restarts per k; the run with the lowest SSE is kept (paper: 10).")
-    sample_px: int = Field(400, ge=50, le=20000, description="Pixels sampled from the ROI to fit K-means and score silhouettes (silhouette is O(n^2)).")
-    max_iter: int = Field(50, ge=1, le=1000, description="Lloyd iterations per K-means run at most.")
+    sample_px: int = Field(96, ge=50, le=20000, description="Pixels sampled (jittered, stratified) from the ROI to fit K-means and score silhouettes (silhouette is O(n^2)); every pixel is then labelled by its nearest centre.")
+    max_iter: int = Field(6, ge=1, le=1000, description="Lloyd iterations per K-means run at most; runs stop earlier once their centres move less than scikit-learn's tolerance.")
     seed: int = Field(0, description="Seed of the sampling and K-means++ initialisation, so a frame always gives the same answer.")
-    erode_kernel_px: int = Field(3, ge=1, le=15, description="Side of the square structuring element of the erosion (Eq. 2); 1 disables it.")
-    prune_spur_px: int = Field(5, ge=0, le=100, description="Skeleton branches shorter than this, ending in an endpoint, are pruned.")
+    stem_search_k: bool = Field(True, description="When the silhouette's k holds no piece scoring stem_min_score, search the clusterings of the other k too (edge.picking.stem). Off keeps the paper's single clustering.")
+    stem_min_score: float = Field(0.7, ge=-2.0, le=1.0, description="Stem-piece score (edge.picking.stem) that ends the search at the silhouette's k; below it the other k are searched too.")
+    erode_kernel_px: int = Field(3, ge=1, le=15, description="Side of the square structuring element of the erosion (Eq. 2); 1 disables it. A stem thinner than the kernel is thinned un-eroded.")
+    thin_eroded: bool = Field(False, description="Thin the eroded mask, as the paper does (a stem thinner than the kernel is then thinned un-eroded). Off by default: the skeleton comes from the stem's own mask and the erosion only selects the pixels for D1.")
+    thin_method: Literal["skimage", "zhang84"] = Field("skimage", description="Zhang-Suen deletion table: skimage's (equal to skimage.morphology.skeletonize(method='zhang')) or the one derived from the 1984 paper's conditions.")
+    prune_spur_px: int = Field(5, ge=0, le=100, description="Skeleton branches shorter than this, running from an endpoint to a junction, are pruned (the paper's endpoint judgement).")
     depth_window_mm: tuple[int, int] = Field((400, 1000), description="Depths kept as valid for D and D1, in millimetres (the paper's 400..1000 mm window).")
     secondary_k_mm: float = Field(215.68, gt=0, description="Reference value k of the secondary extraction: if |D1 - D| > k use D1 (paper Table 5: 215.68 mm).")
     secondary_k_rule: Literal["mean", "max"] = Field("mean", description="How calibrate-k summarises |D1 - D| into k: mean (paper section 3.3) or max (section 2.3.7).")
-    surface_to_axis: bool = Field(True, description="Move the point from the stem's visible surface to its axis by the radius estimated from the mask width.")
-    debug_dir: str | None = Field(None, description="When set, debug images of every step are written here (slow; never on the appliance).")
+    d1_statistic: Literal["mean", "median", "surface"] = Field("surface", description="How D1 summarises the valid depths under the eroded mask: mean (the paper), median, or surface (a line along the stem fitted with the depths seen through it trimmed away; edge.picking.depth.surface_depth).")
+    d1_source: Literal["eroded", "centre_line"] = Field("centre_line", description="Pixels whose depths make D1: the eroded stem mask (the paper) or the skeleton's main branch, the stem's centre line (the pixels least likely to mix stem and background). The centre line is also used where erosion leaves nothing.")
+    d1_half_rows_px: int | None = Field(None, ge=0, le=200, description="Take D1 only from mask pixels within this many rows of the picking point; unset uses the whole eroded mask (the paper).")
+    d1_trim_mm: float = Field(2.0, gt=0, le=100, description="For d1_statistic 'surface': a depth more than this behind the fitted line is dropped as seen through the stem.")
+    d_behind_mm: float | None = Field(3.0, gt=0, le=1000, description="Beyond the paper: a D more than this behind D1 is taken as seen through the stem and D1 is used. Unset applies the paper's k rule alone.")
+    surface_to_axis: bool = Field(True, description="Move the point from the stem's visible surface to its axis by the radius estimated from the mask width, the depth and fx.")
+    stem_radius_mm: tuple[float, float] | None = Field((1.0, 2.5), description="Range the estimated stem radius is clipped to before the surface-to-axis shift (peduncles are 2-5 mm thick); unset uses the estimate as it is.")
+    debug_dir: str | None = Field(None, description="When set, debug images of every step (like the paper's Fig. 8 and Fig. 9) are written here (slow; never on the appliance).")
 
     @model_validator(mode="after")
     def _ranges(self) -> PickingConfig:
         if self.k_min > self.k_max:
             raise ValueError(f"k_min ({self.k_min}) must be <= k_max ({self.k_max})")
+        if self.erode_kernel_px % 2 == 0:
+            raise ValueError(f"erode_kernel_px must be odd, got {self.erode_kernel_px}")
+        if self.stem_radius_mm is not None and not 0 <= self.stem_radius_mm[0] <= self.stem_radius_mm[1]:
+            raise ValueError(f"stem_radius_mm must be 0 <= min <= max, got {self.stem_radius_mm}")
         lo, hi = self.depth_window_mm
         if not 0 < lo < hi <= 65535:
             raise ValueError(f"depth_window_mm must be 0 < min < max <= 65535, got {self.depth_window_mm}")

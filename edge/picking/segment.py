@@ -1,0 +1,146 @@
+"""Step 2 of the picking path: cluster the ROI's pixels by colour (paper section 2.3.5).
+
+The ROI is converted to the configured feature space, a jittered stratified sample
+of its pixels is clustered by :func:`edge.picking.kmeans.cluster` (K-means++,
+``n_init`` restarts, k by the largest mean silhouette), and every pixel is labelled
+by its nearest centre.
+
+Feature spaces, measured with ``tomato-edge eval picking --feature-space`` on two
+sets of 600 synthetic stems (seeds 10000 and 20000), pick_success / share of picked
+stems within 2.5 mm in depth:
+
+===== =============== ===============
+space seeds 10000     seeds 20000
+===== =============== ===============
+bgr   0.838 / 0.762   0.817 / 0.758
+lab   0.817 / 0.792   0.833 / 0.764
+hsv   0.820 / 0.780   0.827 / 0.767
+===== =============== ===============
+
+The three are equal within the noise of 600 stems (about 1.5 points): the stem has
+the colour of what surrounds it, so no colour space separates it much better, and
+its shape does the rest (:mod:`edge.picking.stem`). ``lab`` is the default, for its
+slightly better depth agreement over the 1200 stems and because its distances follow
+perceived colour differences:
+
+* ``bgr``: the raw pixel values, as the paper clusters them.
+* ``lab``: CIE L*a*b* as OpenCV stores it in 8 bits; distances follow perceived
+  colour differences more closely than in BGR.
+* ``hsv``: the HSV cone ``(S cos H, S sin H, V)``. Hue is an angle, and the red of
+  ripe tomatoes sits where OpenCV's 0..179 hue wraps round, so plain (H, S, V) would
+  put two reds at opposite ends of the axis.
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from edge.picking import kmeans
+
+logger = logging.getLogger(__name__)
+
+FEATURE_SPACES = frozenset({"bgr", "lab", "hsv"})
+_HUE_TO_RAD = np.float32(np.pi / 90.0)   # OpenCV's 8-bit hue is 0..179 for 0..358 degrees
+
+
+@dataclass(frozen=True)
+class Segmentation:
+    """K-means result for one ROI.
+
+    ``features`` is (H*W, 3) float32 (kept to label other k without recomputing);
+    ``labels`` is (H, W) int32 for the chosen k.
+    """
+
+    shape: tuple[int, int]
+    features: np.ndarray
+    clustering: kmeans.Clustering
+    labels: np.ndarray
+
+    @functools.cached_property
+    def features_aug(self) -> np.ndarray:
+        """The features as columns with a row of ones, made once for every k labelled."""
+        return kmeans.augment(self.features)
+
+    def labels_for(self, k: int) -> np.ndarray:
+        """Labels of every pixel by the best centres found for ``k`` clusters."""
+        i = k - self.clustering.k_min
+        if k == self.clustering.k:
+            return self.labels
+        if not 0 <= i < len(self.clustering.centres_by_k):
+            raise ValueError(f"k={k} was not tried (tried {self.clustering.k_min}.."
+                             f"{self.clustering.k_min + len(self.clustering.centres_by_k) - 1})")
+        return kmeans.predict(self.features, self.clustering.centres_by_k[i],
+                              x_aug=self.features_aug).reshape(self.shape)
+
+
+def roi_features(roi_bgr: np.ndarray, *, space: str = "lab") -> np.ndarray:
+    """Pixel features of a BGR ROI, (H*W, 3) float32.
+
+    Parameters
+    ----------
+    roi_bgr : (H, W, 3) uint8
+    space : {"bgr", "lab", "hsv"}
+
+    Examples
+    --------
+    >>> px = np.array([[[0, 0, 255]]], np.uint8)       # pure red
+    >>> roi_features(px, space="hsv").round(1).tolist()
+    [[255.0, 0.0, 255.0]]
+    """
+    if space not in FEATURE_SPACES:
+        raise ValueError(f"space must be one of {sorted(FEATURE_SPACES)}, got {space!r}")
+    if roi_bgr.ndim != 3 or roi_bgr.shape[2] != 3 or roi_bgr.dtype != np.uint8:
+        raise ValueError(f"roi_bgr must be (H, W, 3) uint8, got {roi_bgr.shape} {roi_bgr.dtype}")
+    h, w = roi_bgr.shape[:2]
+    if space == "bgr":
+        return roi_bgr.reshape(h * w, 3).astype(np.float32)
+    if space == "lab":
+        return cv2.cvtColor(roi_bgr, cv2.COLOR_BGR2Lab).reshape(h * w, 3).astype(np.float32)
+    hsv = cv2.cvtColor(roi_bgr, cv2.COLOR_BGR2HSV).reshape(h * w, 3).astype(np.float32)
+    out = np.empty_like(hsv)
+    angle = hsv[:, 0] * _HUE_TO_RAD
+    np.multiply(hsv[:, 1], np.cos(angle), out=out[:, 0])
+    np.multiply(hsv[:, 1], np.sin(angle), out=out[:, 1])
+    out[:, 2] = hsv[:, 2]
+    return out
+
+
+def segment(roi_bgr: np.ndarray, *, space: str = "lab", k_min: int = 2, k_max: int = 6,
+            n_init: int = 10, sample_px: int = 96, max_iter: int = 6, seed: int = 0) -> Segmentation:
+    """Cluster a ROI's pixels and label every pixel (paper section 2.3.5).
+
+    Parameters
+    ----------
+    roi_bgr : (H, W, 3) uint8
+    space : {"bgr", "lab", "hsv"}
+        Feature space, see the module notes.
+    k_min, k_max, n_init, max_iter : int
+        As :func:`edge.picking.kmeans.cluster`.
+    sample_px : int
+        Pixels sampled for the fit and the silhouettes.
+    seed : int
+        Seed of the sample offsets and the K-means++ draws.
+
+    Returns
+    -------
+    Segmentation
+
+    Examples
+    --------
+    >>> roi = np.zeros((8, 8, 3), np.uint8); roi[:, 3:5] = (40, 160, 60)
+    >>> s = segment(roi, k_max=3)
+    >>> s.clustering.k, int((s.labels == s.labels[0, 4]).sum())
+    (2, 16)
+    """
+    h, w = roi_bgr.shape[:2]
+    feats = roi_features(roi_bgr, space=space)
+    u_sample, u_init = kmeans.random_table(seed, sample_px, n_init, k_max)
+    x = feats[kmeans.sample_indices(h * w, sample_px, u_sample)]
+    cl = kmeans.cluster(x, k_min=k_min, k_max=k_max, n_init=n_init, max_iter=max_iter, u_init=u_init)
+    labels = kmeans.predict(feats, cl.centres).reshape(h, w)
+    return Segmentation((h, w), feats, cl, labels)

@@ -1,0 +1,183 @@
+"""Step 2b of the picking path: which cluster, and which piece of it, is the stem.
+
+The paper keeps "the stem cluster" without saying how it is found. Colour alone
+cannot say it: the peduncle has the green of the vine it grows from, of the rachis
+it leads to, of the leaves and of the foliage behind. Its shape can, because the
+detector's box is the stem's own bounding box:
+
+* the stem runs through the box from its top edge to its bottom edge and from its
+  left edge to its right edge, so its piece covers the box's full height and width;
+* it is thin, so it fills little of the box;
+* it crosses the box's horizontal centre line near the box's vertical centre line
+  (exactly there for a straight stem, within about an eighth of its length for a
+  bent one).
+
+Every 8-connected piece of every cluster, clipped to the box, is scored
+
+    S = (h / H) (w / W) - A / (H W) - 0.5 |u_x - u_c| / W - 0.5 |v_x - v_c| / H
+
+with (w, h, A) its extent and area, (W, H) the box's, (u_c, v_c) the box centre and
+(u_x, v_x) the piece's pixel nearest the centre on (or nearest to) the centre row.
+The weights were set on synthetic scenes (seeds 200-349 and 1000-1099, not those of the
+evaluation); a logistic-regression score over fourteen such features did no better.
+
+The clustering of the k with the best silhouette is searched first, as the paper
+keeps it. When its best piece scores below ``min_score`` (typically because at
+that k the stem shares its cluster with the vine or a leaf beside it), the other k
+are searched in order of falling silhouette and the first good piece is taken, or
+else the best piece of all. ``tomato-edge eval picking`` reports how often that
+happens (``k_fallback``).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from edge.picking.segment import Segmentation
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class StemChoice:
+    """The piece chosen as the stem: its mask (ROI-sized bool), where it came from, its score."""
+
+    mask: np.ndarray
+    k: int
+    cluster: int
+    score: float
+    k_fallback: bool
+
+
+def _piece_scores(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
+                  centre_row: float, centre_col: float, min_area_px: int):
+    """Scores of every piece of every label in the box, as arrays (see :func:`score_pieces`)."""
+    c0, r0, c1, r1 = box
+    bh, bw = r1 - r0, c1 - c0
+    if bh <= 0 or bw <= 0:
+        return None
+    sub = np.ascontiguousarray(labels[r0:r1, c0:c1], dtype=np.int32)
+    v_c = int(np.floor(centre_row + 0.5)) - r0
+    dist_col = np.abs(np.arange(bw) - (centre_col - c0))
+    stats_all, du_all, owner, comps = [], [], [], []
+    for lab in range(n_labels):
+        m = cv2.compare(sub, lab, cv2.CMP_EQ)
+        n, comp, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
+        if n <= 1:
+            continue
+        # Nearest column to the centre of every piece on the centre row, in one pass.
+        du_row = np.full(n, np.inf)
+        if 0 <= v_c < bh:
+            np.minimum.at(du_row, comp[v_c], dist_col)
+        stats_all.append(stats[1:])
+        du_all.append(du_row[1:])
+        owner.append(np.full(n - 1, len(comps)))
+        comps.append((lab, comp))
+    if not comps:
+        return None
+    st = np.concatenate(stats_all).astype(np.float64)
+    du = np.concatenate(du_all)
+    own = np.concatenate(owner)
+    ids = np.concatenate([np.arange(1, len(d) + 1) for d in du_all])
+    x, y, w, h, area = st.T
+    on_row = np.isfinite(du)
+    # Pieces off the centre row: how far their extent is from the row, and how far their
+    # nearest column is from the centre column.
+    dv = np.where(on_row, 0.0, np.maximum(np.maximum(y - v_c, v_c - (y + h - 1)), 1.0))
+    du = np.where(on_row, du, np.maximum(np.maximum(x - (centre_col - c0), (centre_col - c0) - (x + w - 1)), 0.0))
+    score = (h / bh) * (w / bw) - area / float(bh * bw) - 0.5 * du / bw - 0.5 * dv / bh
+    score[area < min_area_px] = -np.inf
+    return score, own, ids, comps
+
+
+def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
+                 centre_row: float, centre_col: float, *, min_area_px: int = 4):
+    """Score every 8-connected piece of every label inside the box.
+
+    Parameters
+    ----------
+    labels : (H, W) int
+        Cluster label of each ROI pixel.
+    n_labels : int
+        Number of labels.
+    box : (c0, r0, c1, r1)
+        The detection box in ROI pixels, ``c1`` and ``r1`` exclusive.
+    centre_row, centre_col : float
+        Box centre lines in ROI pixel coordinates.
+    min_area_px : int
+        Smaller pieces are specks and are not scored.
+
+    Returns
+    -------
+    list of (score, label, piece_id, piece_labels)
+        ``piece_labels`` is the (h, w) int32 component image of that label inside the
+        box (shared by the pieces of one label); best first.
+
+    Examples
+    --------
+    >>> lab = np.zeros((10, 10), np.int32); lab[np.arange(10), np.arange(10)] = 1
+    >>> best = score_pieces(lab, 2, (0, 0, 10, 10), 4.5, 4.5)[0]
+    >>> int(best[1]), round(float(best[0]), 2)
+    (1, 0.88)
+    """
+    res = _piece_scores(labels, n_labels, box, centre_row, centre_col, min_area_px)
+    if res is None:
+        return []
+    score, own, ids, comps = res
+    order = np.argsort(-score, kind="stable")
+    return [(float(score[i]), comps[own[i]][0], int(ids[i]), comps[own[i]][1])
+            for i in order if np.isfinite(score[i])]
+
+
+def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: float,
+                centre_col: float, *, min_score: float = 0.7, min_area_px: int = 4) -> StemChoice | None:
+    """Choose the stem's piece (see the module notes for the rule).
+
+    Parameters
+    ----------
+    seg : Segmentation
+    box : (c0, r0, c1, r1)
+        The detection box in ROI pixels.
+    centre_row, centre_col : float
+        Box centre lines in ROI pixel coordinates.
+    min_score : float
+        A piece scoring at least this ends the search over k.
+    min_area_px : int
+        Pieces smaller than this are ignored.
+
+    Returns
+    -------
+    StemChoice or None
+        None when no cluster has a piece inside the box.
+    """
+    cl = seg.clustering
+    if cl.k < 2:
+        return None
+    sil = np.nan_to_num(np.asarray(cl.silhouettes, dtype=np.float64), nan=-np.inf)
+    ks = [cl.k] + [cl.k_min + int(i) for i in np.argsort(-sil, kind="stable")
+                   if cl.k_min + int(i) != cl.k and np.isfinite(sil[i])]
+    best = None
+    for k in ks:
+        res = _piece_scores(seg.labels_for(k), k, box, centre_row, centre_col, min_area_px)
+        if res is None:
+            continue
+        score, own, ids, comps = res
+        i = int(np.argmax(score))
+        if not np.isfinite(score[i]):
+            continue
+        top = (float(score[i]), comps[own[i]][0], int(ids[i]), comps[own[i]][1])
+        if best is None or top[0] > best[1][0]:
+            best = (k, top)
+        if top[0] >= min_score:
+            break
+    if best is None:
+        return None
+    k, (score, lab, piece, comp) = best
+    c0, r0, c1, r1 = box
+    mask = np.zeros(seg.shape, bool)
+    mask[r0:r1, c0:c1] = comp == piece
+    return StemChoice(mask, k, lab, float(score), k != cl.k)

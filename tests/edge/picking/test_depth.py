@@ -1,0 +1,115 @@
+"""Secondary extraction (paper section 2.3.7) and the calibration of k (section 3.3, Table 5)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from edge.picking.depth import (
+    calibrate_k,
+    d1_estimate,
+    secondary_extraction,
+    surface_depth,
+    valid_depths,
+)
+
+# Paper Table 5: original depth D and mean depth D1 of ten stems with complete depth, mm.
+TABLE5_D = [526.32, 472.83, 589.73, 610.52, 565.33, 723.46, 534.65, 582.76, 631.78, 574.39]
+TABLE5_D1 = [306.73, 298.36, 341.84, 405.79, 364.91, 477.90, 321.50, 351.02, 425.69, 361.25]
+TABLE5_DIFF = [219.59, 174.47, 247.89, 204.73, 200.42, 245.56, 213.15, 231.74, 206.09, 213.14]
+WINDOW = (400, 1000)
+
+
+def test_table5_arithmetic():
+    assert np.allclose(np.abs(np.subtract(TABLE5_D1, TABLE5_D)), TABLE5_DIFF, atol=0.005)
+    mean = calibrate_k(TABLE5_D, TABLE5_D1, rule="mean")
+    assert round(mean["mean_mm"], 2) == 215.68 and mean["k_mm"] == 215.68
+    assert round(mean["min_mm"], 2) == 174.47 and round(mean["max_mm"], 2) == 247.89
+    assert calibrate_k(TABLE5_D, TABLE5_D1, rule="max")["k_mm"] == 247.89
+    assert mean["n"] == 10
+
+
+def test_table5_stems_take_d1_with_the_papers_k():
+    # Every Table 5 stem differs by more than k = 215.68 except those at or below it.
+    sources = [secondary_extraction(d, np.array([d1]), k_mm=215.68, window_mm=(0, 1000)).source
+               for d, d1 in zip(TABLE5_D, TABLE5_D1, strict=True)]
+    assert sources == ["D1" if diff > 215.68 else "D" for diff in TABLE5_DIFF]
+
+
+@pytest.mark.parametrize("d, n1, expected_source, expected_depth", [
+    (600.0, [598.0, 602.0], "D", 600.0),            # D agrees with D1: D
+    (900.0, [600.0, 610.0], "D1", 605.0),           # D 295 mm behind D1 (> k): D1
+    (0.0, [600.0, 610.0], "D1", 605.0),             # D is a hole: D1
+    (1200.0, [990.0, 996.0], "D1", 993.0),          # D outside the window, though |D1 - D| < k: D1
+    (350.0, [420.0, 430.0], "D1", 425.0),           # D nearer than the window: D1
+    (650.0, [], "D", 650.0),                        # no valid depth under the mask: D alone
+])
+def test_secondary_extraction_rule(d, n1, expected_source, expected_depth):
+    r = secondary_extraction(d, np.array(n1, np.float32), k_mm=215.68, window_mm=WINDOW)
+    assert r.source == expected_source and r.depth_mm == pytest.approx(expected_depth)
+    assert r.reason == ""
+
+
+def test_no_valid_depth_gives_no_depth_and_a_reason():
+    r = secondary_extraction(0.0, np.array([], np.float32), k_mm=215.68, window_mm=WINDOW)
+    assert r.depth_mm is None and r.source is None and "no valid depth" in r.reason
+
+
+def test_d_behind_rule_catches_a_near_background_the_k_rule_keeps():
+    n1 = np.array([600.0, 601.0, 599.0])
+    paper = secondary_extraction(640.0, n1, k_mm=215.68, window_mm=WINDOW)
+    strict = secondary_extraction(640.0, n1, k_mm=215.68, window_mm=WINDOW, d_behind_mm=3.0)
+    assert paper.source == "D" and strict.source == "D1" and strict.depth_mm == pytest.approx(600.0)
+    # A D nearer than D1 is never "seen through".
+    assert secondary_extraction(590.0, n1, k_mm=215.68, window_mm=WINDOW, d_behind_mm=3.0).source == "D"
+
+
+@pytest.mark.parametrize("kw, match", [
+    ({"k_mm": 0.0}, "k_mm"),
+    ({"k_mm": 10.0, "d1_statistic": "mode"}, "'mode'"),
+])
+def test_secondary_extraction_rejects(kw, match):
+    with pytest.raises(ValueError, match=match):
+        secondary_extraction(600.0, np.array([600.0]), window_mm=WINDOW, **kw)
+
+
+def test_valid_depths_keep_the_window_under_the_mask():
+    d = np.array([[0, 399, 400], [1000, 1001, 700]], np.uint16)
+    m = np.array([[1, 1, 1], [1, 1, 0]], bool)
+    assert valid_depths(d, m, WINDOW).tolist() == [400.0, 1000.0]
+    with pytest.raises(ValueError, match="same shape"):
+        valid_depths(d, m[:1], WINDOW)
+
+
+def test_d1_statistics():
+    z = np.array([600.0, 602.0, 604.0, 900.0])
+    assert d1_estimate(z) == pytest.approx(676.5)
+    assert d1_estimate(z, statistic="median") == pytest.approx(603.0)
+    assert d1_estimate(np.array([])) is None
+    with pytest.raises(ValueError, match="s_px"):
+        d1_estimate(z, statistic="surface")
+
+
+def test_surface_depth_follows_a_leaning_stem_and_drops_what_is_behind():
+    s = np.arange(-10.0, 11.0)
+    z = 700.0 + 0.8 * s                        # the stem leans towards the camera
+    rng = np.random.default_rng(0)
+    seen_through = rng.random(s.size) < 0.6
+    z_obs = np.where(seen_through, z + rng.uniform(15, 300, s.size), z)
+    assert surface_depth(z_obs, s) == pytest.approx(700.0, abs=0.05)
+    # The plain mean is pulled far behind.
+    assert np.mean(z_obs) > 720
+
+
+def test_surface_depth_with_one_point_or_no_spread():
+    assert surface_depth(np.array([612.0]), np.array([3.0])) == 612.0
+    assert surface_depth(np.array([600.0, 604.0]), np.array([0.0, 0.0])) == pytest.approx(602.0)
+
+
+def test_calibrate_k_rejects():
+    with pytest.raises(ValueError, match="rule"):
+        calibrate_k([1.0], [2.0], rule="median")
+    with pytest.raises(ValueError, match="non-empty"):
+        calibrate_k([], [], rule="mean")
+    with pytest.raises(ValueError, match="equal-length"):
+        calibrate_k([1.0, 2.0], [2.0], rule="mean")
