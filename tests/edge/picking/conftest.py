@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def sim_scenes():
     """A few synthetic scenes with labelled stems; skips when edge.sim.scene is missing."""
     try:
