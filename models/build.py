@@ -11,9 +11,10 @@ import logging
 from dataclasses import dataclass
 from pathlib import Path
 
+import torch
+
 # Imported for its side effect as well: it registers C2f_Faster and MLCA with ultralytics.
 import tomato_edge_models.fastmlca  # noqa: F401
-import torch
 from tomato_edge_models.archs import arch_yaml
 
 logger = logging.getLogger(__name__)

@@ -26,9 +26,10 @@ import math
 
 import torch
 import torch.nn.functional as F
-from tomato_edge_models.archs import MLCA_IMGSZ_MULTIPLE
 from torch import nn
 from ultralytics.nn.modules import C2f, Conv
+
+from tomato_edge_models.archs import MLCA_IMGSZ_MULTIPLE
 
 logger = logging.getLogger(__name__)
 

@@ -144,6 +144,7 @@ def register() -> None:
     # Checked on every call, even once patched: a wrong version must never pass quietly.
     version = check_ultralytics_version()
     import torch
+
     from tomato_edge_models import fastmlca
 
     tasks = importlib.import_module("ultralytics.nn.tasks")

@@ -16,9 +16,9 @@ import os
 from pathlib import Path
 
 import yaml
-from tomato_edge_models.archs import ARCHS, arch_yaml, check_imgsz, imgsz_multiple
 
 from edge.errors import ConfigError
+from tomato_edge_models.archs import ARCHS, arch_yaml, check_imgsz, imgsz_multiple
 
 logger = logging.getLogger(__name__)
 
@@ -209,15 +209,24 @@ def main(args: argparse.Namespace) -> int:
     import torch
 
     torch.set_num_threads(threads)
+    from ultralytics import YOLO
+
     import tomato_edge_models.fastmlca  # noqa: F401 - registers C2f_Faster and MLCA
     from tomato_edge_tools._ultralytics_trainer import StemTrainer
-    from ultralytics import YOLO
 
     overrides = _overrides(args, data, name)
     overrides.update(_extra_hyp(args.hyp))
     if resume is not None:
         logger.info("resuming %s", resume)
         model = YOLO(str(resume), task="detect")
+        # ultralytics lets imgsz, batch, device and close_mosaic given on resume override
+        # the run's own; pass only what was asked for, or this command's defaults (batch
+        # 64, say) would silently change an interrupted run.
+        keep = {"data", "project", "name", "exist_ok", "plots"}
+        overrides = {k: v for k, v in overrides.items() if k in keep}
+        overrides.update(_extra_hyp(args.hyp))
+        if args.device is not None:
+            overrides["device"] = args.device
         overrides["resume"] = str(resume)
     else:
         logger.info("training %s (%s) at %d px for %d epochs, batch %d, seed %d",

@@ -3,6 +3,7 @@
 import re
 
 import pytest
+
 import tomato_edge_models
 from tomato_edge_models import ARCHS, MLCA_IMGSZ_MULTIPLE, arch_yaml, check_imgsz, imgsz_multiple
 

@@ -5,11 +5,12 @@ import pytest
 torch = pytest.importorskip("torch")
 pytest.importorskip("ultralytics")
 
+from ultralytics.nn.modules import SPPF, C2f, Detect  # noqa: E402
+from ultralytics.nn.tasks import guess_model_scale, yaml_model_load  # noqa: E402
+
 from tomato_edge_models import ARCHS, arch_yaml  # noqa: E402
 from tomato_edge_models.build import build_model, complexity  # noqa: E402
 from tomato_edge_models.fastmlca import MLCA, C2f_Faster  # noqa: E402
-from ultralytics.nn.modules import SPPF, C2f, Detect  # noqa: E402
-from ultralytics.nn.tasks import guess_model_scale, yaml_model_load  # noqa: E402
 
 pytestmark = pytest.mark.train
 

@@ -9,8 +9,9 @@ torch = pytest.importorskip("torch")
 pytest.importorskip("ultralytics")
 
 import torch.nn.functional as F  # noqa: E402
-from tomato_edge_models.fastmlca import MLCA, C2f_Faster, FasterBlock, PConv, eca_kernel_size  # noqa: E402
 from ultralytics.nn.modules import Bottleneck, C2f  # noqa: E402
+
+from tomato_edge_models.fastmlca import MLCA, C2f_Faster, FasterBlock, PConv, eca_kernel_size  # noqa: E402
 
 pytestmark = pytest.mark.train
 

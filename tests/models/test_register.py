@@ -9,12 +9,13 @@ import pytest
 pytest.importorskip("torch")
 ultralytics = pytest.importorskip("ultralytics")
 
+from ultralytics.nn import tasks  # noqa: E402
+
 from tomato_edge_models import (  # noqa: E402
     arch_yaml,  # noqa: E402
     fastmlca,
     register,
 )
-from ultralytics.nn import tasks  # noqa: E402
 
 pytestmark = pytest.mark.train
 

@@ -4,10 +4,10 @@ import subprocess
 import sys
 
 import pytest
-from tomato_edge_tools import train
 
 from edge import cli
 from edge.errors import ConfigError
+from tomato_edge_tools import train
 
 
 def _parse(*argv):

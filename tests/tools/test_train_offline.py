@@ -16,8 +16,9 @@ import ultralytics.engine.trainer as trainer_mod  # noqa: E402
 import ultralytics.utils.callbacks as callbacks_pkg  # noqa: E402
 import ultralytics.utils.plotting as plotting  # noqa: E402
 import ultralytics.utils.torch_utils as torch_utils  # noqa: E402
-from tomato_edge_tools import _ultralytics_offline as offline  # noqa: E402
 from ultralytics.utils.events import events  # noqa: E402
+
+from tomato_edge_tools import _ultralytics_offline as offline  # noqa: E402
 
 pytestmark = pytest.mark.train
 
