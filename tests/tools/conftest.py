@@ -87,6 +87,13 @@ def copy_artefact():
 
 
 @pytest.fixture(scope="session")
+def rectangles_dataset():
+    """The maker of the rectangles data set, for tests that need one of their own size."""
+    pytest.importorskip("cv2")
+    return make_rectangles_dataset
+
+
+@pytest.fixture(scope="session")
 def tiny_data(tmp_path_factory) -> Path:
     """data.yaml of the rectangles data set (32 train, 16 val images)."""
     pytest.importorskip("cv2")

@@ -12,7 +12,6 @@ import subprocess
 import sys
 import textwrap
 
-import numpy as np
 import pytest
 
 # Before ultralytics is first imported, in case this module is collected first.
@@ -27,30 +26,6 @@ from edge import cli  # noqa: E402
 pytestmark = [pytest.mark.train, pytest.mark.slow]
 
 IMGSZ = 160
-
-
-def _make_dataset(root, n_train=12, n_val=4, width=IMGSZ, height=96, seed=0):
-    """Bright rectangles (class 0, "stem") on dark noise, with YOLO labels."""
-    rng = np.random.default_rng(seed)
-    for split, count in (("train", n_train), ("val", n_val)):
-        (root / "images" / split).mkdir(parents=True)
-        (root / "labels" / split).mkdir(parents=True)
-        for i in range(count):
-            img = rng.integers(0, 60, (height, width, 3), dtype=np.uint8)
-            rows = []
-            for _ in range(int(rng.integers(1, 4))):
-                w = int(rng.integers(width // 10, width // 3))
-                h = int(rng.integers(height // 6, height // 2))
-                x0, y0 = int(rng.integers(0, width - w)), int(rng.integers(0, height - h))
-                colour = tuple(int(c) for c in rng.integers(120, 255, 3))
-                cv2.rectangle(img, (x0, y0), (x0 + w - 1, y0 + h - 1), colour, -1)
-                rows.append(f"0 {(x0 + w / 2) / width:.6f} {(y0 + h / 2) / height:.6f} "
-                            f"{w / width:.6f} {h / height:.6f}")
-            cv2.imwrite(str(root / "images" / split / f"{i:02d}.png"), img)
-            (root / "labels" / split / f"{i:02d}.txt").write_text("\n".join(rows) + "\n")
-    data = root / "data.yaml"
-    data.write_text(f"path: {root}\ntrain: images/train\nval: images/val\nnames:\n  0: stem\n")
-    return data
 
 
 @pytest.fixture
@@ -105,8 +80,9 @@ def _last_json(text):
     raise AssertionError(f"no JSON summary in output:\n{text[-2000:]}")
 
 
-def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, interrupt_after_first_epoch):
-    data = _make_dataset(tmp_path / "data")
+def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, interrupt_after_first_epoch,
+                                        rectangles_dataset):
+    data = rectangles_dataset(tmp_path / "data", n_train=12, n_val=4, width=IMGSZ, height=96)
     project = tmp_path / "runs"
     argv = [
         "model", "train", "--data", str(data), "--arch", "fastmlca-n", "--imgsz", str(IMGSZ),
