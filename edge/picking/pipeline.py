@@ -16,8 +16,8 @@ Where the defaults depart from the paper (each is one setting away, and
   (``stem_search_k``; see :mod:`edge.picking.stem`);
 * the skeleton comes from the stem's piece itself, not from its eroded mask
   (``thin_eroded``): stems are 1 to 8 px wide, and a 3x3 erosion breaks most of them;
-* D1 is read along the stem's centre line and fitted as a line along the stem with
-  the depths seen through the stem trimmed away (``d1_source``, ``d1_statistic``),
+* D1 is read from the stem's whole piece, un-eroded, and fitted as a line along the
+  stem with the depths seen through it trimmed away (``d1_source``, ``d1_statistic``),
   and a D lying more than ``d_behind_mm`` behind D1 is taken as seen through: the
   paper's mean of the whole mask mixes the stem with the background that thin stems
   let through, and its k of 215.68 mm only catches a background that far behind;
@@ -137,10 +137,11 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     dbg.update(rule=point.rule)
 
     # Step 5: depth by secondary extraction (section 2.3.7): D at the point, D1 from
-    # the valid depths under the eroded mask (under the centre line where erosion
-    # left nothing), optionally only near the point.
+    # the valid depths under the eroded mask (the paper), the centre line or the
+    # stem's whole piece (the centre line where the choice is empty), optionally
+    # only near the point.
     depth_roi = frame.depth_mm[r0:r1, c0:c1]
-    d1_mask = eroded if pc.d1_source == "eroded" else main
+    d1_mask = {"eroded": eroded, "centre_line": main, "stem_mask": choice.mask}[pc.d1_source]
     if not d1_mask.any():
         d1_mask = main
     if pc.d1_half_rows_px is not None:

@@ -128,12 +128,18 @@ def stem_width_px(mask: np.ndarray, skeleton: np.ndarray, u: int, v: int, *, hal
                   direction: tuple[float, float] | None = None) -> float:
     """Width of the stem across its direction at skeleton pixel (u, v), in pixels.
 
-    The direction comes from :func:`stem_direction`; the mask's run through the
-    point along the row and along the column are chords of the stem, and
-    ``chord * |sin|`` of the angle between the chord and the stem gives the width.
-    The shorter estimate wins (a chord nearly parallel to the stem says little).
+    The mask's area in a strip across the stem, divided by the strip's length along
+    the stem: for a band of width W, a strip of length L holds W * L pixels at any
+    angle. The strip runs ``half_window_px - 1`` pixels either side of the point along
+    the direction (from :func:`stem_direction`, or ``direction`` when already known),
+    shortened to where the skeleton near the axis actually runs (a stem ending inside
+    the strip), and reaches ``half_window_px`` pixels across it, so a neighbour merged
+    into the mask further away is not counted.
 
-    ``direction`` may be passed when already known.
+    This replaced a chord estimate (a run of the row or column through the point,
+    times the sine of its angle to the stem): one ragged mask edge or a direction a
+    few degrees off halves a chord, and on 300 synthetic stems (seeds from 10000) the
+    radius was then off by more than 0.75 mm for 35 % of the stems, against 27 % here.
 
     Returns 0.0 when the point is not on the mask.
 
@@ -149,14 +155,19 @@ def stem_width_px(mask: np.ndarray, skeleton: np.ndarray, u: int, v: int, *, hal
         return 0.0
     if direction is None:
         direction = stem_direction(skeleton, u, v, half_window_px=half_window_px)
-    tx, ty = abs(direction[0]), abs(direction[1])
-    row = mask[v]
-    left = u - (np.flatnonzero(~row[:u][::-1])[:1].tolist() or [u])[0]
-    right = u + (np.flatnonzero(~row[u + 1:])[:1].tolist() or [w - u - 1])[0]
-    col = mask[:, u]
-    up = v - (np.flatnonzero(~col[:v][::-1])[:1].tolist() or [v])[0]
-    down = v + (np.flatnonzero(~col[v + 1:])[:1].tolist() or [h - v - 1])[0]
-    chord_row = float(right - left + 1)
-    chord_col = float(down - up + 1)
-    # A row chord crosses a stem of direction (tx, ty) at |sin| = ty, a column chord at tx.
-    return float(min(chord_row * ty if ty > 1e-3 else np.inf, chord_col * tx if tx > 1e-3 else np.inf))
+    tx, ty = float(direction[0]), float(direction[1])
+    hw = int(half_window_px)
+    r0, r1 = max(v - hw - 1, 0), min(v + hw + 2, h)
+    c0, c1 = max(u - hw - 1, 0), min(u + hw + 2, w)
+    rows, cols = np.nonzero(mask[r0:r1, c0:c1])
+    x, y = cols + (c0 - u), rows + (r0 - v)
+    along, across = x * tx + y * ty, y * tx - x * ty
+    srows, scols = np.nonzero(skeleton[r0:r1, c0:c1])
+    xs, ys = scols + (c0 - u), srows + (r0 - v)
+    s_along, s_across = xs * tx + ys * ty, ys * tx - xs * ty
+    on_axis = np.abs(s_across) <= 2.0
+    reach = hw - 1.0
+    lo = max(-reach, float(s_along[on_axis].min())) if on_axis.any() else 0.0
+    hi = min(reach, float(s_along[on_axis].max())) if on_axis.any() else 0.0
+    inside = (along >= lo - 0.5) & (along <= hi + 0.5) & (np.abs(across) <= hw)
+    return float(np.count_nonzero(inside)) / (hi - lo + 1.0)

@@ -79,3 +79,25 @@ def test_direction_and_width_across_the_stem(angle_deg):
 def test_width_off_the_mask_is_zero():
     m = np.zeros((9, 9), bool)
     assert stem_width_px(m, m, 4, 4) == 0.0
+
+
+def test_width_ignores_a_neighbour_merged_beside_the_stem():
+    import cv2
+    mask = np.zeros((41, 41), np.uint8)
+    cv2.line(mask, (10, 0), (30, 40), 1, 3)            # leaning, 4.9 px across
+    true_width = mask[5:35].sum() / (30 * np.hypot(20, 40) / 40)   # area over length
+    skel = np.zeros_like(mask)
+    cv2.line(skel, (10, 0), (30, 40), 1, 1)
+    alone = stem_width_px(mask.astype(bool), skel.astype(bool), 20, 20)
+    mask[:, 30:] = 1                                    # a leaf of the same cluster, joined below
+    merged = stem_width_px(mask.astype(bool), skel.astype(bool), 20, 20)
+    assert alone == pytest.approx(true_width, abs=0.3)
+    assert merged == pytest.approx(alone, abs=0.3)
+
+
+def test_width_where_the_stem_ends_near_the_point():
+    m = np.zeros((30, 30), bool)
+    m[10:30, 12:15] = True                              # 3 px wide, starts 2 rows above the point
+    s = np.zeros_like(m)
+    s[10:30, 13] = True
+    assert stem_width_px(m, s, 13, 12) == pytest.approx(3.0, abs=0.35)
