@@ -14,7 +14,9 @@ limited to one thread before NumPy loads):
 Each ROI is timed ``--repeat`` times per path and its best time is kept (the
 machine's other load only ever adds time); p50 and p95 are over the ROIs. The JSON
 also says how often the two paths chose the same k and the IoU of their stem
-masks. The last line on stdout is one JSON object.
+masks, and where the lean path's time goes (``lean_steps_ms_p50``: segmentation,
+choice of the stem's piece, thinning and point, depth and geometry). The last line
+on stdout is one JSON object.
 """
 
 from __future__ import annotations
@@ -127,10 +129,13 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
 
     T = geometry.check_rigid(config.geometry.T_base_cam)
     lean_ms, ref_ms, lean_cpu, ref_cpu, same_k, ious = [], [], [], [], [], []
+    steps: dict[str, list[float]] = {}
     for frame, box in tqdm(rois, file=sys.stderr, disable=not progress, desc="bench picking", unit="roi"):
-        t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T), repeat)
+        t, c, res = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T), repeat)
         lean_ms.append(t)
         lean_cpu.append(c)
+        for name, ms in res.debug.get("t_steps_ms", {}).items():
+            steps.setdefault(name, []).append(ms)
         if not reference:
             continue
         t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T, segment_fn=reference_segment,
@@ -158,6 +163,8 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
         "reference_ms_p95": pct(ref_ms, 95),
         "speedup_p50": round(pct(ref_ms, 50) / pct(lean_ms, 50), 1) if ref_ms else None,
         "lean_cpu_ms_p50": pct(lean_cpu, 50),
+        # Per step, from the last lean run of each ROI that reached a depth.
+        "lean_steps_ms_p50": {name: pct(v, 50) for name, v in steps.items()},
         "lean_cpu_ms_p95": pct(lean_cpu, 95),
         "reference_cpu_ms_p50": pct(ref_cpu, 50),
         "same_k_as_reference": round(float(np.mean(same_k)), 4) if same_k else None,

@@ -77,6 +77,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     -------
     PickResult
     """
+    t_start = time.perf_counter()
     pc = config.picking
     box = tuple(float(b) for b in box_xyxy_px)
     dbg: dict = {}
@@ -99,6 +100,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     # Step 2: segmentation and the stem's piece (section 2.3.5).
     seg = (segment_fn or segment)(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max, n_init=pc.n_init,
                   sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
+    t_segment = time.perf_counter()
     dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
     choice = select_stem(seg, (bc0, br0, bc1, br1), v_c, u_c,
                          min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
@@ -109,6 +111,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         reason = ("the ROI has a single colour" if seg.clustering.k < 2
                   else "no cluster has a piece inside the box")
         return _fail(PickStatus.NO_STEM_PIXELS, box, score, reason, dbg)
+    t_select = time.perf_counter()
     dbg.update(stem_k=choice.k, stem_score=round(choice.score, 4), k_fallback=choice.k_fallback)
 
     # Step 3: erosion (Eq. 2), thinning and pruning (section 2.3.5). The paper thins
@@ -134,6 +137,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     if point is None:
         return _fail(PickStatus.NO_SKELETON, box, score, "nothing left of the stem after erosion and thinning", dbg)
     u_px, v_px = c0 + point.u, r0 + point.v
+    t_thin = time.perf_counter()
     dbg.update(rule=point.rule)
 
     # Step 5: depth by secondary extraction (section 2.3.7): D at the point, D1 from
@@ -190,6 +194,10 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     common = dict(uv_px=(float(u_px), float(v_px)), depth_mm=float(dres.depth_mm), depth_source=dres.source,
                   rule=point.rule)
     geo = config.geometry
+    t_end = time.perf_counter()
+    # Where the time goes, for `tomato-edge bench picking` (perf_counter costs ~0.1 us).
+    dbg["t_steps_ms"] = {"segment": (t_segment - t_start) * 1e3, "select": (t_select - t_segment) * 1e3,
+                         "thin_point": (t_thin - t_select) * 1e3, "depth_geometry": (t_end - t_thin) * 1e3}
     if not geometry.in_envelope(base, geo.envelope_min_mm, geo.envelope_max_mm):
         return _fail(PickStatus.OUTSIDE_ENVELOPE, box, score,
                      f"point {tuple(round(x, 1) for x in base)} mm is outside the work envelope", dbg, **common)

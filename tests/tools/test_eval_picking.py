@@ -52,6 +52,10 @@ def test_bench_picking_json(capsys):
     assert d["reference_ms_p50"] > 0 and d["speedup_p50"] == pytest.approx(
         d["reference_ms_p50"] / d["lean_ms_p50"], rel=0.05)
     assert 0.0 <= d["same_k_as_reference"] <= 1.0
+    steps = d["lean_steps_ms_p50"]
+    assert set(steps) == {"segment", "select", "thin_point", "depth_geometry"}
+    assert all(v > 0 for v in steps.values())
+    assert sum(steps.values()) <= d["lean_ms_p95"] * 1.5   # parts of the whole, from other runs
 
 
 def test_calibrate_k_synthetic(capsys):
