@@ -20,6 +20,14 @@ with (w, h, A) its extent and area, (W, H) the box's, (u_c, v_c) the box centre 
 (u_x, v_x) the piece's pixel nearest the centre on (or nearest to) the centre row.
 The weights were set on synthetic scenes (seeds 200-349 and 1000-1099, not those of the
 evaluation); a logistic-regression score over fourteen such features did no better.
+Neither did, on 400 held-out stems (seeds from 30000, all pieces of all k, trained
+on 800 stems from seed 200): logistic regression or gradient boosting over 18
+features that add the distance to the box's diagonals, colour contrast with the
+box and the piece's depth against the box's (the chosen piece's point lay on the
+stem for 0.905 to 0.918 of the stems, against 0.910 with S); nor a penalty on the
+distance to the diagonals in S, pieces made of two clusters' union, or pieces with
+their blobs opened away (each within +-1.5 points of pick_success, the noise of
+300 stems).
 
 The clustering of the k with the best silhouette is searched first, as the paper
 keeps it. When its best piece scores below ``min_score`` (typically because at
