@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from edge.detect.openvino_telemetry import disable_openvino_telemetry
+
 logger = logging.getLogger(__name__)
 
 FRAME_HW = (720, 1280)
@@ -59,21 +61,7 @@ def scene_frames(n: int, seed: int = 0) -> tuple[list[np.ndarray], str]:
 def _offline() -> None:
     # Set before ultralytics is imported: it then skips its online checks and events.
     os.environ.setdefault("YOLO_OFFLINE", "1")
-    no_openvino_telemetry()
-
-
-def no_openvino_telemetry() -> None:
-    """Keep OpenVINO's usage telemetry from sending anything from this process.
-
-    ``import openvino`` sends a usage event (from a worker thread) unless the user
-    has a consent file saying no; there is no switch but that file, and a benchmark
-    must not reach the network, so the sender is made a no-op here.
-    """
-    try:
-        from openvino_telemetry.utils import sender
-    except ImportError:
-        return
-    sender.TelemetrySender.send = lambda self, backend, message: None
+    disable_openvino_telemetry()
 
 
 def model_yaml(arch: str | None) -> tuple[Path, str]:

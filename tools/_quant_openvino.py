@@ -12,7 +12,7 @@ NNCF choices, and why:
   stay FP32 in the file, as the FP32 artefact does.
 - ``import openvino`` sends a usage event unless a consent file says no; the
   tools run offline, so the sender is made a no-op first
-  (:func:`no_openvino_telemetry`). NNCF's own telemetry goes through the same
+  (:func:`edge.detect.openvino_telemetry.disable_openvino_telemetry`). NNCF's own telemetry goes through the same
   sender.
 """
 
@@ -21,20 +21,12 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+from edge.detect.openvino_telemetry import disable_openvino_telemetry
 from edge.errors import ModelError
 from tomato_edge_tools._quant_calib import calibration_tensor
 from tomato_edge_tools._quant_decode import DecodeScope, openvino_decode_scope
 
 logger = logging.getLogger(__name__)
-
-
-def no_openvino_telemetry() -> None:
-    """Keep OpenVINO's (and NNCF's) usage telemetry from sending anything from this process."""
-    try:
-        from openvino_telemetry.utils import sender
-    except ImportError:
-        return
-    sender.TelemetrySender.send = lambda self, backend, message: None
 
 
 def onnx_to_ir(onnx_path: Path, xml_path: Path) -> Path:
@@ -45,7 +37,7 @@ def onnx_to_ir(onnx_path: Path, xml_path: Path) -> Path:
     ModelError
         The conversion fails.
     """
-    no_openvino_telemetry()
+    disable_openvino_telemetry()
     import openvino as ov
 
     try:
@@ -84,7 +76,7 @@ def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: i
     ModelError
         The decode subgraph cannot be found, or NNCF fails.
     """
-    no_openvino_telemetry()
+    disable_openvino_telemetry()
     import nncf
     import nncf.errors
     import openvino as ov

@@ -43,7 +43,6 @@ from tomato_edge_tools._bench_models import (  # noqa: F401 - re-exported for th
     decode_node_names,
     export_fp32,
     model_yaml,
-    no_openvino_telemetry,
     quantise_onnx,
     quantise_openvino,
     scene_frames,

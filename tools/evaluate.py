@@ -122,9 +122,9 @@ def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = 
     from edge.detect.settings import DetectorConfig
 
     if backend == "openvino":
-        from tomato_edge_tools._quant_openvino import no_openvino_telemetry
+        from edge.detect.openvino_telemetry import disable_openvino_telemetry
 
-        no_openvino_telemetry()
+        disable_openvino_telemetry()
     cfg = DetectorConfig(backend=backend, model_path=str(model), threads=threads, device=device,
                          conf_threshold=conf, iou_threshold=iou, max_detections=max_det,
                          warmup_runs=1)

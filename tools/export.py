@@ -318,9 +318,9 @@ def runtime_outputs(path: Path, tensors: list[np.ndarray], *, threads: int) -> l
         sess = ort.InferenceSession(str(path), so, providers=["CPUExecutionProvider"])
         name = sess.get_inputs()[0].name
         return [sess.run(None, {name: t})[0] for t in tensors]
-    from tomato_edge_tools._quant_openvino import no_openvino_telemetry
+    from edge.detect.openvino_telemetry import disable_openvino_telemetry
 
-    no_openvino_telemetry()
+    disable_openvino_telemetry()
     import openvino as ov
 
     compiled = ov.Core().compile_model(str(path), "CPU", {"INFERENCE_PRECISION_HINT": "f32",

@@ -14,6 +14,9 @@ Compile properties, and why:
 - ``INFERENCE_NUM_THREADS`` from ``detector.threads``: the appliance shares its
   cores with the picking path.
 - ``CACHE_DIR``: the compiled blob is cached, so the second start-up is fast.
+
+OpenVINO's usage telemetry is turned off before it loads
+(:mod:`edge.detect.openvino_telemetry`).
 """
 
 from __future__ import annotations
@@ -22,13 +25,17 @@ import logging
 from pathlib import Path
 
 import numpy as np
-import openvino as ov
 
 from edge.detect.artefact import check_model_file, runtime_message
 from edge.detect.card import ModelCard, check_card_against_io
+from edge.detect.openvino_telemetry import disable_openvino_telemetry
 from edge.detect.settings import DetectorConfig
 from edge.detect.yolo import YoloDetector, open_yolo_detector
 from edge.errors import ModelError
+
+disable_openvino_telemetry()   # before openvino loads: it reports usage on import
+
+import openvino as ov  # noqa: E402
 
 logger = logging.getLogger(__name__)
 

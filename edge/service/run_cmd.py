@@ -87,7 +87,9 @@ def main(args: argparse.Namespace) -> int:
         link.close()
     counters = link.counters()
     print(json.dumps({"summary": totals, "no_target_reasons": reasons, "backend": cfg.detector.backend,
-                      "link": {"protocol": cfg.link.protocol, "targets_published": counters.targets_published}}))
+                      # One TARGETS message per frame, an empty one included ("nothing to pick").
+                      "link": {"protocol": cfg.link.protocol,
+                               "target_messages_published": counters.targets_published}}))
     return 0
 
 

@@ -16,11 +16,11 @@ from pathlib import Path
 
 import pytest
 
-from tomato_edge_tools.bench_detector import no_openvino_telemetry
+from edge.detect.openvino_telemetry import disable_openvino_telemetry
 
 os.environ.setdefault("YOLO_OFFLINE", "1")
 # Before anything imports openvino: its import sends a usage event otherwise.
-no_openvino_telemetry()
+disable_openvino_telemetry()
 
 #: Input size of the tiny model: small enough for a shared 2-core machine.
 TINY_IMGSZ = 320

@@ -128,8 +128,6 @@ def test_runtime_path_imports_no_torch(tiny_model):
         "def refuse(*a, **k): raise OSError('network access')\n"
         "socket.socket.connect = refuse\n"
         "socket.getaddrinfo = refuse\n"
-        "from tomato_edge_tools.bench_detector import no_openvino_telemetry\n"
-        "no_openvino_telemetry()\n"
         "from edge.detect import DetectorConfig, build_detector\n"
         f"for be in ('onnxruntime', 'openvino'):\n"
         f"    d = build_detector(DetectorConfig(backend=be, model_path={str(tiny_model.onnx)!r}, precision='fp32'))\n"
