@@ -15,6 +15,10 @@ Metrics (over the labelled stems unless said otherwise):
   picked (OK) stems against the true point's Z;
 * ``secondary_used``: share of the stems given a depth where D1 was chosen;
 * ``status_counts``: how many stems ended in each status (the no-target reasons).
+
+``--per-stem FILE`` adds one JSON line per stem (its scene seed, box, truth, status,
+point, 3-D error, D and D1, the clustering's k), the place to start when a figure
+moves: every stem can be re-rendered from its ``scene_seed``.
 """
 
 from __future__ import annotations
@@ -49,6 +53,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-holes", action="store_true", help="scenes without thin-stem depth loss")
     parser.add_argument("--no-flying", action="store_true", help="scenes without flying pixels")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    parser.add_argument("--per-stem", metavar="FILE", default=None,
+                        help="also write one JSON line per stem (truth, result, errors, debug) to FILE, "
+                             "to see which stems fail and why")
 
 
 def build_config(args):
@@ -103,8 +110,29 @@ def _mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
     return float(np.sqrt(np.min((rows - v) ** 2 + (cols - u) ** 2)))
 
 
-def evaluate(count: int, seed: int, config, options, *, progress: bool = True) -> dict:
-    """Run the picking path on ``count`` labelled synthetic stems and summarise it."""
+def _stem_record(scene, index: int, truth, res, near_px: float | None, err) -> dict:
+    """One stem's line of ``--per-stem``: where it came from, what the path did, how far off."""
+    keep = ("k", "stem_k", "stem_score", "k_fallback", "D_mm", "D1_mm", "n_valid", "width_px", "radius_mm",
+            "t_ms")
+    rec = {"scene_seed": scene.seed, "stem": index, "box_xyxy_px": [round(b, 2) for b in truth.box_xyxy_px],
+           "visible_fraction": round(truth.visible_fraction, 3), "radius_mm": round(truth.radius_mm, 3),
+           "truth_uv_px": [round(c, 2) for c in truth.pick_uv_px],
+           "truth_xyz_cam_mm": [round(c, 2) for c in truth.pick_xyz_cam_mm],
+           "status": res.status.value, "reason": res.reason, "rule": res.rule, "depth_source": res.depth_source,
+           "uv_px": None if res.uv_px is None else [round(c, 2) for c in res.uv_px],
+           "xyz_cam_mm": None if res.xyz_cam_mm is None else [round(c, 2) for c in res.xyz_cam_mm],
+           "debug": {k: res.debug[k] for k in keep if k in res.debug}}
+    if err is not None:
+        rec.update(px_from_mask=round(near_px, 3), err_3d_mm=round(float(np.linalg.norm(err)), 3),
+                   dz_mm=round(float(err[2]), 3))
+    return rec
+
+
+def evaluate(count: int, seed: int, config, options, *, progress: bool = True, per_stem=None) -> dict:
+    """Run the picking path on ``count`` labelled synthetic stems and summarise it.
+
+    ``per_stem``, an open text file, gets one JSON line per stem (:func:`_stem_record`).
+    """
     from tqdm import tqdm
 
     from edge.picking import pick
@@ -118,7 +146,7 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True) -
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc="eval picking", unit="stem")
     for scene, stems in iter_stems(count, seed, options):
         dets = Detections.from_boxes([s.box_xyxy_px for s in stems])
-        for truth, res in zip(stems, pick(scene.frame, dets, config), strict=True):
+        for index, (truth, res) in enumerate(zip(stems, pick(scene.frame, dets, config), strict=True)):
             n += 1
             status[res.status.value] += 1
             times.append(res.debug.get("t_ms", float("nan")))
@@ -128,10 +156,15 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True) -
                 with_depth += 1
                 d1_used += res.depth_source == "D1"
             if res.status is not PickStatus.OK:
+                if per_stem is not None:
+                    per_stem.write(json.dumps(_stem_record(scene, index, truth, res, None, None)) + "\n")
                 continue
             rules[res.rule] += 1
-            near = _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
+            near_px = _mask_distance_px(truth.mask, *res.uv_px)
+            near = near_px <= ON_MASK_PX
             err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
+            if per_stem is not None:
+                per_stem.write(json.dumps(_stem_record(scene, index, truth, res, near_px, err)) + "\n")
             close = float(np.linalg.norm(err)) <= WITHIN_3D_MM
             on_mask += near
             within += close
@@ -174,7 +207,13 @@ def main(args) -> int:
     config = build_config(args)
     options = scene_options(args)
     t0 = time.perf_counter()
-    out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress)
+    if args.per_stem:
+        with open(args.per_stem, "w", encoding="utf-8") as per_stem:
+            out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress,
+                           per_stem=per_stem)
+        out["per_stem"] = args.per_stem
+    else:
+        out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress)
     out["wall_s"] = round(time.perf_counter() - t0, 1)
     if not args.json:
         for key in ("n_stems", "pick_success", "depth_within_2_5mm", "depth_abs_err_mm_median",

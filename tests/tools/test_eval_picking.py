@@ -75,3 +75,17 @@ def test_calibrate_k_max_rule(capsys):
 def test_calibrate_k_from_a_recording_says_it_is_not_there_yet(capsys):
     assert main(["calibrate-k", "--source", "recording"]) == 69
     assert "not implemented yet" in capsys.readouterr().err
+
+
+def test_eval_picking_per_stem_lines_add_up_to_the_summary(capsys, tmp_path):
+    path = tmp_path / "stems.jsonl"
+    assert main(["eval", "picking", "--count", "4", "--seed", "4000", "--json", "--per-stem", str(path)]) == 0
+    d = last_json(capsys.readouterr().out)
+    lines = [json.loads(s) for s in path.read_text().splitlines()]
+    assert len(lines) == d["n_stems"] == 4 and d["per_stem"] == str(path)
+    assert sum(r["status"] == "ok" for r in lines) == d["status_counts"]["ok"]
+    ok = [r for r in lines if r["status"] == "ok"]
+    success = sum(r["px_from_mask"] <= 2.0 and r["err_3d_mm"] <= 10.0 for r in ok)
+    assert success / 4 == pytest.approx(d["pick_success"], abs=1e-4)
+    for r in lines:
+        assert {"scene_seed", "box_xyxy_px", "truth_xyz_cam_mm", "status", "debug"} <= set(r)
