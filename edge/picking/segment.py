@@ -110,6 +110,16 @@ def roi_features(roi_bgr: np.ndarray, *, space: str = "lab") -> np.ndarray:
     return out
 
 
+def warm_up(space: str = "lab") -> None:
+    """Do the one-off work of the first ROI before the first frame.
+
+    OpenCV builds its 8-bit colour-conversion tables on the first BGR to Lab (or
+    HSV) call: 67 ms here, against 0.05 ms for every later call. The service calls
+    this at start-up so that the first stem does not pay it inside the loop.
+    """
+    roi_features(np.zeros((2, 2, 3), np.uint8), space=space)
+
+
 def segment(roi_bgr: np.ndarray, *, space: str = "lab", k_min: int = 2, k_max: int = 6,
             n_init: int = 10, sample_px: int = 96, max_iter: int = 6, seed: int = 0) -> Segmentation:
     """Cluster a ROI's pixels and label every pixel (paper section 2.3.5).

@@ -75,7 +75,10 @@ def main(args: argparse.Namespace) -> int:
         cfg = cfg.model_copy(update={"detector": cfg.detector.model_copy(update={"backend": "oracle"})})
         detector = build_detector(cfg.detector, ground_truth=truth)
 
+    from edge.picking import warm_up
     from firmware_link.api import open_link
+
+    warm_up(cfg.picking.feature_space)
 
     totals = {"frames": 0, "detections": 0, "targets": 0}
     reasons: dict[str, int] = {}

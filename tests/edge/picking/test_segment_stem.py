@@ -110,3 +110,24 @@ def test_select_stem_searches_other_k_when_the_first_has_no_stem():
     choice = select_stem(seg, (13, 0, 27, 30), 14.5, 19.5, min_score=0.5)
     assert choice.k == 3 and choice.k_fallback
     assert (choice.mask == (img == 2)).mean() > 0.98
+
+
+@pytest.mark.parametrize(("space", "code"), [("lab", "COLOR_BGR2Lab"), ("hsv", "COLOR_BGR2HSV"), ("bgr", None)])
+def test_warm_up_makes_the_conversion_the_path_will_make(monkeypatch, space, code):
+    import cv2
+
+    from edge.picking import segment as seg_mod
+    from edge.picking import warm_up
+
+    seen = []
+    real = cv2.cvtColor
+    monkeypatch.setattr(seg_mod.cv2, "cvtColor", lambda img, c: seen.append(c) or real(img, c))
+    warm_up(space)
+    assert seen == ([] if code is None else [getattr(cv2, code)])
+
+
+def test_warm_up_refuses_an_unknown_space():
+    from edge.picking import warm_up
+
+    with pytest.raises(ValueError, match="space must be one of"):
+        warm_up("rgb")
