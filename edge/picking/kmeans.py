@@ -18,6 +18,12 @@ silhouette (O(n^2) in the pixels). Here it is done the lean way:
   runs drop out of the batch;
 * the silhouettes of all k come from one pairwise-distance matrix of the sample.
 
+Why not OpenCV's ``cv2.kmeans`` (K-means++ seeding, C++)? On the 96-pixel samples of
+100 synthetic ROIs, its 50 fits (k 2..6, 10 attempts each, 6 iterations at most)
+plus the same silhouettes took as long as :func:`cluster`, timed interleaved ROI by
+ROI (median ratio 1.04, both about 1.8 ms), and its seeding draws from OpenCV's
+global generator instead of a table fixed per seed.
+
 The random numbers (sample offsets, K-means++ draws) come from a table made once
 per seed, so the same ROI always gives the same clusters and no generator is made
 per ROI.
