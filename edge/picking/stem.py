@@ -24,7 +24,10 @@ Neither did, on 400 held-out stems (seeds from 30000, all pieces of all k, train
 on 800 stems from seed 200): logistic regression or gradient boosting over 18
 features that add the distance to the box's diagonals, colour contrast with the
 box and the piece's depth against the box's (the chosen piece's point lay on the
-stem for 0.905 to 0.918 of the stems, against 0.910 with S); nor a penalty on the
+stem for 0.905 to 0.918 of the stems, against 0.910 with S); nor re-ranking the six
+best pieces by their skeletons (span between the end points, ends at the box's top
+and bottom, straightness; 0.908, though one of the six was right for 0.985); nor a
+penalty on the
 distance to the diagonals in S, pieces made of two clusters' union, or pieces with
 their blobs opened away (each within +-1.5 points of pick_success, the noise of
 300 stems).
