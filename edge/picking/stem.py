@@ -26,11 +26,10 @@ features that add the distance to the box's diagonals, colour contrast with the
 box and the piece's depth against the box's (the chosen piece's point lay on the
 stem for 0.905 to 0.918 of the stems, against 0.910 with S); nor re-ranking the six
 best pieces by their skeletons (span between the end points, ends at the box's top
-and bottom, straightness; 0.908, though one of the six was right for 0.985); nor a
-penalty on the
-distance to the diagonals in S, pieces made of two clusters' union, or pieces with
-their blobs opened away (each within +-1.5 points of pick_success, the noise of
-300 stems).
+and bottom, straightness; 0.908, though one of the six was right for 0.985); nor
+a penalty on the distance to the diagonals in S, pieces made of two clusters'
+union, or pieces with their blobs opened away (each within +-1.5 points of
+pick_success, the noise of 300 stems).
 
 The clustering of the k with the best silhouette is searched first, as the paper
 keeps it. When its best piece scores below ``min_score`` (typically because at
