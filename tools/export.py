@@ -212,6 +212,8 @@ def training_command(train_args: dict) -> str:
     for key, flag in _TRAIN_FLAGS.items():
         if key in train_args:
             parts += [flag, str(train_args[key])]
+    if isinstance(train_args.get("pretrained"), str):
+        parts += ["--init-weights", train_args["pretrained"]]
     if train_args.get("rect"):
         parts.append("--rect")
     if train_args.get("cache") not in (None, False, "none"):

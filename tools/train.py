@@ -85,6 +85,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--resume", nargs="?", const="auto", default=None, metavar="LAST_PT",
                         help="continue an interrupted run from LAST_PT, or, with no value, from "
                              "PROJECT/NAME/weights/last.pt; the run's own settings are kept")
+    parser.add_argument("--init-weights", type=Path, default=None, metavar="PT",
+                        help="start from this checkpoint's weights (a best.pt of the same arch, e.g. the "
+                             "synthetic-scene model before real images) instead of from scratch; a new "
+                             "schedule of --epochs runs")
     parser.add_argument("--device", default=None,
                         help="'cpu', or a CUDA index such as 0 (default: a GPU if there is one, else cpu)")
     parser.add_argument("--threads", type=int, default=None,
@@ -125,6 +129,17 @@ def _resume_path(args: argparse.Namespace, name: str) -> Path | None:
     return path.resolve()
 
 
+def _init_weights(args: argparse.Namespace) -> Path | None:
+    path = getattr(args, "init_weights", None)
+    if path is None:
+        return None
+    if args.resume is not None:
+        raise ConfigError("--init-weights starts a new run; --resume continues one: give one of them")
+    if path.suffix != ".pt" or not path.is_file():
+        raise ConfigError(f"--init-weights {str(path)!r}: no such PyTorch checkpoint (a run's weights/best.pt)")
+    return path.resolve()
+
+
 def _overrides(args: argparse.Namespace, data: Path, name: str) -> dict:
     """The ultralytics train arguments. Both models of a comparison get the same ones."""
     return {
@@ -145,7 +160,8 @@ def _overrides(args: argparse.Namespace, data: Path, name: str) -> dict:
         "patience": args.patience,
         "plots": args.plots,
         "amp": args.amp,
-        "pretrained": False,  # from scratch: nothing to download, and the paper trains so
+        # From scratch unless --init-weights: nothing is downloaded, and the paper trains so.
+        "pretrained": str(_init_weights(args)) if getattr(args, "init_weights", None) else False,
         "save": True,
         "save_period": -1,  # last.pt is still written every epoch
         "val": True,
@@ -198,6 +214,7 @@ def main(args: argparse.Namespace) -> int:
     data = _check_data(Path(args.data))
     name = args.name or (Path(args.arch).stem if str(args.arch) not in ARCHS else str(args.arch))
     resume = _resume_path(args, name)
+    _init_weights(args)   # checked before torch loads
     threads = args.threads or os.cpu_count() or 1
 
     if args.rect and imgsz_multiple(yaml_path) != 32:

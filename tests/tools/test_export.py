@@ -222,3 +222,12 @@ def test_training_command_reproduces_the_run():
     assert "--rect" in cmd and "--cache ram" in cmd and "--hyp nbs=16" in cmd
     assert "lr0" not in cmd and "mosaic" not in cmd  # ultralytics' defaults are left out
     assert "--project" not in cmd and "name=" not in cmd  # where a run was kept is not how
+
+
+def test_training_command_names_the_weights_a_run_started_from():
+    pytest.importorskip("ultralytics")
+    from tomato_edge_tools.export import training_command
+
+    base = {"model": "/x/models/yamls/fastmlca-yolov8n.yaml", "data": "/d/data.yaml", "imgsz": 640}
+    assert "--init-weights /w/best.pt" in training_command({**base, "pretrained": "/w/best.pt"})
+    assert "--init-weights" not in training_command({**base, "pretrained": False})

@@ -44,6 +44,16 @@ def test_resume_flag_forms(data_yaml, tmp_path):
     assert _parse("--data", str(data_yaml), "--resume", "w/last.pt").resume == "w/last.pt"
 
 
+def test_init_weights_start_a_new_run_from_a_checkpoint(data_yaml, tmp_path):
+    ckpt = tmp_path / "best.pt"
+    ckpt.write_bytes(b"checkpoint")
+    args = _parse("--data", str(data_yaml), "--init-weights", str(ckpt))
+    assert train._overrides(args, data_yaml, "x")["pretrained"] == str(ckpt.resolve())
+    both = _parse("--data", str(data_yaml), "--init-weights", str(ckpt), "--resume", str(ckpt))
+    with pytest.raises(ConfigError, match="give one of them"):
+        train.main(both)
+
+
 def test_help_documents_cpu_settings(capsys):
     with pytest.raises(SystemExit):
         _parse("--help")
@@ -63,6 +73,8 @@ def test_help_documents_cpu_settings(capsys):
         (["--batch", "0"], "--batch must be at least 1"),
         (["--resume"], "no checkpoint at"),
         (["--resume", "/nonexistent/last.pt"], "no checkpoint at"),
+        (["--init-weights", "/nonexistent/best.pt"], "no such PyTorch checkpoint"),
+        (["--init-weights", "data.yaml"], "no such PyTorch checkpoint"),
     ],
 )
 def test_bad_options_are_config_errors(data_yaml, tmp_path, argv, message):
