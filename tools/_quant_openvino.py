@@ -11,9 +11,9 @@ NNCF choices, and why:
 - The IR is saved with ``compress_to_fp16=False``: the float parts (the decode)
   stay FP32 in the file, as the FP32 artefact does.
 - ``import openvino`` sends a usage event unless a consent file says no; the
-  tools run offline, so the sender is made a no-op first
-  (:func:`edge.detect.openvino_telemetry.disable_openvino_telemetry`). NNCF's own telemetry goes through the same
-  sender.
+  tools run offline, so the telemetry is turned off first
+  (:func:`edge.detect.openvino_telemetry.disable_openvino_telemetry`); NNCF's own
+  telemetry goes through the same library.
 """
 
 from __future__ import annotations

@@ -24,6 +24,7 @@ moves: every stem can be re-rendered from its ``scene_seed``.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import sys
@@ -207,13 +208,10 @@ def main(args) -> int:
     config = build_config(args)
     options = scene_options(args)
     t0 = time.perf_counter()
+    with open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext() as per_stem:
+        out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress, per_stem=per_stem)
     if args.per_stem:
-        with open(args.per_stem, "w", encoding="utf-8") as per_stem:
-            out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress,
-                           per_stem=per_stem)
         out["per_stem"] = args.per_stem
-    else:
-        out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress)
     out["wall_s"] = round(time.perf_counter() - t0, 1)
     if not args.json:
         for key in ("n_stems", "pick_success", "depth_within_2_5mm", "depth_abs_err_mm_median",

@@ -161,7 +161,7 @@ def _overrides(args: argparse.Namespace, data: Path, name: str) -> dict:
         "plots": args.plots,
         "amp": args.amp,
         # From scratch unless --init-weights: nothing is downloaded, and the paper trains so.
-        "pretrained": str(_init_weights(args)) if getattr(args, "init_weights", None) else False,
+        "pretrained": str(init) if (init := _init_weights(args)) else False,
         "save": True,
         "save_period": -1,  # last.pt is still written every epoch
         "val": True,

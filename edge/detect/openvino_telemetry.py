@@ -11,10 +11,6 @@ consent check is made to answer "declined" and the sender is made a no-op.
 
 from __future__ import annotations
 
-import logging
-
-logger = logging.getLogger(__name__)
-
 
 def disable_openvino_telemetry() -> bool:
     """Make OpenVINO's (and NNCF's) telemetry decline and send nothing, in this process.
