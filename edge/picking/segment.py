@@ -53,13 +53,16 @@ class Segmentation:
     """K-means result for one ROI.
 
     ``features`` is (H*W, 3) float32 (kept to label other k without recomputing);
-    ``labels`` is (H, W) int32 for the chosen k.
+    ``labels`` is (H, W) int32 for the chosen k; ``labels_by_k``, when given, is
+    (m, H, W) int32 with the labels of every k tried, from ``k_min`` (else they are
+    computed on the first :meth:`labels_for` of another k).
     """
 
     shape: tuple[int, int]
     features: np.ndarray
     clustering: kmeans.Clustering
     labels: np.ndarray
+    labels_by_k: np.ndarray | None = None
 
     @functools.cached_property
     def features_aug(self) -> np.ndarray:
@@ -74,6 +77,8 @@ class Segmentation:
         if not 0 <= i < len(self.clustering.centres_by_k):
             raise ValueError(f"k={k} was not tried (tried {self.clustering.k_min}.."
                              f"{self.clustering.k_min + len(self.clustering.centres_by_k) - 1})")
+        if self.labels_by_k is not None:
+            return self.labels_by_k[i]
         return kmeans.predict(self.features, self.clustering.centres_by_k[i],
                               x_aug=self.features_aug).reshape(self.shape)
 
@@ -152,5 +157,9 @@ def segment(roi_bgr: np.ndarray, *, space: str = "lab", k_min: int = 2, k_max: i
     u_sample, u_init = kmeans.random_table(seed, sample_px, n_init, k_max)
     x = feats[kmeans.sample_indices(h * w, sample_px, u_sample)]
     cl = kmeans.cluster(x, k_min=k_min, k_max=k_max, n_init=n_init, max_iter=max_iter, u_init=u_init)
-    labels = kmeans.predict(feats, cl.centres).reshape(h, w)
-    return Segmentation((h, w), feats, cl, labels)
+    if cl.k < 2:
+        return Segmentation((h, w), feats, cl, kmeans.predict(feats, cl.centres).reshape(h, w))
+    # The stem's piece is searched for in the other k's clusterings too (most ROIs look
+    # at several), so every k is labelled at once: one matrix product, not one per k.
+    by_k = kmeans.predict_by_k(feats, cl.centres_by_k).reshape(-1, h, w)
+    return Segmentation((h, w), feats, cl, by_k[cl.k - cl.k_min], by_k)

@@ -65,43 +65,46 @@ class StemChoice:
 
 def _piece_scores(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
                   centre_row: float, centre_col: float, min_area_px: int):
-    """Scores of every piece of every label in the box, as arrays (see :func:`score_pieces`)."""
+    """Scores of every piece of every label in the box, as arrays (see :func:`score_pieces`).
+
+    The pieces of all labels come from one connected-components pass: the box's
+    one-hot masks are laid side by side with a background column between them, so
+    that pieces of different labels never touch (one OpenCV call instead of one per
+    label: the calls, not the pixels, were the cost on these small boxes).
+    """
     c0, r0, c1, r1 = box
     bh, bw = r1 - r0, c1 - c0
     if bh <= 0 or bw <= 0:
         return None
-    sub = np.ascontiguousarray(labels[r0:r1, c0:c1], dtype=np.int32)
-    v_c = int(np.floor(centre_row + 0.5)) - r0
-    dist_col = np.abs(np.arange(bw) - (centre_col - c0))
-    stats_all, du_all, owner, comps = [], [], [], []
-    for lab in range(n_labels):
-        m = cv2.compare(sub, lab, cv2.CMP_EQ)
-        n, comp, stats, _ = cv2.connectedComponentsWithStats(m, connectivity=8)
-        if n <= 1:
-            continue
-        # Nearest column to the centre of every piece on the centre row, in one pass.
-        du_row = np.full(n, np.inf)
-        if 0 <= v_c < bh:
-            np.minimum.at(du_row, comp[v_c], dist_col)
-        stats_all.append(stats[1:])
-        du_all.append(du_row[1:])
-        owner.append(np.full(n - 1, len(comps)))
-        comps.append((lab, comp))
-    if not comps:
+    sub = labels[r0:r1, c0:c1]
+    pitch = bw + 1
+    tiles = np.zeros((bh, n_labels, pitch), np.uint8)
+    np.equal(sub[:, None, :], np.arange(n_labels, dtype=sub.dtype)[None, :, None], out=tiles[:, :, :bw],
+             casting="unsafe")
+    n, comp, stats, _ = cv2.connectedComponentsWithStats(tiles.reshape(bh, n_labels * pitch), connectivity=8)
+    if n <= 1:
         return None
-    st = np.concatenate(stats_all).astype(np.float64)
-    du = np.concatenate(du_all)
-    own = np.concatenate(owner)
-    ids = np.concatenate([np.arange(1, len(d) + 1) for d in du_all])
+    st = stats[1:].astype(np.float64)
     x, y, w, h, area = st.T
+    owner = (stats[1:, 0] // pitch).astype(np.intp)
+    x = x - owner * pitch
+    v_c = int(np.floor(centre_row + 0.5)) - r0
+    u_c = centre_col - c0
+    # Nearest column to the centre of every piece on the centre row, in one pass.
+    du = np.full(n, np.inf)
+    if 0 <= v_c < bh:
+        dist_col = np.empty(n_labels * pitch)
+        dist_col.reshape(n_labels, pitch)[:] = np.abs(np.arange(pitch) - u_c)
+        np.minimum.at(du, comp[v_c], dist_col)
+    du = du[1:]
     on_row = np.isfinite(du)
     # Pieces off the centre row: how far their extent is from the row, and how far their
     # nearest column is from the centre column.
     dv = np.where(on_row, 0.0, np.maximum(np.maximum(y - v_c, v_c - (y + h - 1)), 1.0))
-    du = np.where(on_row, du, np.maximum(np.maximum(x - (centre_col - c0), (centre_col - c0) - (x + w - 1)), 0.0))
+    du = np.where(on_row, du, np.maximum(np.maximum(x - u_c, u_c - (x + w - 1)), 0.0))
     score = (h / bh) * (w / bw) - area / float(bh * bw) - 0.5 * du / bw - 0.5 * dv / bh
     score[area < min_area_px] = -np.inf
-    return score, own, ids, comps
+    return score, owner, np.arange(1, n), comp, pitch, bw
 
 
 def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
@@ -137,9 +140,9 @@ def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, in
     res = _piece_scores(labels, n_labels, box, centre_row, centre_col, min_area_px)
     if res is None:
         return []
-    score, own, ids, comps = res
+    score, own, ids, comp, pitch, bw = res
     order = np.argsort(-score, kind="stable")
-    return [(float(score[i]), comps[own[i]][0], int(ids[i]), comps[own[i]][1])
+    return [(float(score[i]), int(own[i]), int(ids[i]), comp[:, own[i] * pitch: own[i] * pitch + bw])
             for i in order if np.isfinite(score[i])]
 
 
@@ -175,11 +178,11 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
         res = _piece_scores(seg.labels_for(k), k, box, centre_row, centre_col, min_area_px)
         if res is None:
             continue
-        score, own, ids, comps = res
+        score, own, ids, comp, pitch, bw = res
         i = int(np.argmax(score))
         if not np.isfinite(score[i]):
             continue
-        top = (float(score[i]), comps[own[i]][0], int(ids[i]), comps[own[i]][1])
+        top = (float(score[i]), int(own[i]), int(ids[i]), comp[:, own[i] * pitch: own[i] * pitch + bw])
         if best is None or top[0] > best[1][0]:
             best = (k, top)
         if top[0] >= min_score:
