@@ -82,6 +82,15 @@ class Segmentation:
         return kmeans.predict(self.features, self.clustering.centres_by_k[i],
                               x_aug=self.features_aug).reshape(self.shape)
 
+    def all_labels(self) -> np.ndarray:
+        """(m, H, W) int32: the labels of every k tried, from ``k_min`` (the chosen k's included)."""
+        if self.labels_by_k is not None:
+            return self.labels_by_k
+        m = len(self.clustering.centres_by_k)
+        if m == 0:
+            return self.labels[None]
+        return np.stack([self.labels_for(self.clustering.k_min + i) for i in range(m)])
+
 
 def roi_features(roi_bgr: np.ndarray, *, space: str = "lab") -> np.ndarray:
     """Pixel features of a BGR ROI, (H*W, 3) float32.

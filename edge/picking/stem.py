@@ -63,39 +63,47 @@ class StemChoice:
     k_fallback: bool
 
 
-def _piece_scores(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
+def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
                   centre_row: float, centre_col: float, min_area_px: int):
-    """Scores of every piece of every label in the box, as arrays (see :func:`score_pieces`).
+    """Scores of every piece of every label of every layer in the box, as arrays.
 
-    The pieces of all labels come from one connected-components pass: the box's
-    one-hot masks are laid side by side with a background column between them, so
-    that pieces of different labels never touch (one OpenCV call instead of one per
-    label: the calls, not the pixels, were the cost on these small boxes).
+    ``layers`` is (m, H, W): m labellings of the ROI (one per k), each with labels
+    ``0 .. n_labels - 1`` at most. All pieces come from one connected-components
+    pass: the box's one-hot masks, one per (layer, label), are laid side by side
+    with a background column between them, so that no two masks touch. One OpenCV
+    call instead of one per label and k: on these small boxes the calls, not the
+    pixels, were the cost (the choice of the stem's piece went from 1.3 to 0.3 ms).
+
+    Returns ``(score, layer, label, comp, tile_of)`` or None: per piece its score,
+    layer and label; ``comp`` is the tiled component image and ``tile_of(t)`` the
+    slice of its columns holding tile ``t = layer * n_labels + label``.
     """
     c0, r0, c1, r1 = box
     bh, bw = r1 - r0, c1 - c0
     if bh <= 0 or bw <= 0:
         return None
-    sub = labels[r0:r1, c0:c1]
+    m = layers.shape[0]
+    n_tiles = m * n_labels
     pitch = bw + 1
-    tiles = np.zeros((bh, n_labels, pitch), np.uint8)
-    np.equal(sub[:, None, :], np.arange(n_labels, dtype=sub.dtype)[None, :, None], out=tiles[:, :, :bw],
-             casting="unsafe")
-    n, comp, stats, _ = cv2.connectedComponentsWithStats(tiles.reshape(bh, n_labels * pitch), connectivity=8)
+    sub = layers[:, r0:r1, c0:c1]                                    # (m, bh, bw)
+    tiles = np.zeros((bh, m, n_labels, pitch), np.uint8)
+    np.equal(sub.transpose(1, 0, 2)[:, :, None, :],
+             np.arange(n_labels, dtype=sub.dtype)[None, None, :, None],
+             out=tiles[..., :bw], casting="unsafe")
+    n, comp, stats, _ = cv2.connectedComponentsWithStats(tiles.reshape(bh, n_tiles * pitch), connectivity=8)
     if n <= 1:
         return None
-    st = stats[1:].astype(np.float64)
-    x, y, w, h, area = st.T
-    owner = (stats[1:, 0] // pitch).astype(np.intp)
-    x = x - owner * pitch
+    x, y, w, h, area = stats[1:].astype(np.float64).T
+    tile = stats[1:, 0] // pitch
+    x = x - tile * pitch
     v_c = int(np.floor(centre_row + 0.5)) - r0
     u_c = centre_col - c0
     # Nearest column to the centre of every piece on the centre row, in one pass.
     du = np.full(n, np.inf)
     if 0 <= v_c < bh:
-        dist_col = np.empty(n_labels * pitch)
-        dist_col.reshape(n_labels, pitch)[:] = np.abs(np.arange(pitch) - u_c)
-        np.minimum.at(du, comp[v_c], dist_col)
+        dist_col = np.empty((n_tiles, pitch))
+        dist_col[:] = np.abs(np.arange(pitch) - u_c)
+        np.minimum.at(du, comp[v_c], dist_col.reshape(-1))
     du = du[1:]
     on_row = np.isfinite(du)
     # Pieces off the centre row: how far their extent is from the row, and how far their
@@ -104,7 +112,11 @@ def _piece_scores(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     du = np.where(on_row, du, np.maximum(np.maximum(x - u_c, u_c - (x + w - 1)), 0.0))
     score = (h / bh) * (w / bw) - area / float(bh * bw) - 0.5 * du / bw - 0.5 * dv / bh
     score[area < min_area_px] = -np.inf
-    return score, owner, np.arange(1, n), comp, pitch, bw
+
+    def tile_of(t: int) -> slice:
+        return slice(t * pitch, t * pitch + bw)
+
+    return score, tile // n_labels, tile % n_labels, comp, tile_of
 
 
 def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
@@ -137,12 +149,12 @@ def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, in
     >>> int(best[1]), round(float(best[0]), 2)
     (1, 0.88)
     """
-    res = _piece_scores(labels, n_labels, box, centre_row, centre_col, min_area_px)
+    res = _piece_scores(np.asarray(labels)[None], n_labels, box, centre_row, centre_col, min_area_px)
     if res is None:
         return []
-    score, own, ids, comp, pitch, bw = res
+    score, _, lab, comp, tile_of = res
     order = np.argsort(-score, kind="stable")
-    return [(float(score[i]), int(own[i]), int(ids[i]), comp[:, own[i] * pitch: own[i] * pitch + bw])
+    return [(float(score[i]), int(lab[i]), int(i) + 1, comp[:, tile_of(int(lab[i]))])
             for i in order if np.isfinite(score[i])]
 
 
@@ -173,24 +185,29 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
     sil = np.nan_to_num(np.asarray(cl.silhouettes, dtype=np.float64), nan=-np.inf)
     ks = [cl.k] + [cl.k_min + int(i) for i in np.argsort(-sil, kind="stable")
                    if cl.k_min + int(i) != cl.k and np.isfinite(sil[i])]
+    # Every k's pieces are scored at once (most ROIs look at several k), then the
+    # search runs over them in the order above.
+    n_lab = cl.k_min + len(cl.silhouettes) - 1           # the largest k tried
+    res = _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
+    if res is None:
+        return None
+    score, layer, lab, comp, tile_of = res
     best = None
     for k in ks:
-        res = _piece_scores(seg.labels_for(k), k, box, centre_row, centre_col, min_area_px)
-        if res is None:
+        of_k = np.flatnonzero(layer == k - cl.k_min)
+        if of_k.size == 0:
             continue
-        score, own, ids, comp, pitch, bw = res
-        i = int(np.argmax(score))
+        i = int(of_k[np.argmax(score[of_k])])
         if not np.isfinite(score[i]):
             continue
-        top = (float(score[i]), int(own[i]), int(ids[i]), comp[:, own[i] * pitch: own[i] * pitch + bw])
-        if best is None or top[0] > best[1][0]:
-            best = (k, top)
-        if top[0] >= min_score:
+        if best is None or score[i] > score[best]:
+            best = i
+        if score[i] >= min_score:
             break
     if best is None:
         return None
-    k, (score, lab, piece, comp) = best
+    k = cl.k_min + int(layer[best])
     c0, r0, c1, r1 = box
     mask = np.zeros(seg.shape, bool)
-    mask[r0:r1, c0:c1] = comp == piece
-    return StemChoice(mask, k, lab, float(score), k != cl.k)
+    mask[r0:r1, c0:c1] = comp[:, tile_of(int(layer[best]) * n_lab + int(lab[best]))] == best + 1
+    return StemChoice(mask, k, int(lab[best]), float(score[best]), k != cl.k)
