@@ -39,7 +39,13 @@ from edge.errors import PickingError
 from edge.picking import debug as debug_io
 from edge.picking import depth as depth_mod
 from edge.picking import geometry, morphology
-from edge.picking.point import main_branch, pick_point, stem_direction, stem_width_px
+from edge.picking.point import (
+    main_branch,
+    pick_point,
+    principal_axis,
+    stem_direction,
+    stem_width_px,
+)
 from edge.picking.roi import centre_row, crop_bounds
 from edge.picking.segment import segment
 from edge.picking.stem import select_stem
@@ -161,13 +167,9 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     s_px = None
     if pc.d1_statistic == "surface" and n1.size:
         # Position along the stem: projection on the principal axis of the pixels used.
-        pts = np.stack([cols[ok] - point.u, rows[ok] - point.v], 1).astype(np.float64)
-        if n1.size >= 3:
-            cen = pts - pts.mean(axis=0)
-            axis = np.linalg.eigh(cen.T @ cen)[1][:, 1]
-        else:
-            axis = np.asarray(direction)
-        s_px = pts @ axis
+        du_px, dv_px = cols[ok] - point.u, rows[ok] - point.v
+        tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
+        s_px = du_px * tx + dv_px * ty
     d_raw = float(depth_roi[point.v, point.u])
     dres = depth_mod.secondary_extraction(d_raw, n1, k_mm=pc.secondary_k_mm, window_mm=pc.depth_window_mm,
                                           d1_statistic=pc.d1_statistic, s_px=s_px, trim_mm=pc.d1_trim_mm,
