@@ -124,7 +124,10 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     # the eroded mask; stems here are 1 to 8 px wide and even the smallest kernel
     # breaks many of them, so by default the skeleton comes from the stem's own mask
     # and the erosion decides which pixels feed D1 (thin_eroded restores the paper).
-    eroded = morphology.erode(choice.mask, kernel_px=pc.erode_kernel_px)
+    # The erosion's only uses are the paper's thinning input and its D1 pixels; with
+    # neither configured it is made only for the debug figures.
+    need_eroded = pc.thin_eroded or pc.d1_source == "eroded" or keep_images
+    eroded = morphology.erode(choice.mask, kernel_px=pc.erode_kernel_px) if need_eroded else None
     point = None
     if pc.thin_eroded:
         skeleton = morphology.skeletonize(eroded, method=pc.thin_method, prune_px=pc.prune_spur_px,

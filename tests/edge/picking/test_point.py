@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from edge.picking.point import main_branch, pick_point, stem_direction, stem_width_px
+from edge.picking.point import (
+    main_branch,
+    pick_point,
+    principal_axis,
+    stem_direction,
+    stem_width_px,
+)
 
 
 def vertical(h=21, w=11, col=5) -> np.ndarray:
@@ -101,3 +107,14 @@ def test_width_where_the_stem_ends_near_the_point():
     s = np.zeros_like(m)
     s[10:30, 13] = True
     assert stem_width_px(m, s, 13, 12) == pytest.approx(3.0, abs=0.35)
+
+
+def test_principal_axis_is_the_major_eigenvector_of_the_scatter():
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        pts = rng.normal(size=(12, 2)) @ rng.normal(size=(2, 2))
+        cen = pts - pts.mean(axis=0)
+        vals, vecs = np.linalg.eigh(cen.T @ cen)
+        t = np.array(principal_axis(pts[:, 0], pts[:, 1]))
+        assert abs(np.linalg.norm(t) - 1.0) < 1e-12
+        assert abs(abs(t @ vecs[:, 1]) - 1.0) < 1e-9

@@ -112,6 +112,43 @@ def test_select_stem_searches_other_k_when_the_first_has_no_stem():
     assert (choice.mask == (img == 2)).mean() > 0.98
 
 
+def test_all_k_labelled_at_once_equal_labelling_each_k():
+    roi, _ = stem_roi()
+    seg = segment(roi)
+    assert seg.labels_by_k is not None and seg.labels_by_k.shape == (5, 40, 30)
+    for k in range(2, 7):
+        one = km.predict(seg.features, seg.clustering.centres_by_k[k - 2]).reshape(40, 30)
+        assert np.array_equal(seg.labels_for(k), one)
+    assert np.array_equal(seg.labels, seg.labels_by_k[seg.clustering.k - 2])
+
+
+def test_select_stem_is_the_same_with_labels_given_or_made_per_k():
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        roi, _ = stem_roi(width=int(rng.integers(1, 5)))
+        roi = np.clip(roi + rng.normal(0, 6, roi.shape), 0, 255).astype(np.uint8)
+        seg = segment(roi)
+        if seg.clustering.k < 2:
+            continue
+        bare = Segmentation(seg.shape, seg.features, seg.clustering, seg.labels)     # no labels_by_k
+        for min_score in (0.7, -np.inf):
+            a = select_stem(seg, (9, 2, 26, 38), 19.5, 17.0, min_score=min_score)
+            b = select_stem(bare, (9, 2, 26, 38), 19.5, 17.0, min_score=min_score)
+            assert (a.k, a.cluster, a.score, a.k_fallback) == (b.k, b.cluster, b.score, b.k_fallback)
+            assert np.array_equal(a.mask, b.mask)
+
+
+def test_pieces_of_neighbouring_labels_stay_apart():
+    # Label 0 ends at the column where label 1 begins: in the side-by-side layout of
+    # the one-hot masks they must not merge.
+    lab = np.zeros((6, 6), np.int32)
+    lab[:, 3:] = 1
+    pieces = score_pieces(lab, 2, (0, 0, 6, 6), 2.5, 2.5)
+    assert sorted(p[1] for p in pieces) == [0, 1]
+    for _, label, piece, comp in pieces:
+        assert np.array_equal(comp == piece, lab == label)
+
+
 @pytest.mark.parametrize(("space", "code"), [("lab", "COLOR_BGR2Lab"), ("hsv", "COLOR_BGR2HSV"), ("bgr", None)])
 def test_warm_up_makes_the_conversion_the_path_will_make(monkeypatch, space, code):
     import cv2
