@@ -102,6 +102,14 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     points or no spread only the level ``a`` is fitted. The result is clipped to the
     range of the depths kept.
 
+    Where D1 goes wrong on a stem whose point is right, it is mostly in front of the
+    stem (the piece reaches onto a nearer leaf or vine of its colour). Yet on the
+    stems of seeds from 30000 whose point was on the stem, starting from the median
+    and trimming both sides (the front at 3 to 15 mm) put fewer within 2.5 mm
+    (0.63 to 0.82, against 0.849 with this one-sided trim); so did keeping D, against
+    a D1 in front of it, where the point's neighbours within 2 to 5 px agreed with D
+    (0.82 to 0.84). Choosing the better of D and D1 by oracle would give 0.882.
+
     Examples
     --------
     >>> s = np.arange(-5.0, 6.0)

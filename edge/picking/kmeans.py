@@ -14,8 +14,8 @@ silhouette (O(n^2) in the pixels). Here it is done the lean way:
 * K-means++ seeds the ``k_max`` centres of each of the ``n_init`` restarts once, and a
   run with k clusters starts from the first k of them (each is still a K-means++
   seeding for its k);
-* a run stops when its centres move less than scikit-learn's tolerance, and stopped
-  runs drop out of the batch;
+* a run stops when its centres move less than scikit-learn's tolerance: its centres
+  are frozen from then on;
 * the silhouettes of all k come from one pairwise-distance matrix of the sample.
 
 Why not OpenCV's ``cv2.kmeans`` (K-means++ seeding, C++)? On the 96-pixel samples of
@@ -23,6 +23,13 @@ Why not OpenCV's ``cv2.kmeans`` (K-means++ seeding, C++)? On the 96-pixel sample
 plus the same silhouettes took as long as :func:`cluster`, timed interleaved ROI by
 ROI (median ratio 1.04, both about 1.8 ms), and its seeding draws from OpenCV's
 global generator instead of a table fixed per seed.
+
+Why not compiled loops (numba)? A direct numba port of :func:`cluster` (the same
+seeding, Lloyd and silhouette, as plain loops) was only 1.9x faster on the samples
+of 60 synthetic ROIs (median 0.62 against 1.24 ms, same k on all 60): the 50 fits'
+arithmetic, not NumPy's per-call cost, is most of this step. That 0.6 ms did not
+justify a JIT compiler and its cache on the appliance, against this path's NumPy
+and OpenCV rule.
 
 The random numbers (sample offsets, K-means++ draws) come from a table made once
 per seed, so the same ROI always gives the same clusters and no generator is made
@@ -236,8 +243,11 @@ def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: in
     One iteration for all active runs is two matrix products: ``[-2c, |c|^2] @ [x; 1]``
     gives every squared distance (less the constant ``|x|^2``), the minimum over the k
     slots marks each point's cluster, and ``membership @ [x, 1]`` gives the sums and the
-    counts of the new means at once. Converged runs leave the batch, so late
-    iterations cost only what the slow runs need. An empty cluster keeps its centre.
+    counts of the new means at once. A converged run keeps its centres while the others
+    go on: the whole batch is still computed, which on these small batches costs less
+    than gathering the active runs every iteration (0.86x the time of doing that, on
+    the samples of 60 synthetic ROIs, with the same results). An empty cluster keeps
+    its centre.
     Ties go to every nearest centre in the update (only duplicate centres can tie on
     real data; they then stay duplicates).
     """
@@ -248,31 +258,30 @@ def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: in
     tol_abs = float(tol * np.mean(np.var(x, axis=0)))
     flat = centres.astype(np.float32).reshape(r * k, d)
     pad = np.where(np.asarray(valid, bool).reshape(-1), np.float32(0), _BIG).astype(np.float32)
-    active = np.arange(r)
-    is_near = _scratch("near", r * k * n, np.bool_)        # viewed at the active size below
-    member_buf = _scratch("member", r * k * n, np.float32)
+    rows = np.empty((r * k, d + 1), np.float32)
+    near = _scratch("near", r * k * n, np.bool_).reshape(r, k, n)
+    member = _scratch("member", r * k * n, np.float32).reshape(r * k, n)
+    moving = np.ones((r * k, 1), bool)
     it = 0
     while it < max_iter:
         it += 1
-        a = active.size
-        slots = (active[:, None] * k + np.arange(k)).reshape(-1)
-        c_act = flat[slots]
-        dist = (_centre_rows(c_act, pad[slots]) @ xa).reshape(a, k, n)
-        near = is_near[: a * k * n].reshape(a, k, n)
+        np.multiply(flat, -2.0, out=rows[:, :d])
+        np.einsum("ij,ij->i", flat, flat, out=rows[:, d])
+        rows[:, d] += pad
+        dist = (rows @ xa).reshape(r, k, n)
         np.equal(dist, dist.min(axis=1)[:, None, :], out=near)
-        member = member_buf[: a * k * n].reshape(a * k, n)
-        np.copyto(member, near.reshape(a * k, n), casting="unsafe")
-        sums = member @ x1                                          # (a * k, d + 1)
+        np.copyto(member, near.reshape(r * k, n), casting="unsafe")
+        sums = member @ x1                                          # (r * k, d + 1)
         counts = sums[:, d:]
         new = sums[:, :d] / np.maximum(counts, 1.0)
-        empty = counts[:, 0] == 0
-        if empty.any():
-            new[empty] = c_act[empty]
-        shift = np.square(new - c_act).reshape(a, k * d).sum(axis=1)
-        flat[slots] = new
-        active = active[shift > tol_abs]
-        if active.size == 0:
+        # An empty cluster, and every cluster of a run that has converged, stays put.
+        np.copyto(new, flat, where=(counts == 0) | ~moving)
+        shift = np.square(new - flat).reshape(r, k * d).sum(axis=1)
+        flat = new
+        run_moving = shift > tol_abs
+        if not run_moving.any():
             break
+        moving = np.repeat(run_moving, k)[:, None]
     dist = (_centre_rows(flat, pad) @ xa).reshape(r, k, n)
     sq = np.einsum("ij,ij->i", x, x).astype(np.float64)
     inertia = np.maximum(dist.min(axis=1) + sq[None, :], 0.0).sum(axis=1)
