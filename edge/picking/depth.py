@@ -120,26 +120,35 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     """
     z = np.asarray(z_mm, dtype=np.float64)
     s = np.asarray(s_px, dtype=np.float64)
+    # One product with the kept pixels' indicator gives every sum the line fit needs
+    # (n, sum z, sum s, sum s^2, sum s z): half the time of refitting from the kept
+    # arrays each round, for the same line.
+    moments = np.stack([np.ones_like(z), z, s, s * s, s * z])
     keep = np.ones(z.size, bool)
-    a = float(np.mean(z))
+    n_keep = z.size
+    sums = moments.sum(axis=1)
+    a = sums[1] / sums[0]
     for _ in range(iterations):
-        zs, ss = z[keep], s[keep]
-        if zs.size >= 3 and np.ptp(ss) >= 2.0:
-            sm, zm = ss.mean(), zs.mean()
-            b = float(np.dot(ss - sm, zs - zm) / np.dot(ss - sm, ss - sm))
-            a = zm - b * sm
+        n, sz, ss, sss, ssz = sums.tolist()
+        s_kept = s[keep]
+        if n >= 3 and s_kept.max() - s_kept.min() >= 2.0:
+            b = (n * ssz - ss * sz) / (n * sss - ss * ss)
+            a = (sz - b * ss) / n
             pred = a + b * s
         else:
-            a = float(np.mean(zs))
-            pred = np.full(z.size, a)
+            a = sz / n
+            pred = a
         new = keep & (z - pred <= trim_mm)
-        if new.sum() < 2 or np.array_equal(new, keep):
+        n_new = int(np.count_nonzero(new))
+        # Trimming only ever drops pixels, so an unchanged count is an unchanged set.
+        if n_new < 2 or n_new == n_keep:
             break
-        keep = new
+        keep, n_keep = new, n_new
+        sums = moments @ keep.astype(np.float64)
     # Never extrapolate beyond the depths that were kept: a steep line fitted on a
     # few pixels far from the point says little about the point.
     zs = z[keep]
-    return float(np.clip(a, zs.min(), zs.max()))
+    return float(min(max(a, zs.min()), zs.max()))
 
 
 def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndarray | None = None,
