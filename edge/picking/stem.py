@@ -200,13 +200,16 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
     if res is None:
         return None
     score, layer, lab, comp, tile_of = res
+    # The best piece of each layer: sorted by layer, then by falling score (stable, so
+    # a tie goes to the first piece, as argmax would).
+    order = np.lexsort((-score, layer))
+    by_layer = layer[order]
+    first = np.flatnonzero(np.concatenate(([True], by_layer[1:] != by_layer[:-1])))
+    top_of = dict(zip(by_layer[first].tolist(), order[first].tolist(), strict=True))
     best = None
     for k in ks:
-        of_k = np.flatnonzero(layer == k - cl.k_min)
-        if of_k.size == 0:
-            continue
-        i = int(of_k[np.argmax(score[of_k])])
-        if not np.isfinite(score[i]):
+        i = top_of.get(k - cl.k_min)
+        if i is None or not np.isfinite(score[i]):
             continue
         if best is None or score[i] > score[best]:
             best = i
