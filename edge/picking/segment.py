@@ -29,6 +29,14 @@ perceived colour differences:
 * ``hsv``: the HSV cone ``(S cos H, S sin H, V)``. Hue is an angle, and the red of
   ripe tomatoes sits where OpenCV's 0..179 hue wraps round, so plain (H, S, V) would
   put two reds at opposite ends of the axis.
+
+Depth is not a feature. Added to Lab as a fourth one (mm from the ROI's median,
+holes set to it, times 1 or 3), it lowered pick_success on the 600 stems of seeds
+10000 to 0.778 and 0.708 (Lab alone: 0.823): a thin stem's depth is largely holes
+and the background seen through it, so the depth splits the stem from itself.
+Nor does a larger sample help: with 384 pixels instead of 96, 300 stems from seed
+30000 gave the same pick_success (0.847) and 1.3 points less depth agreement; 64
+or 80 pixels cost 1.3 to 2 points of depth agreement on seeds 10000 and 30000.
 """
 
 from __future__ import annotations
