@@ -37,6 +37,9 @@ and the background seen through it, so the depth splits the stem from itself.
 Nor does a larger sample help: with 384 pixels instead of 96, 300 stems from seed
 30000 gave the same pick_success (0.847) and 1.3 points less depth agreement; 64
 or 80 pixels cost 1.3 to 2 points of depth agreement on seeds 10000 and 30000.
+Nor a sample biased towards thin lines (24 or 48 of the 96 pixels taken where L
+departs most from its 5x5 median, or from its top- and black-hat): pick_success
+moved by 0 to +1.2 points on those seeds and depth agreement fell by 0.6 to 2.9.
 """
 
 from __future__ import annotations
