@@ -39,7 +39,7 @@ Nor does a larger sample help: with 384 pixels instead of 96, 300 stems from see
 or 80 pixels cost 1.3 to 2 points of depth agreement on seeds 10000 and 30000.
 Nor a sample biased towards thin lines (24 or 48 of the 96 pixels taken where L
 departs most from its 5x5 median, or from its top- and black-hat): pick_success
-moved by 0 to +1.2 points on those seeds and depth agreement fell by 0.6 to 2.9.
+moved by 0 to +1.2 points on those seeds and depth agreement fell by 0.5 to 3.
 """
 
 from __future__ import annotations
