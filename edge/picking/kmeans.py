@@ -197,14 +197,15 @@ def augment(x: np.ndarray) -> np.ndarray:
     return xa
 
 
-def _centre_rows(centres: np.ndarray, pad: np.ndarray) -> np.ndarray:
+def _centre_rows(centres: np.ndarray, pad: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     """(m, d) centres -> (m, d + 1) rows [-2c, |c|^2 + pad] so that rows @ [x; 1] = |x - c|^2 - |x|^2.
 
     ``pad`` is 0 for a used centre slot and a huge value for an unused one, which
-    then is never the nearest.
+    then is never the nearest. ``out``, (m, d + 1) float32, is filled and returned
+    instead of a new array (the Lloyd loop reuses one).
     """
     m, d = centres.shape
-    rows = np.empty((m, d + 1), np.float32)
+    rows = np.empty((m, d + 1), np.float32) if out is None else out
     np.multiply(centres, -2.0, out=rows[:, :d])
     np.einsum("ij,ij->i", centres, centres, out=rows[:, d])
     rows[:, d] += pad
@@ -265,10 +266,7 @@ def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: in
     it = 0
     while it < max_iter:
         it += 1
-        np.multiply(flat, -2.0, out=rows[:, :d])
-        np.einsum("ij,ij->i", flat, flat, out=rows[:, d])
-        rows[:, d] += pad
-        dist = (rows @ xa).reshape(r, k, n)
+        dist = (_centre_rows(flat, pad, out=rows) @ xa).reshape(r, k, n)
         np.equal(dist, dist.min(axis=1)[:, None, :], out=near)
         np.copyto(member, near.reshape(r * k, n), casting="unsafe")
         sums = member @ x1                                          # (r * k, d + 1)
@@ -309,9 +307,7 @@ def predict(x: np.ndarray, centres: np.ndarray, *, x_aug: np.ndarray | None = No
     ...         np.array([[1, 1], [8, 8]], np.float32)).tolist()
     [0, 1, 0]
     """
-    rows = _centre_rows(np.ascontiguousarray(centres, np.float32), np.zeros(centres.shape[0], np.float32))
-    dist = rows @ (augment(x) if x_aug is None else x_aug)
-    return dist.argmin(axis=0).astype(np.int32)
+    return predict_by_k(x, [np.ascontiguousarray(centres, np.float32)], x_aug=x_aug)[0]
 
 
 def predict_by_k(x: np.ndarray, centres_by_k, *, x_aug: np.ndarray | None = None) -> np.ndarray:

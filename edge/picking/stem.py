@@ -82,9 +82,10 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     call instead of one per label and k: on these small boxes the calls, not the
     pixels, were the cost (the choice of the stem's piece went from 1.3 to about 0.4 ms).
 
-    Returns ``(score, layer, label, comp, tile_of)`` or None: per piece its score,
-    layer and label; ``comp`` is the tiled component image and ``tile_of(t)`` the
-    slice of its columns holding tile ``t = layer * n_labels + label``.
+    Returns ``(score, layer, label, comp, columns_of)`` or None: per piece its score,
+    layer and label; ``comp`` is the tiled component image, in which piece ``i`` has
+    the value ``i + 1``, and ``columns_of(i)`` the slice of its columns holding that
+    piece's tile (the box, as one labelling's components).
     """
     c0, r0, c1, r1 = box
     bh, bw = r1 - r0, c1 - c0
@@ -121,10 +122,10 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     score = (h / bh) * (w / bw) - area / float(bh * bw) - 0.5 * du / bw - 0.5 * dv / bh
     score[area < min_area_px] = -np.inf
 
-    def tile_of(t: int) -> slice:
-        return slice(t * pitch, t * pitch + bw)
+    def columns_of(i: int) -> slice:
+        return slice(int(tile[i]) * pitch, int(tile[i]) * pitch + bw)
 
-    return score, tile // n_labels, tile % n_labels, comp, tile_of
+    return score, tile // n_labels, tile % n_labels, comp, columns_of
 
 
 def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],
@@ -160,9 +161,9 @@ def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, in
     res = _piece_scores(np.asarray(labels)[None], n_labels, box, centre_row, centre_col, min_area_px)
     if res is None:
         return []
-    score, _, lab, comp, tile_of = res
+    score, _, lab, comp, columns_of = res
     order = np.argsort(-score, kind="stable")
-    return [(float(score[i]), int(lab[i]), int(i) + 1, comp[:, tile_of(int(lab[i]))])
+    return [(float(score[i]), int(lab[i]), int(i) + 1, comp[:, columns_of(i)])
             for i in order if np.isfinite(score[i])]
 
 
@@ -195,11 +196,11 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
                    if cl.k_min + int(i) != cl.k and np.isfinite(sil[i])]
     # Every k's pieces are scored at once (most ROIs look at several k), then the
     # search runs over them in the order above.
-    n_lab = cl.k_min + len(cl.silhouettes) - 1           # the largest k tried
+    n_lab = cl.k_min + len(cl.silhouettes) - 1           # k_max: no labelling has more labels
     res = _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
     if res is None:
         return None
-    score, layer, lab, comp, tile_of = res
+    score, layer, lab, comp, columns_of = res
     # The best piece of each layer: sorted by layer, then by falling score (stable, so
     # a tie goes to the first piece, as argmax would).
     order = np.lexsort((-score, layer))
@@ -220,5 +221,5 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
     k = cl.k_min + int(layer[best])
     c0, r0, c1, r1 = box
     mask = np.zeros(seg.shape, bool)
-    mask[r0:r1, c0:c1] = comp[:, tile_of(int(layer[best]) * n_lab + int(lab[best]))] == best + 1
+    mask[r0:r1, c0:c1] = comp[:, columns_of(best)] == best + 1
     return StemChoice(mask, k, int(lab[best]), float(score[best]), k != cl.k)
