@@ -5,11 +5,12 @@ scenes), one detection at a time, on one core (the BLAS and OpenMP thread pools 
 limited to one thread before NumPy loads):
 
 * **lean**: :func:`edge.picking.pick_one` as the appliance runs it (K-means and
-  silhouette on a pixel sample, LUT Zhang-Suen);
+  silhouette on a pixel sample, the stem ranker, LUT Zhang-Suen);
 * **reference**: the same function with the segmentation done as the paper's code
   does it, scikit-learn ``KMeans(init="k-means++", n_init=10)`` and
   ``silhouette_score`` on *every* pixel of the ROI for each k, and the thinning by
-  ``skimage.morphology.skeletonize(method="zhang")``.
+  ``skimage.morphology.skeletonize(method="zhang")``; the stem's piece is chosen
+  as the config says (the ranker by default) on both paths.
 
 Each ROI is timed ``--repeat`` times per path and its best time is kept (the
 machine's other load only ever adds time); p50 and p95 are over the ROIs. The JSON

@@ -2,11 +2,10 @@
 
 ``pick(frame, detections, config)`` is the entry point; the steps live in their own
 modules (roi, segment/kmeans, stem, morphology, point, depth, geometry) so each can
-be tested and timed alone. ``warm_up(space)`` does the first ROI's one-off work
-(OpenCV's colour tables) at start-up.
+be tested and timed alone. ``warm_up(space, stem_ranker=...)`` does the first ROI's
+one-off work (OpenCV's colour tables, loading the stem ranker) at start-up.
 """
 
-from edge.picking.pipeline import pick, pick_one
-from edge.picking.segment import warm_up
+from edge.picking.pipeline import pick, pick_one, warm_up
 
 __all__ = ["pick", "pick_one", "warm_up"]

@@ -11,7 +11,9 @@ OK only with a measured depth and a point inside the envelope.
 Where the defaults depart from the paper (each is one setting away, and
 ``tomato-edge eval picking`` measures both):
 
-* the stem's piece is chosen by its shape in the box, and the clusterings of the
+* the stem's piece is chosen among the pieces of every k: a small learned model
+  scores the best of them by shape (``stem_ranker``; see :mod:`edge.picking.ranker`),
+  or, with the model off, the best shape score wins and the clusterings of the
   other k are searched when the silhouette's k has no stem-like piece
   (``stem_search_k``; see :mod:`edge.picking.stem`);
 * the skeleton comes from the stem's piece itself, not from its eroded mask
@@ -23,8 +25,8 @@ Where the defaults depart from the paper (each is one setting away, and
   let through, and its k of 215.68 mm only catches a background that far behind;
 * the point is moved from the stem's surface to its axis (``surface_to_axis``).
 
-Paper-literal settings: ``thin_eroded: true, stem_search_k: false, d1_source: eroded,
-d1_statistic: mean, d_behind_mm: null, surface_to_axis: false``.
+Paper-literal settings: ``stem_ranker: null, thin_eroded: true, stem_search_k: false,
+d1_source: eroded, d1_statistic: mean, d_behind_mm: null, surface_to_axis: false``.
 """
 
 from __future__ import annotations
@@ -46,8 +48,10 @@ from edge.picking.point import (
     stem_direction,
     stem_width_px,
 )
-from edge.picking.roi import centre_row, crop_bounds
+from edge.picking.ranker import PATCH_PX, choose_stem, load_ranker
+from edge.picking.roi import box_in_roi, crop_bounds
 from edge.picking.segment import segment
+from edge.picking.segment import warm_up as _warm_up_colour
 from edge.picking.stem import select_stem
 from edge.types import Detections, Frame, PickResult, PickStatus
 
@@ -95,24 +99,20 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         return _fail(PickStatus.ROI_TOO_SMALL, box, score,
                      f"ROI {c1 - c0}x{r1 - r0} px after clipping is below min_roi_px={pc.min_roi_px}", dbg)
     roi = frame.bgr[r0:r1, c0:c1]
-    # The box in ROI pixels, widened to whole pixels and clipped like the ROI.
-    bc0 = max(math.floor(box[0]) - c0, 0)
-    br0 = max(math.floor(box[1]) - r0, 0)
-    bc1 = min(math.ceil(box[2]) - c0, c1 - c0)
-    br1 = min(math.ceil(box[3]) - r0, r1 - r0)
-    v_c = centre_row(box) - r0
-    u_c = (box[0] + box[2] - 1.0) / 2.0 - c0
+    box_roi, v_c, u_c = box_in_roi(box, (c0, r0, c1, r1))
 
     # Step 2: segmentation and the stem's piece (section 2.3.5).
     seg = (segment_fn or segment)(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max, n_init=pc.n_init,
                   sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
     t_segment = time.perf_counter()
     dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
-    choice = select_stem(seg, (bc0, br0, bc1, br1), v_c, u_c,
-                         min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
+    ranker = load_ranker(pc.stem_ranker)
+    if ranker is not None:
+        choice = choose_stem(seg, roi, box_roi, v_c, u_c, ranker)
+    else:
+        choice = select_stem(seg, box_roi, v_c, u_c, min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
     if keep_images:
-        dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=seg.labels, box_roi=(bc0, br0, bc1, br1),
-                   centre_roi=(u_c, v_c))
+        dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=seg.labels, box_roi=box_roi, centre_roi=(u_c, v_c))
     if choice is None:
         reason = ("the ROI has a single colour" if seg.clustering.k < 2
                   else "no cluster has a piece inside the box")
@@ -208,6 +208,20 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
                      f"point {tuple(round(x, 1) for x in base)} mm is outside the work envelope", dbg, **common)
     return PickResult(status=PickStatus.OK, box_xyxy_px=box, score=score, xyz_cam_mm=cam, xyz_base_mm=base,
                       reason=f"{point.rule}, depth {dres.source}", debug=dbg, **common)
+
+
+def warm_up(space: str = "lab", *, stem_ranker: str | None = None) -> None:
+    """Do the first ROI's one-off work at start-up, so the first stem does not pay it.
+
+    OpenCV builds its colour-conversion tables on the first call (67 ms here, against
+    0.05 ms later); the stem ranker named by ``stem_ranker`` (a ``picking.stem_ranker``
+    setting) is loaded, checked against its card and run once. A missing or corrupt
+    ranker raises :class:`edge.errors.ModelError` here rather than on the first frame.
+    """
+    _warm_up_colour(space)
+    ranker = load_ranker(stem_ranker)
+    if ranker is not None:
+        ranker.scores(np.zeros((1, 4, PATCH_PX, PATCH_PX), np.float32), np.zeros((1, 3), np.float32))
 
 
 def pick(frame: Frame, detections: Detections, config) -> list[PickResult]:

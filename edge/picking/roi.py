@@ -74,3 +74,21 @@ def centre_row(box_xyxy_px) -> float:
     15.0
     """
     return (float(box_xyxy_px[1]) + float(box_xyxy_px[3]) - 1.0) / 2.0
+
+
+def box_in_roi(box_xyxy_px, roi_bounds: tuple[int, int, int, int]) -> tuple[tuple[int, int, int, int], float, float]:
+    """The box in ROI pixels, widened to whole pixels and clipped like the ROI, and its centre lines.
+
+    Returns ``((c0, r0, c1, r1), centre_row, centre_col)`` in ROI coordinates, ``c1``
+    and ``r1`` exclusive.
+
+    Examples
+    --------
+    >>> box_in_roi((10.2, 5.0, 20.0, 30.5), (6, 1, 24, 35))
+    ((4, 4, 14, 30), 16.25, 8.6)
+    """
+    c0, r0, c1, r1 = roi_bounds
+    x1, y1, x2, y2 = (float(v) for v in box_xyxy_px)
+    box = (max(math.floor(x1) - c0, 0), max(math.floor(y1) - r0, 0),
+           min(math.ceil(x2) - c0, c1 - c0), min(math.ceil(y2) - r0, r1 - r0))
+    return box, centre_row(box_xyxy_px) - r0, (x1 + x2 - 1.0) / 2.0 - c0

@@ -45,6 +45,11 @@ that k the stem shares its cluster with the vine or a leaf beside it), the other
 are searched in order of falling silhouette and the first good piece is taken, or
 else the best piece of all. ``tomato-edge eval picking`` reports how often that
 happens (``k_fallback``).
+
+With ``picking.stem_ranker`` set (the default), S only shortlists:
+:func:`candidate_pieces` hands the best pieces of every k by S to the learned ranker
+of :mod:`edge.picking.ranker`, which sees each piece's mask on the box's colours and
+chooses among them.
 """
 
 from __future__ import annotations
@@ -165,6 +170,42 @@ def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, in
     order = np.argsort(-score, kind="stable")
     return [(float(score[i]), int(lab[i]), int(i) + 1, comp[:, columns_of(i)])
             for i in order if np.isfinite(score[i])]
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """The best-scoring pieces of every k, best first, as the learned ranker sees them.
+
+    ``masks`` is (n, bh, bw) bool, each piece inside the box; ``score`` is its shape
+    score S, ``layer`` its k less ``k_min``, ``label`` its cluster.
+    """
+
+    masks: np.ndarray
+    score: np.ndarray
+    layer: np.ndarray
+    label: np.ndarray
+
+
+def candidate_pieces(seg: Segmentation, box: tuple[int, int, int, int], centre_row: float,
+                     centre_col: float, *, top_n: int, min_area_px: int = 4) -> Candidates | None:
+    """The ``top_n`` pieces of all k with the highest S, best first (ties in piece order).
+
+    Returns None when the ROI has one colour or no piece lies inside the box.
+    """
+    cl = seg.clustering
+    if cl.k < 2:
+        return None
+    n_lab = cl.k_min + len(cl.silhouettes) - 1
+    res = _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
+    if res is None:
+        return None
+    score, layer, lab, comp, columns_of = res
+    order = np.argsort(-score, kind="stable")
+    order = order[np.isfinite(score[order])][:top_n]
+    if order.size == 0:
+        return None
+    masks = np.stack([comp[:, columns_of(int(i))] == i + 1 for i in order])
+    return Candidates(masks, score[order], layer[order], lab[order])
 
 
 def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: float,

@@ -78,7 +78,7 @@ def main(args: argparse.Namespace) -> int:
     from edge.picking import warm_up
     from firmware_link.api import open_link
 
-    warm_up(cfg.picking.feature_space)
+    warm_up(cfg.picking.feature_space, stem_ranker=cfg.picking.stem_ranker)
 
     totals = {"frames": 0, "detections": 0, "targets": 0}
     reasons: dict[str, int] = {}

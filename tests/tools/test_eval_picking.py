@@ -44,6 +44,13 @@ def test_eval_picking_bad_override_is_a_config_error(capsys):
     assert "sample_px" in capsys.readouterr().err
 
 
+def test_eval_picking_with_a_missing_stem_ranker_is_a_clear_error(capsys, tmp_path):
+    missing = tmp_path / "ranker.onnx"
+    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", f"stem_ranker={missing}"]) == 70
+    err = capsys.readouterr().err
+    assert "ModelError" in err and str(missing) in err and "train-ranker" in err
+
+
 def test_bench_picking_json(capsys):
     assert main(["bench", "picking", "--rois", "2", "--repeat", "1", "--seed", "4000", "--json"]) == 0
     d = last_json(capsys.readouterr().out)

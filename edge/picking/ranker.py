@@ -1,0 +1,197 @@
+"""Step 2c, beyond the paper: a small learned model chooses the stem among the best pieces.
+
+The shape score S of :mod:`edge.picking.stem` puts the stem's piece first for about
+nine stems in ten; for nearly all the rest it is among the six best pieces, behind a
+vine or a leaf edge of the same colour and a similar shape. Hand-made features did
+not tell these apart (see the notes in :mod:`edge.picking.stem`), so a small CNN
+looks at each of the ``top_n`` best pieces and scores it. Its input, per piece, is
+the box resampled to ``PATCH_PX`` square:
+
+* channels 0-2: the box's CIE L*a*b*, less the box's mean, divided by ``LAB_SCALE``
+  (so the model sees colour differences within the box, not absolute colour);
+* channel 3: the piece's mask (area-averaged);
+* and three numbers: S, the piece's rank by S divided by ``RANK_SCALE``, and its k
+  less ``k_min`` divided by ``LAYER_SCALE``.
+
+The highest-scoring piece is the stem. The model is trained on synthetic scenes by
+``tomato-edge model train-ranker`` and ships as ``models/stem_ranker.onnx`` with a
+card; it runs in ONNX Runtime on one thread. ``picking.stem_ranker: null`` turns it
+off and restores the S rule with its search over k.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import logging
+from pathlib import Path
+from typing import Literal
+
+import cv2
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from edge.errors import ModelError
+from edge.picking.segment import Segmentation
+from edge.picking.stem import StemChoice, candidate_pieces
+
+logger = logging.getLogger(__name__)
+
+PATCH_PX = 24
+LAB_SCALE = 32.0
+RANK_SCALE = 12.0
+LAYER_SCALE = 4.0
+SHIPPED_RANKER = "stem_ranker.onnx"
+FEATURES_VERSION = 1      # bump when piece_inputs changes: older models are refused
+
+
+class RankerCard(BaseModel):
+    """What travels with a ranker model, beside it as ``<model>.card.json``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(description="Model name.")
+    format: Literal["onnx"] = Field("onnx", description="Artefact format.")
+    features_version: int = Field(description="Version of edge.picking.ranker.piece_inputs the model was trained on.")
+    patch_px: int = Field(gt=0, description="Side of the square patch each box is resampled to.")
+    top_n: int = Field(ge=1, le=64, description="Pieces scored per stem, the best by S.")
+    sha256: str = Field(description="sha256 of the .onnx file.")
+    training_data: str = Field("", description="Where the training data came from.")
+    training_command: str = Field("", description="The command that trained the model.")
+    metrics: dict[str, float] = Field(default_factory=dict, description="Validation figures.")
+    notes: str = Field("", description="Anything a user of the model must know.")
+
+
+def piece_inputs(roi_bgr: np.ndarray, box: tuple[int, int, int, int], masks: np.ndarray,
+                 score: np.ndarray, layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The model's inputs for the candidate pieces of one box (see the module notes).
+
+    Parameters
+    ----------
+    roi_bgr : (H, W, 3) uint8
+    box : (c0, r0, c1, r1)
+        The box in ROI pixels, ``c1``/``r1`` exclusive.
+    masks : (n, r1 - r0, c1 - c0) bool
+        The pieces, best first.
+    score, layer : (n,)
+        Each piece's S and its k less ``k_min``.
+
+    Returns
+    -------
+    patches : (n, 4, PATCH_PX, PATCH_PX) float32
+    scalars : (n, 3) float32
+
+    Examples
+    --------
+    >>> roi = np.zeros((10, 8, 3), np.uint8); m = np.zeros((1, 10, 8), bool); m[0, :, 3] = True
+    >>> x, s = piece_inputs(roi, (0, 0, 8, 10), m, np.array([0.5]), np.array([2]))
+    >>> x.shape, s.tolist()
+    ((1, 4, 24, 24), [[0.5, 0.0, 0.5]])
+    """
+    c0, r0, c1, r1 = box
+    n = masks.shape[0]
+    if masks.shape[1:] != (r1 - r0, c1 - c0):
+        raise ValueError(f"masks {masks.shape[1:]} must be the box's size {(r1 - r0, c1 - c0)}")
+    lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
+    lab -= lab.reshape(-1, 3).mean(axis=0)
+    lab /= LAB_SCALE
+    size = (PATCH_PX, PATCH_PX)
+    patches = np.empty((n, 4, PATCH_PX, PATCH_PX), np.float32)
+    patches[:, :3] = cv2.resize(lab, size, interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
+    for i in range(n):
+        patches[i, 3] = cv2.resize(masks[i].astype(np.float32), size, interpolation=cv2.INTER_AREA)
+    scalars = np.stack([np.asarray(score, np.float32), np.arange(n, dtype=np.float32) / RANK_SCALE,
+                        np.asarray(layer, np.float32) / LAYER_SCALE], axis=1)
+    return patches, scalars
+
+
+class StemRanker:
+    """A ranker model checked against its card, run by ONNX Runtime on one thread.
+
+    Raises
+    ------
+    ModelError
+        The file or its card is missing or unreadable, the hash disagrees with the
+        card, or the card's features are not this code's.
+    """
+
+    def __init__(self, path: str | Path):
+        from edge.detect.card import card_path, sha256_of
+
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise ModelError(f"stem ranker {self.path} does not exist (make one with "
+                             "`tomato-edge model train-ranker`, or set picking.stem_ranker: null)")
+        cpath = card_path(self.path)
+        try:
+            self.card = RankerCard.model_validate(json.loads(cpath.read_text(encoding="utf-8")))
+        except FileNotFoundError:
+            raise ModelError(f"stem ranker {self.path} has no card {cpath.name}") from None
+        except (OSError, ValueError, ValidationError) as e:
+            raise ModelError(f"stem ranker card {cpath} is invalid: {e}") from None
+        if sha256_of(self.path) != self.card.sha256:
+            raise ModelError(f"stem ranker {self.path} does not match its card's sha256 (file changed or corrupt)")
+        if self.card.features_version != FEATURES_VERSION or self.card.patch_px != PATCH_PX:
+            raise ModelError(f"stem ranker {self.path} was trained on features v{self.card.features_version} "
+                             f"at {self.card.patch_px} px; this code makes v{FEATURES_VERSION} at {PATCH_PX} px "
+                             "(retrain it with `tomato-edge model train-ranker`)")
+        import onnxruntime as ort
+
+        opts = ort.SessionOptions()
+        opts.intra_op_num_threads = 1
+        opts.inter_op_num_threads = 1
+        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+        try:
+            self.session = ort.InferenceSession(str(self.path), opts, providers=["CPUExecutionProvider"])
+        except Exception as e:   # ORT raises its own exception types for bad graphs
+            raise ModelError(f"stem ranker {self.path} cannot be loaded by ONNX Runtime: {e}") from None
+        names = [i.name for i in self.session.get_inputs()]
+        if names != ["patches", "scalars"]:
+            raise ModelError(f"stem ranker {self.path} has inputs {names}, expected ['patches', 'scalars']")
+        self.top_n = self.card.top_n
+
+    def scores(self, patches: np.ndarray, scalars: np.ndarray) -> np.ndarray:
+        """(n,) float32: one score per piece, higher is more stem-like."""
+        out = self.session.run(None, {"patches": patches, "scalars": scalars})[0]
+        return np.asarray(out, np.float32).reshape(-1)
+
+
+def ranker_path(setting: str | None) -> Path | None:
+    """The model file a ``picking.stem_ranker`` setting names: "shipped", a path, or None (off)."""
+    if setting is None:
+        return None
+    if setting == "shipped":
+        from edge.detect.shipped import shipped_model_path
+
+        return shipped_model_path(SHIPPED_RANKER)
+    return Path(setting)
+
+
+@functools.lru_cache(maxsize=4)
+def _load(path: Path) -> StemRanker:
+    return StemRanker(path)
+
+
+def load_ranker(setting: str | None) -> StemRanker | None:
+    """The ranker a ``picking.stem_ranker`` setting names, loaded once per process (None: off)."""
+    path = ranker_path(setting)
+    return None if path is None else _load(path.resolve())
+
+
+def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, box: tuple[int, int, int, int],
+                centre_row: float, centre_col: float, ranker: StemRanker, *,
+                min_area_px: int = 4) -> StemChoice | None:
+    """The stem's piece by the ranker: the best-scoring of the ``top_n`` best pieces by S.
+
+    Returns None when no cluster has a piece inside the box.
+    """
+    cands = candidate_pieces(seg, box, centre_row, centre_col, top_n=ranker.top_n, min_area_px=min_area_px)
+    if cands is None:
+        return None
+    patches, scalars = piece_inputs(roi_bgr, box, cands.masks, cands.score, cands.layer)
+    best = int(np.argmax(ranker.scores(patches, scalars)))
+    c0, r0, c1, r1 = box
+    mask = np.zeros(seg.shape, bool)
+    mask[r0:r1, c0:c1] = cands.masks[best]
+    k = seg.clustering.k_min + int(cands.layer[best])
+    return StemChoice(mask, k, int(cands.label[best]), float(cands.score[best]), k != seg.clustering.k)

@@ -1,0 +1,289 @@
+"""``tomato-edge model train-ranker``: train the stem ranker on synthetic scenes (train extra).
+
+For every labelled stem of the training scenes, the picking path runs as configured
+up to the choice of the stem's piece; the ``--candidates`` best pieces by shape score
+S (:func:`edge.picking.stem.candidate_pieces`) are each thinned and given a picking
+point, and a piece counts as the stem when that point lies within 2 px of the true
+stem mask (the on-mask half of ``eval picking``'s pick_success). A small CNN is
+trained to give the right pieces of a stem the highest score: a softmax over each
+stem's pieces, maximising the probability of its right ones (stems with no right
+piece teach nothing and are skipped). Boxes are flipped left-right and up-down at
+random, which the rule's geometry allows.
+
+The validation scenes (``--val-seed``, far from the training seeds and from the
+seeds the closing evaluations use) give the figures in the card:
+
+* ``val_top1``: the share of validation stems whose best piece by the model (among
+  the card's ``top_n``) is right;
+* ``val_top1_shape_score``: the same for the best piece by S alone;
+* ``val_any_in_top_n``: how often any of the ``top_n`` is right (the ceiling).
+
+The model is exported to ONNX with its card and read back through
+:class:`edge.picking.ranker.StemRanker`, whose scores must agree with torch's. The
+last line on stdout is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import shlex
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+logger = logging.getLogger(__name__)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--count", type=int, default=8000, help="training stems (default 8000)")
+    parser.add_argument("--seed", type=int, default=40000, help="seed of the first training scene (default 40000)")
+    parser.add_argument("--val-count", type=int, default=1200, help="validation stems (default 1200)")
+    parser.add_argument("--val-seed", type=int, default=60000, help="seed of the first validation scene (default 60000)")
+    parser.add_argument("--candidates", type=int, default=12, help="pieces per stem seen in training (default 12)")
+    parser.add_argument("--top-n", type=int, default=6, help="pieces per stem the model scores at run time (default 6)")
+    parser.add_argument("--channels", type=int, default=24, help="width of the CNN's first layer (default 24)")
+    parser.add_argument("--epochs", type=int, default=20, help="training epochs (default 20)")
+    parser.add_argument("--batch", type=int, default=64, help="stems per batch (default 64)")
+    parser.add_argument("--lr", type=float, default=3e-3, help="peak learning rate of the one-cycle schedule")
+    parser.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's choice)")
+    parser.add_argument("--config", default=None, help="YAML config whose picking section is used")
+    parser.add_argument("--out", default="stem_ranker.onnx", help="model file to write, with its card beside it")
+    parser.add_argument("--json", action="store_true", help="print only the JSON summary on stdout")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars on stderr")
+
+
+def _check_args(args) -> None:
+    for name in ("count", "val_count", "candidates", "top_n", "channels", "epochs", "batch"):
+        if getattr(args, name) < 1:
+            raise SystemExit(f"--{name.replace('_', '-')} must be >= 1, got {getattr(args, name)}")
+    if args.top_n > args.candidates:
+        raise SystemExit(f"--top-n ({args.top_n}) must be <= --candidates ({args.candidates})")
+    if not args.lr > 0:
+        raise SystemExit(f"--lr must be > 0, got {args.lr}")
+    if Path(args.out).suffix != ".onnx":
+        raise SystemExit(f"--out must name an .onnx file, got {args.out!r}")
+
+
+def collect(count: int, seed: int, config, candidates: int, *, progress: bool = True, desc: str = "stems") -> dict:
+    """Inputs and right/wrong labels of the best ``candidates`` pieces of ``count`` labelled stems.
+
+    Returns arrays ``patches`` (n, c, 4, P, P) float16, ``scalars`` (n, c, 3) float32,
+    ``right`` (n, c) bool and ``used`` (n, c) bool (False where a stem had fewer pieces).
+    """
+    from tqdm import tqdm
+
+    from edge.picking import morphology
+    from edge.picking.point import pick_point
+    from edge.picking.ranker import PATCH_PX, piece_inputs
+    from edge.picking.roi import box_in_roi, crop_bounds
+    from edge.picking.segment import segment
+    from edge.picking.stem import candidate_pieces
+    from edge.sim.scene import SceneOptions
+    from tomato_edge_tools.eval_picking import ON_MASK_PX, _mask_distance_px, iter_stems
+
+    pc = config.picking
+    patches = np.zeros((count, candidates, 4, PATCH_PX, PATCH_PX), np.float16)
+    scalars = np.zeros((count, candidates, 3), np.float32)
+    right = np.zeros((count, candidates), bool)
+    used = np.zeros((count, candidates), bool)
+    n = 0
+    bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc=desc, unit="stem")
+    for scene, stems in iter_stems(count, seed, SceneOptions()):
+        for truth in stems:
+            bar.update(1)
+            bounds = crop_bounds(truth.box_xyxy_px, scene.frame.bgr.shape[:2], margin_px=pc.roi_margin_px)
+            c0, r0, c1, r1 = bounds
+            if c1 - c0 < pc.min_roi_px or r1 - r0 < pc.min_roi_px:
+                continue
+            roi = scene.frame.bgr[r0:r1, c0:c1]
+            box, v_c, u_c = box_in_roi(truth.box_xyxy_px, bounds)
+            seg = segment(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max, n_init=pc.n_init,
+                          sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
+            cands = candidate_pieces(seg, box, v_c, u_c, top_n=candidates)
+            if cands is None:
+                continue
+            m = len(cands.score)
+            x, s = piece_inputs(roi, box, cands.masks, cands.score, cands.layer)
+            patches[n, :m], scalars[n, :m], used[n, :m] = x, s, True
+            truth_roi = truth.mask[r0:r1, c0:c1]
+            for j in range(m):
+                mask = np.zeros(seg.shape, bool)
+                mask[box[1]:box[3], box[0]:box[2]] = cands.masks[j]
+                skeleton = morphology.skeletonize(mask, method=pc.thin_method, prune_px=pc.prune_spur_px)
+                point = pick_point(skeleton, v_c, u_c)
+                right[n, j] = point is not None and _mask_distance_px(truth_roi, point.u, point.v) <= ON_MASK_PX
+            n += 1
+    bar.close()
+    return {"patches": patches[:n], "scalars": scalars[:n], "right": right[:n], "used": used[:n]}
+
+
+def build_net(channels: int):
+    """The ranker CNN: three 3x3 conv layers on the patch, then a small head with the scalars."""
+    import torch
+    from torch import nn
+
+    c = channels
+
+    class RankerNet(nn.Module):
+        def __init__(self):
+            super().__init__()
+            self.features = nn.Sequential(
+                nn.Conv2d(4, c, 3, padding=1), nn.ReLU(), nn.MaxPool2d(2),
+                nn.Conv2d(c, 2 * c, 3, padding=1), nn.ReLU(), nn.MaxPool2d(2),
+                nn.Conv2d(2 * c, 2 * c, 3, padding=1), nn.ReLU(), nn.AdaptiveAvgPool2d(1), nn.Flatten())
+            self.head = nn.Sequential(nn.Linear(2 * c + 3, 32), nn.ReLU(), nn.Linear(32, 1))
+
+        def forward(self, patches, scalars):
+            """(n, 4, P, P), (n, 3) -> (n,) scores."""
+            return self.head(torch.cat([self.features(patches), scalars], 1)).squeeze(1)
+
+    return RankerNet()
+
+
+def _stem_scores(net, patches, scalars):
+    """(b, c, ...) stems of c pieces -> (b, c) scores."""
+    b, c = patches.shape[:2]
+    return net(patches.reshape(b * c, *patches.shape[2:]), scalars.reshape(b * c, 3)).reshape(b, c)
+
+
+def listwise_loss(scores, right, used):
+    """-log of the softmax probability of a stem's right pieces, over stems that have one."""
+    import torch
+
+    scores = scores.masked_fill(~used, -1e9)
+    log_all = torch.logsumexp(scores, 1)
+    log_right = torch.logsumexp(scores.masked_fill(~right, -1e9), 1)
+    has = right.any(1)
+    return (log_all - log_right)[has].mean()
+
+
+def top1(scores: np.ndarray, right: np.ndarray, used: np.ndarray, top_n: int) -> float:
+    """Share of stems whose best-scoring piece among the first ``top_n`` is right."""
+    s = np.where(used[:, :top_n], scores[:, :top_n], -np.inf)
+    return float(right[np.arange(len(s)), s.argmax(1)].mean()) if len(s) else 0.0
+
+
+def train(data: dict, val: dict, args, *, progress: bool = True):
+    """Train the ranker; returns the net (eval mode) and its validation scores."""
+    import torch
+    from tqdm import tqdm
+
+    torch.manual_seed(0)
+    if args.threads:
+        torch.set_num_threads(args.threads)
+    net = build_net(args.channels)
+    x = torch.from_numpy(data["patches"])
+    s = torch.from_numpy(data["scalars"])
+    y = torch.from_numpy(data["right"])
+    u = torch.from_numpy(data["used"])
+    keep = y.any(1)                          # stems with no right piece teach nothing
+    x, s, y, u = x[keep], s[keep], y[keep], u[keep]
+    steps = args.epochs * ((len(x) + args.batch - 1) // args.batch)
+    opt = torch.optim.AdamW(net.parameters(), lr=args.lr / 1.5, weight_decay=1e-4)
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, args.lr, total_steps=steps)
+    bar = tqdm(total=args.epochs, file=sys.stderr, disable=not progress, desc="train ranker", unit="epoch")
+    for _ in range(args.epochs):
+        net.train()
+        perm = torch.randperm(len(x))
+        total = 0.0
+        for i in range(0, len(x), args.batch):
+            b = perm[i:i + args.batch]
+            xb = x[b].float()
+            if torch.rand(1).item() < 0.5:
+                xb = xb.flip(-1)
+            if torch.rand(1).item() < 0.5:
+                xb = xb.flip(-2)
+            loss = listwise_loss(_stem_scores(net, xb, s[b]), y[b], u[b])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            sched.step()
+            total += loss.item() * len(b)
+        val_scores = predict(net, val)
+        bar.set_postfix(loss=f"{total / len(x):.3f}", val_top1=f"{top1(val_scores, val['right'], val['used'], args.top_n):.4f}")
+        bar.update(1)
+    bar.close()
+    net.eval()
+    return net, predict(net, val)
+
+
+def predict(net, data: dict, batch: int = 256) -> np.ndarray:
+    import torch
+
+    net.eval()
+    out = []
+    with torch.no_grad():
+        for i in range(0, len(data["patches"]), batch):
+            out.append(_stem_scores(net, torch.from_numpy(data["patches"][i:i + batch]).float(),
+                                    torch.from_numpy(data["scalars"][i:i + batch])).numpy())
+    return np.concatenate(out) if out else np.zeros((0, data["patches"].shape[1]), np.float32)
+
+
+def export(net, out: Path, card_fields: dict) -> Path:
+    """Write the ONNX model and its card; returns the card's path."""
+    import torch
+
+    from edge.detect.card import card_path, sha256_of
+    from edge.picking.ranker import FEATURES_VERSION, PATCH_PX, RankerCard
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    dummy = (torch.zeros(2, 4, PATCH_PX, PATCH_PX), torch.zeros(2, 3))
+    torch.onnx.export(net, dummy, str(out), input_names=["patches", "scalars"], output_names=["scores"],
+                      dynamic_axes={"patches": {0: "n"}, "scalars": {0: "n"}, "scores": {0: "n"}},
+                      opset_version=17, dynamo=False)
+    card = RankerCard(features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(out), **card_fields)
+    path = card_path(out)
+    path.write_text(json.dumps(card.model_dump(), indent=2) + "\n", encoding="utf-8")
+    return path
+
+
+def main(args) -> int:
+    from edge.config import load_config
+    from edge.picking.ranker import StemRanker
+
+    _check_args(args)
+    config = load_config(args.config)
+    progress = not args.no_progress
+    t0 = time.perf_counter()
+    data = collect(args.count, args.seed, config, args.candidates, progress=progress, desc="training stems")
+    val = collect(args.val_count, args.val_seed, config, args.candidates, progress=progress, desc="validation stems")
+    t_data = time.perf_counter() - t0
+    net, val_scores = train(data, val, args, progress=progress)
+    t_train = time.perf_counter() - t0 - t_data
+    n = args.top_n
+    shape_rank = -np.tile(np.arange(args.candidates, dtype=np.float32), (len(val["right"]), 1))
+    metrics = {
+        "val_top1": round(top1(val_scores, val["right"], val["used"], n), 4),
+        "val_top1_shape_score": round(top1(shape_rank, val["right"], val["used"], n), 4),
+        "val_any_in_top_n": round(float((val["right"][:, :n] & val["used"][:, :n]).any(1).mean()), 4),
+        "val_stems": len(val["right"]),
+        "train_stems": len(data["right"]),
+    }
+    out = Path(args.out)
+    command = "tomato-edge model train-ranker " + " ".join(shlex.quote(a) for a in sys.argv[3:]) \
+        if sys.argv[1:3] == ["model", "train-ranker"] else ""
+    card = export(net, out, {
+        "name": f"stem-ranker-c{args.channels}", "top_n": n, "metrics": metrics, "training_command": command,
+        "training_data": f"synthetic scenes: {metrics['train_stems']} stems from seed {args.seed}, "
+                         f"validation {metrics['val_stems']} from seed {args.val_seed}",
+        "notes": "Scores the top_n pieces by shape score of one stem box; the highest is the stem."})
+    # Read it back the way the appliance will, and check it scores as torch did.
+    ranker = StemRanker(out)
+    m = min(len(val["patches"]), 64)
+    if m:
+        got = np.stack([ranker.scores(val["patches"][i, :n].astype(np.float32), val["scalars"][i, :n])
+                        for i in range(m)])
+        diff = float(np.max(np.abs(got - val_scores[:m, :n])))
+        if diff > 1e-3:
+            raise SystemExit(f"the exported model disagrees with torch by {diff:.2e}")
+        metrics["onnx_max_abs_diff"] = diff
+    summary = {"out": str(out), "card": str(card), **metrics, "data_s": round(t_data, 1), "train_s": round(t_train, 1)}
+    if not args.json:
+        logger.info("stem ranker %s: val top-1 %.4f (shape score alone %.4f, ceiling %.4f)", out,
+                    metrics["val_top1"], metrics["val_top1_shape_score"], metrics["val_any_in_top_n"])
+    print(json.dumps(summary))
+    return 0
