@@ -15,8 +15,10 @@ the box resampled to ``PATCH_PX`` square:
 
 The highest-scoring piece is the stem. The model is trained on synthetic scenes by
 ``tomato-edge model train-ranker`` and ships as ``models/stem_ranker.onnx`` with a
-card; it runs in ONNX Runtime on one thread. ``picking.stem_ranker: null`` turns it
-off and restores the S rule with its search over k.
+card; it runs in ONNX Runtime (a core dependency, the detector's runtime) on one
+thread. It is the one step of the path that is not NumPy and OpenCV, and the one
+that is learned: ``picking.stem_ranker: null`` turns it off and restores the S rule
+with its search over k.
 """
 
 from __future__ import annotations
@@ -151,9 +153,17 @@ class StemRanker:
         self.top_n = self.card.top_n
 
     def scores(self, patches: np.ndarray, scalars: np.ndarray) -> np.ndarray:
-        """(n,) float32: one score per piece, higher is more stem-like."""
-        out = self.session.run(None, {"patches": patches, "scalars": scalars})[0]
-        return np.asarray(out, np.float32).reshape(-1)
+        """(n,) float32: one score per piece, higher is more stem-like.
+
+        Raises
+        ------
+        ModelError
+            The model gave a score per piece that is not one finite number each.
+        """
+        out = np.asarray(self.session.run(None, {"patches": patches, "scalars": scalars})[0], np.float32)
+        if out.size != len(patches) or not np.all(np.isfinite(out)):
+            raise ModelError(f"stem ranker {self.path} gave {out.size} scores, not {len(patches)} finite ones")
+        return out.reshape(-1)
 
 
 def ranker_path(setting: str | None) -> Path | None:

@@ -185,3 +185,30 @@ def test_the_ranker_finds_more_stems_than_the_shape_score_on_synthetic_scenes(si
     shape = on_stem(parse_config({"picking": {"stem_ranker": None}}))
     assert learned >= shape and learned >= 0.85, (learned, shape)
 
+
+
+def test_a_model_giving_non_finite_scores_is_an_error(tmp_path):
+    onnx = pytest.importorskip("onnx")
+    from onnx import TensorProto, helper
+
+    from edge.detect.card import sha256_of
+    from edge.picking.ranker import FEATURES_VERSION, RankerCard
+
+    # scores = log(-1) * sum(scalars): NaN for every piece.
+    graph = helper.make_graph(
+        [helper.make_node("ReduceSum", ["scalars", "axes"], ["sum"], keepdims=0),
+         helper.make_node("Log", ["minus_one"], ["nan"]),
+         helper.make_node("Mul", ["sum", "nan"], ["scores"])],
+        "nan_ranker",
+        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", 4, PATCH_PX, PATCH_PX]),
+         helper.make_tensor_value_info("scalars", TensorProto.FLOAT, ["n", 3])],
+        [helper.make_tensor_value_info("scores", TensorProto.FLOAT, ["n"])],
+        [helper.make_tensor("axes", TensorProto.INT64, [1], [1]),
+         helper.make_tensor("minus_one", TensorProto.FLOAT, [], [-1.0])])
+    path = tmp_path / "nan.onnx"
+    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
+    card = RankerCard(name="nan", features_version=FEATURES_VERSION, patch_px=PATCH_PX, top_n=6, sha256=sha256_of(path))
+    (tmp_path / "nan.card.json").write_text(card.model_dump_json())
+    ranker = StemRanker(path)
+    with pytest.raises(ModelError, match="finite"):
+        ranker.scores(np.zeros((2, 4, PATCH_PX, PATCH_PX), np.float32), np.ones((2, 3), np.float32))
