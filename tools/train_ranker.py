@@ -45,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--val-seed", type=int, default=60000, help="seed of the first validation scene (default 60000)")
     parser.add_argument("--candidates", type=int, default=12, help="pieces per stem seen in training (default 12)")
     parser.add_argument("--top-n", type=int, default=6, help="pieces per stem the model scores at run time (default 6)")
-    parser.add_argument("--channels", type=int, default=24, help="width of the CNN's first layer (default 24)")
+    parser.add_argument("--channels", type=int, default=16, help="width of the CNN's first layer (default 16)")
     parser.add_argument("--epochs", type=int, default=20, help="training epochs (default 20)")
     parser.add_argument("--batch", type=int, default=64, help="stems per batch (default 64)")
     parser.add_argument("--lr", type=float, default=3e-3, help="peak learning rate of the one-cycle schedule")
