@@ -2,9 +2,9 @@
 
 For every labelled stem of the training scenes, the picking path runs as configured
 up to the choice of the stem's piece; the ``--candidates`` best pieces by shape score
-S (:func:`edge.picking.stem.candidate_pieces`) are each thinned and given a picking
-point, and a piece counts as the stem when that point lies within 2 px of the true
-stem mask (the on-mask half of ``eval picking``'s pick_success). A small CNN is
+S (:func:`edge.picking.stem.candidate_pieces`) are each taken through the rest of
+the path, and a piece is right when its result would count in ``eval picking``'s
+pick_success (see :func:`collect` for stems where none would). A small CNN is
 trained to give the right pieces of a stem the highest score: a softmax over each
 stem's pieces, maximising the probability of its right ones (stems with no right
 piece teach nothing and are skipped). Boxes are flipped left-right and up-down at
@@ -14,7 +14,7 @@ The validation scenes (``--val-seed``, far from the training seeds and from the
 seeds the closing evaluations use) give the figures in the card:
 
 * ``val_top1``: the share of validation stems whose best piece by the model (among
-  the card's ``top_n``) is right;
+  the card's ``top_n``) is right (by the labels of :func:`collect`);
 * ``val_top1_shape_score``: the same for the best piece by S alone;
 * ``val_any_in_top_n``: how often any of the ``top_n`` is right (the ceiling).
 
@@ -71,51 +71,81 @@ def _check_args(args) -> None:
 def collect(count: int, seed: int, config, candidates: int, *, progress: bool = True, desc: str = "stems") -> dict:
     """Inputs and right/wrong labels of the best ``candidates`` pieces of ``count`` labelled stems.
 
+    Each piece is run through the rest of the picking path (thinning, point, depth,
+    3-D point) as :func:`edge.picking.pick_one` runs it. A piece is right when the
+    result would count in ``eval picking``'s pick_success: a target whose point is
+    within 2 px of the true stem mask and within 10 mm in 3-D of the true point. On
+    a stem where no piece does that (its depth is lost whatever the piece), the
+    pieces whose point is on the stem are the right ones, so that such a stem still
+    teaches which piece is the stem.
+
     Returns arrays ``patches`` (n, c, 4, P, P) float16, ``scalars`` (n, c, 3) float32,
     ``right`` (n, c) bool and ``used`` (n, c) bool (False where a stem had fewer pieces).
     """
     from tqdm import tqdm
 
-    from edge.picking import morphology
-    from edge.picking.point import pick_point
+    from edge.picking import geometry
+    from edge.picking.pipeline import pick_one
     from edge.picking.ranker import PATCH_PX, piece_inputs
-    from edge.picking.roi import box_in_roi, crop_bounds
     from edge.picking.segment import segment
-    from edge.picking.stem import candidate_pieces
+    from edge.picking.stem import StemChoice, candidate_pieces
     from edge.sim.scene import SceneOptions
-    from tomato_edge_tools.eval_picking import ON_MASK_PX, _mask_distance_px, iter_stems
+    from edge.types import PickStatus
+    from tomato_edge_tools.eval_picking import (
+        ON_MASK_PX,
+        WITHIN_3D_MM,
+        _mask_distance_px,
+        iter_stems,
+    )
 
-    pc = config.picking
+    T = geometry.check_rigid(config.geometry.T_base_cam)
     patches = np.zeros((count, candidates, 4, PATCH_PX, PATCH_PX), np.float16)
     scalars = np.zeros((count, candidates, 3), np.float32)
     right = np.zeros((count, candidates), bool)
     used = np.zeros((count, candidates), bool)
     n = 0
+
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc=desc, unit="stem")
     for scene, stems in iter_stems(count, seed, SceneOptions()):
         for truth in stems:
             bar.update(1)
-            bounds = crop_bounds(truth.box_xyxy_px, scene.frame.bgr.shape[:2], margin_px=pc.roi_margin_px)
-            c0, r0, c1, r1 = bounds
-            if c1 - c0 < pc.min_roi_px or r1 - r0 < pc.min_roi_px:
-                continue
-            roi = scene.frame.bgr[r0:r1, c0:c1]
-            box, v_c, u_c = box_in_roi(truth.box_xyxy_px, bounds)
-            seg = segment(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max, n_init=pc.n_init,
-                          sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
-            cands = candidate_pieces(seg, box, v_c, u_c, top_n=candidates)
+            shortlist = {}
+
+            def segment_once(roi, _held=shortlist, **kwargs):
+                # One clustering per stem, for the shortlist and for every candidate's run.
+                if "seg" not in _held:
+                    _held["seg"] = segment(roi, **kwargs)
+                return _held["seg"]
+
+            def shortlist_fn(seg, roi, box, v_c, u_c, _held=shortlist):
+                _held.update(roi=roi, box=box, cands=candidate_pieces(seg, box, v_c, u_c, top_n=candidates))
+                return None                                  # stop: only the shortlist is wanted
+
+            pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
+                     choose_fn=shortlist_fn)
+            cands = shortlist.get("cands")
             if cands is None:
                 continue
             m = len(cands.score)
-            x, s = piece_inputs(roi, box, cands.masks, cands.score, cands.layer)
+            box, seg = shortlist["box"], shortlist["seg"]
+            x, s = piece_inputs(shortlist["roi"], box, cands.masks, cands.score, cands.layer)
             patches[n, :m], scalars[n, :m], used[n, :m] = x, s, True
-            truth_roi = truth.mask[r0:r1, c0:c1]
+            on_stem = np.zeros(m, bool)
+            success = np.zeros(m, bool)
             for j in range(m):
                 mask = np.zeros(seg.shape, bool)
                 mask[box[1]:box[3], box[0]:box[2]] = cands.masks[j]
-                skeleton = morphology.skeletonize(mask, method=pc.thin_method, prune_px=pc.prune_spur_px)
-                point = pick_point(skeleton, v_c, u_c)
-                right[n, j] = point is not None and _mask_distance_px(truth_roi, point.u, point.v) <= ON_MASK_PX
+                k = seg.clustering.k_min + int(cands.layer[j])
+                choice = StemChoice(mask, k, int(cands.label[j]), float(cands.score[j]), k != seg.clustering.k)
+                res = pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
+                               choose_fn=lambda *_, c=choice: c)
+                if res.uv_px is None:
+                    continue
+                on_stem[j] = _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
+                if on_stem[j] and res.status is PickStatus.OK:
+                    err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
+                    success[j] = float(np.linalg.norm(err)) <= WITHIN_3D_MM
+            right[n, :m] = success if success.any() else on_stem
             n += 1
     bar.close()
     return {"patches": patches[:n], "scalars": scalars[:n], "right": right[:n], "used": used[:n]}

@@ -63,7 +63,7 @@ def _fail(status: PickStatus, box, score: float, reason: str, dbg: dict, **kw) -
 
 
 def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.ndarray,
-             *, keep_images: bool = False, segment_fn=None, thin_fn=None) -> PickResult:
+             *, keep_images: bool = False, segment_fn=None, thin_fn=None, choose_fn=None) -> PickResult:
     """Run the picking path on one detection box.
 
     Parameters
@@ -82,6 +82,10 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     segment_fn, thin_fn : callable, optional
         Replace :func:`edge.picking.segment.segment` and the Zhang-Suen thinning; the
         benchmark's reference path (scikit-learn, skimage) goes in here.
+    choose_fn : callable, optional
+        Replaces the choice of the stem's piece: called as ``choose_fn(seg, roi,
+        box_roi, centre_row, centre_col)``, it returns a StemChoice or None. The stem
+        ranker's training runs the rest of the path on each candidate through it.
 
     Returns
     -------
@@ -106,8 +110,10 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
                   sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
     t_segment = time.perf_counter()
     dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
-    ranker = load_ranker(pc.stem_ranker)
-    if ranker is not None:
+    ranker = load_ranker(pc.stem_ranker) if choose_fn is None else None
+    if choose_fn is not None:
+        choice = choose_fn(seg, roi, box_roi, v_c, u_c)
+    elif ranker is not None:
         choice = choose_stem(seg, roi, box_roi, v_c, u_c, ranker)
     else:
         choice = select_stem(seg, box_roi, v_c, u_c, min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)

@@ -195,3 +195,25 @@ def test_scene_stems_all_get_a_status(sim_scenes):
                 ok += 1
                 assert 400 <= r.depth_mm <= 1000 and np.all(np.isfinite(r.xyz_base_mm))
     assert n >= 6 and ok >= n // 2
+
+
+def test_a_given_choice_of_piece_replaces_the_path_s_own():
+    """choose_fn (the ranker's training uses it) decides the piece; the rest of the path runs on it."""
+    from edge.picking.stem import StemChoice
+
+    f, cfg = make_frame(), config(surface_to_axis=False)
+    T = check_rigid(cfg.geometry.T_base_cam)
+    seen = {}
+
+    def left_edge_only(seg, roi, box_roi, v_c, u_c):
+        seen.update(shape=roi.shape, box=box_roi, centre=(v_c, u_c))
+        mask = np.zeros(seg.shape, bool)
+        mask[:, box_roi[0]] = True                        # the box's left column, a vertical line
+        return StemChoice(mask, seg.clustering.k, 0, 0.0, False)
+
+    r = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=left_edge_only)
+    c0 = math.floor(STEM_BOX[0]) - cfg.picking.roi_margin_px
+    assert r.status is PickStatus.OK and r.uv_px[0] == c0 + seen["box"][0]
+    assert seen["centre"][0] + (math.floor(STEM_BOX[1]) - cfg.picking.roi_margin_px) == pytest.approx(60.0)
+    none = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=lambda *_: None)
+    assert none.status is PickStatus.NO_STEM_PIXELS
