@@ -40,6 +40,14 @@ or 80 pixels cost 1.3 to 2 points of depth agreement on seeds 10000 and 30000.
 Nor a sample biased towards thin lines (24 or 48 of the 96 pixels taken where L
 departs most from its 5x5 median, or from its top- and black-hat): pick_success
 moved by 0 to +1.2 points on those seeds and depth agreement fell by 0.5 to 3.
+Nor local contrast as a fourth feature (L less its Gaussian blur, sigma 1.5 to 3,
+weight 0.5 to 2: pick_success 0.823 to 0.857 on 300 stems each from seeds 10000 and
+30000, against 0.830 and 0.847 for Lab alone); nor smoothing the ROI before the
+clustering (on 600 stems from seed 10000, against 0.823: 3x3 median 0.825, Gaussian
+sigma 0.7 and 1.0 0.812 and 0.798, bilateral 0.837); nor a 3x3 majority filter on
+the labels (0.845 on seed 10000 but 0.817 on seed 30000, against 0.823 and 0.833);
+nor k_max 8 or 10 (0.830 and 0.832 on seed 10000, for 0.6 and 1.5 ms more per ROI).
+(All with the shape-score rule, ``stem_ranker: null``.)
 """
 
 from __future__ import annotations
