@@ -15,11 +15,17 @@ the box resampled to ``PATCH_PX`` square:
 
 The highest-scoring piece is the stem. On 600 synthetic stems each from seeds 10000
 and 30000 (``tomato-edge eval picking``; the model was trained from seed 40000 and
-validated from 60000) it raised pick_success from 0.823 and 0.833 to 0.850 and
-0.853, and the share of points on the stem from 0.877 and 0.892 to 0.910 and 0.908.
-It costs about half a millisecond per ROI: the choice of the piece took 0.89 to 0.98
-ms against 0.37 to 0.45 without it (``bench picking --lean-only``, alternating runs).
-A model 24 channels wide was as accurate (0.852, 0.860) and 0.2 ms slower. The model is trained on synthetic scenes by
+validated from 60000) it raised pick_success from 0.823 and 0.833 to 0.848 and
+0.860, the share of points on the stem from 0.877 and 0.892 to 0.903 and 0.913,
+and depth_within_2_5mm from 0.824 and 0.808 to 0.828 and 0.817. It costs about half
+a millisecond per ROI: the choice of the piece took 0.89 to 0.98 ms against 0.37 to
+0.45 without it (``bench picking --lean-only``, alternating runs). Trained to find
+the piece whose point is on the stem (rather than the piece whose result counts in
+pick_success), it gave the same pick_success (0.850, 0.853) and less depth agreement
+(0.822, 0.798); a model 24 channels wide so trained was as accurate (0.852, 0.860)
+and 0.2 ms slower.
+
+The model is trained on synthetic scenes by
 ``tomato-edge model train-ranker`` and ships as ``models/stem_ranker.onnx`` with a
 card; it runs in ONNX Runtime (a core dependency, the detector's runtime) on one
 thread. It is the one step of the path that is not NumPy and OpenCV, and the one
