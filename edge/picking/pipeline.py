@@ -110,10 +110,9 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
                   sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
     t_segment = time.perf_counter()
     dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
-    ranker = load_ranker(pc.stem_ranker) if choose_fn is None else None
     if choose_fn is not None:
         choice = choose_fn(seg, roi, box_roi, v_c, u_c)
-    elif ranker is not None:
+    elif (ranker := load_ranker(pc.stem_ranker)) is not None:
         choice = choose_stem(seg, roi, box_roi, v_c, u_c, ranker)
     else:
         choice = select_stem(seg, box_roi, v_c, u_c, min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)

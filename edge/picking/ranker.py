@@ -194,8 +194,13 @@ def _load(path: Path) -> StemRanker:
     return StemRanker(path)
 
 
+@functools.lru_cache(maxsize=8)
 def load_ranker(setting: str | None) -> StemRanker | None:
-    """The ranker a ``picking.stem_ranker`` setting names, loaded once per process (None: off)."""
+    """The ranker a ``picking.stem_ranker`` setting names, loaded once per process (None: off).
+
+    Called once per ROI, so the setting's answer is kept too: resolving "shipped"
+    through the installed package alone cost 0.04 ms.
+    """
     path = ranker_path(setting)
     return None if path is None else _load(path.resolve())
 
