@@ -216,6 +216,7 @@ def train(data: dict, val: dict, args, *, progress: bool = True):
     opt = torch.optim.AdamW(net.parameters(), lr=args.lr / 1.5, weight_decay=1e-4)
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, args.lr, total_steps=steps)
     bar = tqdm(total=args.epochs, file=sys.stderr, disable=not progress, desc="train ranker", unit="epoch")
+    val_scores = None                        # the last epoch's; --epochs >= 1 (_check_args)
     for _ in range(args.epochs):
         net.train()
         perm = torch.randperm(len(x))
@@ -237,8 +238,7 @@ def train(data: dict, val: dict, args, *, progress: bool = True):
         bar.set_postfix(loss=f"{total / len(x):.3f}", val_top1=f"{top1(val_scores, val['right'], val['used'], args.top_n):.4f}")
         bar.update(1)
     bar.close()
-    net.eval()
-    return net, predict(net, val)
+    return net, val_scores                   # predict() left the net in eval mode
 
 
 def predict(net, data: dict, batch: int = 256) -> np.ndarray:

@@ -109,12 +109,12 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     (0.63 to 0.82, against 0.849 with this one-sided trim); so did keeping D, against
     a D1 in front of it, where the point's neighbours within 2 to 5 px agreed with D
     (0.82 to 0.84). Choosing the better of D and D1 by oracle would give 0.882.
-Nor does narrowing D1's pixels help, on 600 stems from seed 10000 (0.824 within 2.5
-mm with the whole piece): those within 1 to 3 px of the skeleton's main branch
-gave 0.825, those within 5, 10 or 20 rows of the point 0.800, 0.799 and 0.817.
-Where D1 is used on a stem whose point is right, it is within 2.5 mm for 0.757;
-from the same piece's pixels that are truly stem it would be 0.869, and from the
-whole true stem mask 0.892: the rest is the camera's loss of the stem's depth.
+    Nor does narrowing D1's pixels help, on 600 stems from seed 10000 (0.824 within 2.5
+    mm with the whole piece): those within 1 to 3 px of the skeleton's main branch
+    gave 0.825, those within 5, 10 or 20 rows of the point 0.800, 0.799 and 0.817.
+    Where D1 is used on a stem whose point is right, it is within 2.5 mm for 0.757;
+    from the same piece's pixels that are truly stem it would be 0.869, and from the
+    whole true stem mask 0.892: the rest is the camera's loss of the stem's depth.
 
     Examples
     --------

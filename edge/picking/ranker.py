@@ -189,11 +189,6 @@ def ranker_path(setting: str | None) -> Path | None:
     return Path(setting)
 
 
-@functools.lru_cache(maxsize=4)
-def _load(path: Path) -> StemRanker:
-    return StemRanker(path)
-
-
 @functools.lru_cache(maxsize=8)
 def load_ranker(setting: str | None) -> StemRanker | None:
     """The ranker a ``picking.stem_ranker`` setting names, loaded once per process (None: off).
@@ -202,7 +197,7 @@ def load_ranker(setting: str | None) -> StemRanker | None:
     through the installed package alone cost 0.04 ms.
     """
     path = ranker_path(setting)
-    return None if path is None else _load(path.resolve())
+    return None if path is None else StemRanker(path.resolve())
 
 
 def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, box: tuple[int, int, int, int],

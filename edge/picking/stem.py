@@ -172,6 +172,15 @@ def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, in
             for i in order if np.isfinite(score[i])]
 
 
+def _all_k_piece_scores(seg: Segmentation, box, centre_row: float, centre_col: float, min_area_px: int):
+    """:func:`_piece_scores` over every k's labelling, or None for a one-colour ROI or no piece."""
+    cl = seg.clustering
+    if cl.k < 2:
+        return None
+    n_lab = cl.k_min + len(cl.silhouettes) - 1           # k_max: no labelling has more labels
+    return _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
+
+
 @dataclass(frozen=True)
 class Candidates:
     """The best-scoring pieces of every k, best first, as the learned ranker sees them.
@@ -192,11 +201,7 @@ def candidate_pieces(seg: Segmentation, box: tuple[int, int, int, int], centre_r
 
     Returns None when the ROI has one colour or no piece lies inside the box.
     """
-    cl = seg.clustering
-    if cl.k < 2:
-        return None
-    n_lab = cl.k_min + len(cl.silhouettes) - 1
-    res = _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
+    res = _all_k_piece_scores(seg, box, centre_row, centre_col, min_area_px)
     if res is None:
         return None
     score, layer, lab, comp, columns_of = res
@@ -237,8 +242,7 @@ def select_stem(seg: Segmentation, box: tuple[int, int, int, int], centre_row: f
                    if cl.k_min + int(i) != cl.k and np.isfinite(sil[i])]
     # Every k's pieces are scored at once (most ROIs look at several k), then the
     # search runs over them in the order above.
-    n_lab = cl.k_min + len(cl.silhouettes) - 1           # k_max: no labelling has more labels
-    res = _piece_scores(seg.all_labels(), n_lab, box, centre_row, centre_col, min_area_px)
+    res = _all_k_piece_scores(seg, box, centre_row, centre_col, min_area_px)
     if res is None:
         return None
     score, layer, lab, comp, columns_of = res
