@@ -28,6 +28,9 @@ logger = logging.getLogger(__name__)
 
 K_RULES = frozenset({"mean", "max"})
 D1_STATISTICS = frozenset({"mean", "median", "surface"})
+#: Depths near the point that must agree with D (the point's own among them) for D to
+#: be kept against a D1 that none of them agrees with (see secondary_extraction).
+MIN_SUPPORT_PX = 3
 
 
 @dataclass(frozen=True)
@@ -187,7 +190,7 @@ def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndar
 def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
                          window_mm: tuple[float, float], d1_statistic: str = "mean",
                          s_px: np.ndarray | None = None, trim_mm: float = 2.0,
-                         d_behind_mm: float | None = None) -> DepthResult:
+                         d_behind_mm: float | None = None, near_mm: np.ndarray | None = None) -> DepthResult:
     """Choose between the point's depth D and the mask's depth D1 (paper section 2.3.7).
 
     Parameters
@@ -209,10 +212,28 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     d_behind_mm : float, optional
         Beyond the paper: a D more than this behind D1 is taken as seen through the
         stem and not used. None (the paper) applies only the k rule.
+    near_mm : (m,) float, optional
+        Beyond the paper: the valid depths of the D1 pixels near the point. A D behind
+        D1 (by ``d_behind_mm``) is still kept when none of them lies within ``trim_mm``
+        of D1 while at least ``MIN_SUPPORT_PX`` lie within it of D (see the notes).
 
     Returns
     -------
     DepthResult
+
+    Notes
+    -----
+    The support check. D1 is fitted over the whole piece, so a leaf or vine of the
+    stem's colour that the piece reaches onto, nearer than the stem, pulls it forward;
+    D, right on the stem, then lies "behind" D1 and was taken as seen through. A D1
+    that no depth near the point agrees with describes no surface there. On 1188
+    stems of seeds from 60000 whose piece put the point on the stem, 153 had D more
+    than 3 mm behind D1: D was within 2.5 mm for 47, D1 for 89. Of the 49 where no
+    depth within 4 px agreed with D1 (to 2 mm), D was within 2.5 mm for 32 and D1
+    for 4; requiring three depths to agree with D kept 32 and lost 3. Where D is a
+    hole there is nothing to fall back on: a D1 without support was right for 41 of
+    99 stems, and the median, the densest depth or a line fitted near the point
+    for 17 to 33.
 
     Examples
     --------
@@ -235,9 +256,20 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
         return DepthResult(None, None, None, None, 0, "no valid depth at the point or under the eroded stem mask")
     if d1 is None:
         return DepthResult(d, "D", d, None, 0)
-    if d is None or abs(d1 - d) > k_mm or (d_behind_mm is not None and d - d1 > d_behind_mm):
+    if d is None or abs(d1 - d) > k_mm:
+        return DepthResult(d1, "D1", d, d1, n)
+    if d_behind_mm is not None and d - d1 > d_behind_mm and not _supports_d_over_d1(near_mm, d, d1, trim_mm):
         return DepthResult(d1, "D1", d, d1, n)
     return DepthResult(d, "D", d, d1, n)
+
+
+def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm: float) -> bool:
+    """Whether the depths near the point back D and none backs D1 (secondary_extraction's notes)."""
+    if near_mm is None:
+        return False
+    near = np.asarray(near_mm, dtype=np.float64)
+    return (not np.any(np.abs(near - d1) <= tol_mm)
+            and int(np.count_nonzero(np.abs(near - d) <= tol_mm)) >= MIN_SUPPORT_PX)
 
 
 def calibrate_k(d_mm, d1_mm, *, rule: str = "mean") -> dict[str, float]:

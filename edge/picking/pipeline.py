@@ -23,10 +23,13 @@ Where the defaults depart from the paper (each is one setting away, and
   and a D lying more than ``d_behind_mm`` behind D1 is taken as seen through: the
   paper's mean of the whole mask mixes the stem with the background that thin stems
   let through, and its k of 215.68 mm only catches a background that far behind;
+  unless the depths near the point back D and not D1 (``d1_support_px``), which
+  happens where a nearer leaf in the piece pulls D1 forward;
 * the point is moved from the stem's surface to its axis (``surface_to_axis``).
 
 Paper-literal settings: ``stem_ranker: null, thin_eroded: true, stem_search_k: false,
-d1_source: eroded, d1_statistic: mean, d_behind_mm: null, surface_to_axis: false``.
+d1_source: eroded, d1_statistic: mean, d_behind_mm: null, d1_support_px: null,
+surface_to_axis: false``.
 """
 
 from __future__ import annotations
@@ -179,9 +182,13 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
         s_px = du_px * tx + dv_px * ty
     d_raw = float(depth_roi[point.v, point.u])
+    near_mm = None
+    if pc.d1_support_px is not None:
+        w = pc.d1_support_px
+        near_mm = n1[(np.abs(rows[ok] - point.v) <= w) & (np.abs(cols[ok] - point.u) <= w)]
     dres = depth_mod.secondary_extraction(d_raw, n1, k_mm=pc.secondary_k_mm, window_mm=pc.depth_window_mm,
                                           d1_statistic=pc.d1_statistic, s_px=s_px, trim_mm=pc.d1_trim_mm,
-                                          d_behind_mm=pc.d_behind_mm)
+                                          d_behind_mm=pc.d_behind_mm, near_mm=near_mm)
     dbg.update(D_mm=dres.d_mm, D1_mm=dres.d1_mm, n_valid=dres.n_valid, d1_px=int(rows.size))
     if dres.depth_mm is None:
         return _fail(PickStatus.NO_VALID_DEPTH, box, score, dres.reason, dbg,

@@ -113,3 +113,18 @@ def test_calibrate_k_rejects():
         calibrate_k([], [], rule="mean")
     with pytest.raises(ValueError, match="equal-length"):
         calibrate_k([1.0, 2.0], [2.0], rule="mean")
+
+
+def test_depths_near_the_point_can_keep_d_against_an_unsupported_d1():
+    n1 = np.array([560.0] * 20 + [600.0] * 10)                # D1 fitted between two surfaces
+    d1 = d1_estimate(n1)
+    near_d = np.array([600.0, 601.0, 599.0, 640.0])           # near the point: the stem, and one see-through
+    kw = dict(k_mm=215.68, window_mm=WINDOW, d_behind_mm=3.0)
+    assert secondary_extraction(600.0, n1, **kw).source == "D1"
+    kept = secondary_extraction(600.0, n1, near_mm=near_d, **kw)
+    assert kept.source == "D" and kept.depth_mm == 600.0 and kept.d1_mm == pytest.approx(d1)
+    # One depth near the point agreeing with D1, or too few agreeing with D: D1 as before.
+    assert secondary_extraction(600.0, n1, near_mm=np.append(near_d, d1 + 1.5), **kw).source == "D1"
+    assert secondary_extraction(600.0, n1, near_mm=np.array([600.0, 601.0]), **kw).source == "D1"
+    # Without d_behind_mm the support is never asked.
+    assert secondary_extraction(600.0, n1, k_mm=215.68, window_mm=WINDOW, near_mm=near_d).source == "D"

@@ -217,3 +217,16 @@ def test_a_given_choice_of_piece_replaces_the_path_s_own():
     assert seen["centre"][0] + (math.floor(STEM_BOX[1]) - cfg.picking.roi_margin_px) == pytest.approx(60.0)
     none = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=lambda *_: None)
     assert none.status is PickStatus.NO_STEM_PIXELS
+
+
+def test_d_is_kept_against_a_d1_pulled_forward_by_a_nearer_part_of_the_piece():
+    f = make_frame()
+    stem = f.depth_mm == 600
+    far_from_point = np.zeros_like(stem)
+    far_from_point[:48] = True                                # the stem's upper part, 12+ rows from the point
+    f.depth_mm[stem & far_from_point] = 560                   # reads nearer (a leaf of its colour, say)
+    kept = pick(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))[0]
+    assert kept.status is PickStatus.OK and kept.depth_source == "D" and kept.depth_mm == 600.0
+    assert kept.debug["D1_mm"] < 597.0                         # D is more than d_behind_mm behind D1
+    paper = pick(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, d1_support_px=None))[0]
+    assert paper.depth_source == "D1" and paper.depth_mm == pytest.approx(kept.debug["D1_mm"])
