@@ -79,14 +79,14 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
     pieces whose point is on the stem are the right ones, so that such a stem still
     teaches which piece is the stem.
 
-    Returns arrays ``patches`` (n, c, 4, P, P) float16, ``scalars`` (n, c, 3) float32,
+    Returns arrays ``patches`` (n, c, IN_CHANNELS, P, P) float16, ``scalars`` (n, c, N_SCALARS) float32,
     ``right`` (n, c) bool and ``used`` (n, c) bool (False where a stem had fewer pieces).
     """
     from tqdm import tqdm
 
     from edge.picking import geometry
     from edge.picking.pipeline import pick_one
-    from edge.picking.ranker import PATCH_PX, piece_inputs
+    from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, piece_inputs
     from edge.picking.segment import segment
     from edge.picking.stem import StemChoice, candidate_pieces
     from edge.sim.scene import SceneOptions
@@ -99,8 +99,8 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
     )
 
     T = geometry.check_rigid(config.geometry.T_base_cam)
-    patches = np.zeros((count, candidates, 4, PATCH_PX, PATCH_PX), np.float16)
-    scalars = np.zeros((count, candidates, 3), np.float32)
+    patches = np.zeros((count, candidates, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float16)
+    scalars = np.zeros((count, candidates, N_SCALARS), np.float32)
     right = np.zeros((count, candidates), bool)
     used = np.zeros((count, candidates), bool)
     n = 0
@@ -117,8 +117,9 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
                     _held["seg"] = segment(roi, **kwargs)
                 return _held["seg"]
 
-            def shortlist_fn(seg, roi, box, v_c, u_c, _held=shortlist):
-                _held.update(roi=roi, box=box, cands=candidate_pieces(seg, box, v_c, u_c, top_n=candidates))
+            def shortlist_fn(seg, roi, depth_roi, box, v_c, u_c, _held=shortlist):
+                _held.update(roi=roi, depth_roi=depth_roi, box=box,
+                             cands=candidate_pieces(seg, box, v_c, u_c, top_n=candidates))
                 return None                                  # stop: only the shortlist is wanted
 
             pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
@@ -128,7 +129,8 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
                 continue
             m = len(cands.score)
             box, seg = shortlist["box"], shortlist["seg"]
-            x, s = piece_inputs(shortlist["roi"], box, cands.masks, cands.score, cands.layer)
+            x, s = piece_inputs(shortlist["roi"], shortlist["depth_roi"], box, cands.masks, cands.score,
+                                cands.layer, window_mm=config.picking.depth_window_mm)
             patches[n, :m], scalars[n, :m], used[n, :m] = x, s, True
             on_stem = np.zeros(m, bool)
             success = np.zeros(m, bool)
@@ -156,19 +158,21 @@ def build_net(channels: int):
     import torch
     from torch import nn
 
+    from edge.picking.ranker import IN_CHANNELS, N_SCALARS
+
     c = channels
 
     class RankerNet(nn.Module):
         def __init__(self):
             super().__init__()
             self.features = nn.Sequential(
-                nn.Conv2d(4, c, 3, padding=1), nn.ReLU(), nn.MaxPool2d(2),
+                nn.Conv2d(IN_CHANNELS, c, 3, padding=1), nn.ReLU(), nn.MaxPool2d(2),
                 nn.Conv2d(c, 2 * c, 3, padding=1), nn.ReLU(), nn.MaxPool2d(2),
                 nn.Conv2d(2 * c, 2 * c, 3, padding=1), nn.ReLU(), nn.AdaptiveAvgPool2d(1), nn.Flatten())
-            self.head = nn.Sequential(nn.Linear(2 * c + 3, 32), nn.ReLU(), nn.Linear(32, 1))
+            self.head = nn.Sequential(nn.Linear(2 * c + N_SCALARS, 32), nn.ReLU(), nn.Linear(32, 1))
 
         def forward(self, patches, scalars):
-            """(n, 4, P, P), (n, 3) -> (n,) scores."""
+            """(n, IN_CHANNELS, P, P), (n, N_SCALARS) -> (n,) scores."""
             return self.head(torch.cat([self.features(patches), scalars], 1)).squeeze(1)
 
     return RankerNet()
@@ -177,7 +181,7 @@ def build_net(channels: int):
 def _stem_scores(net, patches, scalars):
     """(b, c, ...) stems of c pieces -> (b, c) scores."""
     b, c = patches.shape[:2]
-    return net(patches.reshape(b * c, *patches.shape[2:]), scalars.reshape(b * c, 3)).reshape(b, c)
+    return net(patches.reshape(b * c, *patches.shape[2:]), scalars.reshape(b * c, scalars.shape[2])).reshape(b, c)
 
 
 def listwise_loss(scores, right, used):
@@ -258,10 +262,10 @@ def export(net, out: Path, card_fields: dict) -> Path:
     import torch
 
     from edge.detect.card import card_path, sha256_of
-    from edge.picking.ranker import FEATURES_VERSION, PATCH_PX, RankerCard
+    from edge.picking.ranker import FEATURES_VERSION, IN_CHANNELS, N_SCALARS, PATCH_PX, RankerCard
 
     out.parent.mkdir(parents=True, exist_ok=True)
-    dummy = (torch.zeros(2, 4, PATCH_PX, PATCH_PX), torch.zeros(2, 3))
+    dummy = (torch.zeros(2, IN_CHANNELS, PATCH_PX, PATCH_PX), torch.zeros(2, N_SCALARS))
     torch.onnx.export(net, dummy, str(out), input_names=["patches", "scalars"], output_names=["scores"],
                       dynamic_axes={"patches": {0: "n"}, "scalars": {0: "n"}, "scores": {0: "n"}},
                       opset_version=17, dynamo=False)

@@ -110,8 +110,11 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     stems of seeds from 30000 whose point was on the stem, starting from the median
     and trimming both sides (the front at 3 to 15 mm) put fewer within 2.5 mm
     (0.63 to 0.82, against 0.849 with this one-sided trim); so did keeping D, against
-    a D1 in front of it, where the point's neighbours within 2 to 5 px agreed with D
-    (0.82 to 0.84). Choosing the better of D and D1 by oracle would give 0.882.
+    a D1 in front of it, wherever the point's neighbours within 2 to 5 px agreed with D
+    (0.82 to 0.84): the background read through a stem agrees with itself too. What
+    does tell them apart is whether any neighbour agrees with D1 (the support check
+    of :func:`secondary_extraction`). Choosing the better of D and D1 by oracle would
+    give 0.882.
     Nor does narrowing D1's pixels help, on 600 stems from seed 10000 (0.824 within 2.5
     mm with the whole piece): those within 1 to 3 px of the skeleton's main branch
     gave 0.825, those within 5, 10 or 20 rows of the point 0.800, 0.799 and 0.817.

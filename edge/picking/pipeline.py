@@ -51,7 +51,7 @@ from edge.picking.point import (
     stem_direction,
     stem_width_px,
 )
-from edge.picking.ranker import PATCH_PX, choose_stem, load_ranker
+from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, choose_stem, load_ranker
 from edge.picking.roi import box_in_roi, crop_bounds
 from edge.picking.segment import segment
 from edge.picking.segment import warm_up as _warm_up_colour
@@ -87,7 +87,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         benchmark's reference path (scikit-learn, skimage) goes in here.
     choose_fn : callable, optional
         Replaces the choice of the stem's piece: called as ``choose_fn(seg, roi,
-        box_roi, centre_row, centre_col)``, it returns a StemChoice or None. The stem
+        depth_roi, box_roi, centre_row, centre_col)``, it returns a StemChoice or None. The stem
         ranker's training runs the rest of the path on each candidate through it.
 
     Returns
@@ -106,6 +106,7 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         return _fail(PickStatus.ROI_TOO_SMALL, box, score,
                      f"ROI {c1 - c0}x{r1 - r0} px after clipping is below min_roi_px={pc.min_roi_px}", dbg)
     roi = frame.bgr[r0:r1, c0:c1]
+    depth_roi = frame.depth_mm[r0:r1, c0:c1]
     box_roi, v_c, u_c = box_in_roi(box, (c0, r0, c1, r1))
 
     # Step 2: segmentation and the stem's piece (section 2.3.5).
@@ -114,9 +115,9 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     t_segment = time.perf_counter()
     dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
     if choose_fn is not None:
-        choice = choose_fn(seg, roi, box_roi, v_c, u_c)
+        choice = choose_fn(seg, roi, depth_roi, box_roi, v_c, u_c)
     elif (ranker := load_ranker(pc.stem_ranker)) is not None:
-        choice = choose_stem(seg, roi, box_roi, v_c, u_c, ranker)
+        choice = choose_stem(seg, roi, depth_roi, box_roi, v_c, u_c, ranker, window_mm=pc.depth_window_mm)
     else:
         choice = select_stem(seg, box_roi, v_c, u_c, min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
     if keep_images:
@@ -161,7 +162,6 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     # the valid depths under the eroded mask (the paper), the centre line or the
     # stem's whole piece (the centre line where the choice is empty), optionally
     # only near the point.
-    depth_roi = frame.depth_mm[r0:r1, c0:c1]
     d1_mask = {"eroded": eroded, "centre_line": main, "stem_mask": choice.mask}[pc.d1_source]
     if not d1_mask.any():
         d1_mask = main
@@ -233,7 +233,8 @@ def warm_up(space: str = "lab", *, stem_ranker: str | None = None) -> None:
     _warm_up_colour(space)
     ranker = load_ranker(stem_ranker)
     if ranker is not None:
-        ranker.scores(np.zeros((1, 4, PATCH_PX, PATCH_PX), np.float32), np.zeros((1, 3), np.float32))
+        ranker.scores(np.zeros((1, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32),
+                      np.zeros((1, N_SCALARS), np.float32))
 
 
 def pick(frame: Frame, detections: Detections, config) -> list[PickResult]:

@@ -10,19 +10,35 @@ the box resampled to ``PATCH_PX`` square:
 * channels 0-2: the box's CIE L*a*b*, less the box's mean, divided by ``LAB_SCALE``
   (so the model sees colour differences within the box, not absolute colour);
 * channel 3: the piece's mask (area-averaged);
+* channel 4: where the depth is valid (inside ``picking.depth_window_mm``, so a model
+  is retrained when the window changes; area-averaged);
+* channel 5: the valid depth less the box's median valid depth, divided by
+  ``DEPTH_SCALE_MM`` and clipped to +-``DEPTH_CLIP`` (0 where invalid; area-averaged),
+  so the model sees what is in front of what, not how far the plant is;
 * and three numbers: S, the piece's rank by S divided by ``RANK_SCALE``, and its k
   less ``k_min`` divided by ``LAYER_SCALE``.
 
-The highest-scoring piece is the stem. On 600 synthetic stems each from seeds 10000
-and 30000 (``tomato-edge eval picking``; the model was trained from seed 40000 and
-validated from 60000) it raised pick_success from 0.823 and 0.833 to 0.848 and
-0.860, the share of points on the stem from 0.877 and 0.892 to 0.903 and 0.913,
-and depth_within_2_5mm from 0.824 and 0.808 to 0.828 and 0.817. It costs about half
-a millisecond per ROI: the choice of the piece took 0.89 to 0.98 ms against 0.37 to
-0.45 without it (``bench picking --lean-only``, alternating runs). Trained to find
-the piece whose point is on the stem (rather than the piece whose result counts in
-pick_success), it gave the same pick_success (0.850, 0.853) and less depth agreement
-(0.822, 0.798); a model 24 channels wide so trained was as accurate (0.852, 0.860)
+The highest-scoring piece is the stem.
+
+Depth was added in features version 2. On the same training and validation stems
+(8000 from seed 40000, 1200 from seed 60000) and the same 16-channel network, the
+model's piece was right for 0.905 of the validation stems with the two depth
+channels, against 0.875 with colour and mask alone (and 0.864 for S alone): the
+stem is in front of the background and its neighbours of the same colour often are
+not, and even a stem whose own depth is lost shows as a gap in it. Twice the
+training stems (16000) gave 0.907, a network 32 channels wide 0.899.
+
+The shipped model (features version 2, 16000 training stems) on 600 synthetic
+stems each from seeds 10000 and 30000 (``tomato-edge eval picking``): pick_success
+0.892 and 0.888, against 0.840 and 0.847 with the ranker off; the point on the stem
+for 0.923 and 0.932 (0.877, 0.892 off); depth_within_2_5mm 0.852 and 0.817 (0.824,
+0.812 off). The version-1 model (colour and mask alone, 8000 stems, before the
+depth support check of :func:`edge.picking.depth.secondary_extraction`) gave 0.848
+and 0.860. The ranker costs 0.6 to 0.8 ms per ROI: the choice of the piece took 1.05 to
+1.35 ms against 0.44 to 0.54 ms without it (``bench picking --lean-only``,
+alternating runs). Trained to find the piece whose point is on the stem (rather
+than the piece whose result counts in pick_success), a version-1 model gave the
+same pick_success and less depth agreement; one 24 channels wide was as accurate
 and 0.2 ms slower.
 
 The model is trained on synthetic scenes by
@@ -55,8 +71,12 @@ PATCH_PX = 24
 LAB_SCALE = 32.0
 RANK_SCALE = 12.0
 LAYER_SCALE = 4.0
+DEPTH_SCALE_MM = 50.0
+DEPTH_CLIP = 3.0
+IN_CHANNELS = 6           # Lab (3), mask, depth valid, relative depth
+N_SCALARS = 3
 SHIPPED_RANKER = "stem_ranker.onnx"
-FEATURES_VERSION = 1      # bump when piece_inputs changes: older models are refused
+FEATURES_VERSION = 2      # bump when piece_inputs changes: older models are refused
 
 
 class RankerCard(BaseModel):
@@ -76,47 +96,67 @@ class RankerCard(BaseModel):
     notes: str = Field("", description="Anything a user of the model must know.")
 
 
-def piece_inputs(roi_bgr: np.ndarray, box: tuple[int, int, int, int], masks: np.ndarray,
-                 score: np.ndarray, layer: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def piece_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
+                 masks: np.ndarray, score: np.ndarray, layer: np.ndarray, *,
+                 window_mm: tuple[float, float] = (400, 1000)) -> tuple[np.ndarray, np.ndarray]:
     """The model's inputs for the candidate pieces of one box (see the module notes).
 
     Parameters
     ----------
     roi_bgr : (H, W, 3) uint8
+    depth_roi_mm : (H, W) uint16
+        The ROI's aligned depth, 0 = invalid.
     box : (c0, r0, c1, r1)
         The box in ROI pixels, ``c1``/``r1`` exclusive.
     masks : (n, r1 - r0, c1 - c0) bool
         The pieces, best first.
     score, layer : (n,)
         Each piece's S and its k less ``k_min``.
+    window_mm : (lo, hi)
+        Depths taken as valid (``picking.depth_window_mm``).
 
     Returns
     -------
-    patches : (n, 4, PATCH_PX, PATCH_PX) float32
-    scalars : (n, 3) float32
+    patches : (n, IN_CHANNELS, PATCH_PX, PATCH_PX) float32
+    scalars : (n, N_SCALARS) float32
 
     Examples
     --------
     >>> roi = np.zeros((10, 8, 3), np.uint8); m = np.zeros((1, 10, 8), bool); m[0, :, 3] = True
-    >>> x, s = piece_inputs(roi, (0, 0, 8, 10), m, np.array([0.5]), np.array([2]))
+    >>> x, s = piece_inputs(roi, np.full((10, 8), 600, np.uint16), (0, 0, 8, 10), m, np.array([0.5]), np.array([2]))
     >>> x.shape, s.tolist()
-    ((1, 4, 24, 24), [[0.5, 0.0, 0.5]])
+    ((1, 6, 24, 24), [[0.5, 0.0, 0.5]])
     """
     c0, r0, c1, r1 = box
     n = masks.shape[0]
     if masks.shape[1:] != (r1 - r0, c1 - c0):
         raise ValueError(f"masks {masks.shape[1:]} must be the box's size {(r1 - r0, c1 - c0)}")
+    if depth_roi_mm.shape != roi_bgr.shape[:2]:
+        raise ValueError(f"depth {depth_roi_mm.shape} must be the ROI's size {roi_bgr.shape[:2]}")
     lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
     lab -= lab.reshape(-1, 3).mean(axis=0)
     lab /= LAB_SCALE
     size = (PATCH_PX, PATCH_PX)
-    patches = np.empty((n, 4, PATCH_PX, PATCH_PX), np.float32)
+    patches = np.empty((n, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32)
     patches[:, :3] = cv2.resize(lab, size, interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
     for i in range(n):
         patches[i, 3] = cv2.resize(masks[i].astype(np.float32), size, interpolation=cv2.INTER_AREA)
+    patches[:, 4:] = _depth_channels(depth_roi_mm[r0:r1, c0:c1], window_mm)
     scalars = np.stack([np.asarray(score, np.float32), np.arange(n, dtype=np.float32) / RANK_SCALE,
                         np.asarray(layer, np.float32) / LAYER_SCALE], axis=1)
     return patches, scalars
+
+
+def _depth_channels(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
+    """(2, PATCH_PX, PATCH_PX): where the box's depth is valid, and its depth relative to the median."""
+    z = depth_box_mm.astype(np.float32)
+    valid = (z >= window_mm[0]) & (z <= window_mm[1])
+    rel = np.zeros_like(z)
+    if valid.any():
+        rel[valid] = np.clip((z[valid] - np.median(z[valid])) / DEPTH_SCALE_MM, -DEPTH_CLIP, DEPTH_CLIP)
+    size = (PATCH_PX, PATCH_PX)
+    return np.stack([cv2.resize(valid.astype(np.float32), size, interpolation=cv2.INTER_AREA),
+                     cv2.resize(rel, size, interpolation=cv2.INTER_AREA)])
 
 
 class StemRanker:
@@ -200,9 +240,9 @@ def load_ranker(setting: str | None) -> StemRanker | None:
     return None if path is None else StemRanker(path.resolve())
 
 
-def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, box: tuple[int, int, int, int],
+def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
                 centre_row: float, centre_col: float, ranker: StemRanker, *,
-                min_area_px: int = 4) -> StemChoice | None:
+                window_mm: tuple[float, float] = (400, 1000), min_area_px: int = 4) -> StemChoice | None:
     """The stem's piece by the ranker: the best-scoring of the ``top_n`` best pieces by S.
 
     Returns None when no cluster has a piece inside the box.
@@ -210,7 +250,8 @@ def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, box: tuple[int, int, int
     cands = candidate_pieces(seg, box, centre_row, centre_col, top_n=ranker.top_n, min_area_px=min_area_px)
     if cands is None:
         return None
-    patches, scalars = piece_inputs(roi_bgr, box, cands.masks, cands.score, cands.layer)
+    patches, scalars = piece_inputs(roi_bgr, depth_roi_mm, box, cands.masks, cands.score, cands.layer,
+                                    window_mm=window_mm)
     best = int(np.argmax(ranker.scores(patches, scalars)))
     c0, r0, c1, r1 = box
     mask = np.zeros(seg.shape, bool)

@@ -48,7 +48,7 @@ happens (``k_fallback``).
 
 With ``picking.stem_ranker`` set (the default), S only shortlists:
 :func:`candidate_pieces` hands the best pieces of every k by S to the learned ranker
-of :mod:`edge.picking.ranker`, which sees each piece's mask on the box's colours and
+of :mod:`edge.picking.ranker`, which sees each piece's mask on the box's colours and depth and
 chooses among them.
 """
 
@@ -97,12 +97,16 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     if bh <= 0 or bw <= 0:
         return None
     m = layers.shape[0]
-    n_tiles = m * n_labels
     pitch = bw + 1
     sub = layers[:, r0:r1, c0:c1]                                    # (m, bh, bw)
-    tiles = np.zeros((bh, m, n_labels, pitch), np.uint8)
-    np.equal(sub.transpose(1, 0, 2)[:, :, None, :],
-             np.arange(n_labels, dtype=sub.dtype)[None, None, :, None],
+    # One tile per label a layer has in the box, up to its largest (a k-means labelling
+    # of k has k labels): about a third fewer pixels than n_labels tiles for every layer.
+    counts = np.minimum(sub.reshape(m, -1).max(axis=1) + 1, n_labels)
+    tile_layer = np.repeat(np.arange(m), counts)
+    tile_label = np.arange(tile_layer.size) - np.repeat(np.cumsum(counts) - counts, counts)
+    n_tiles = tile_layer.size
+    tiles = np.zeros((bh, n_tiles, pitch), np.uint8)
+    np.equal(sub.transpose(1, 0, 2)[:, tile_layer, :], tile_label.astype(sub.dtype)[None, :, None],
              out=tiles[..., :bw], casting="unsafe")
     n, comp, stats, _ = cv2.connectedComponentsWithStats(tiles.reshape(bh, n_tiles * pitch), connectivity=8)
     if n <= 1:
@@ -130,7 +134,7 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     def columns_of(i: int) -> slice:
         return slice(int(tile[i]) * pitch, int(tile[i]) * pitch + bw)
 
-    return score, tile // n_labels, tile % n_labels, comp, columns_of
+    return score, tile_layer[tile], tile_label[tile], comp, columns_of
 
 
 def score_pieces(labels: np.ndarray, n_labels: int, box: tuple[int, int, int, int],

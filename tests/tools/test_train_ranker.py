@@ -16,7 +16,7 @@ pytestmark = [pytest.mark.train]
 
 
 def test_a_tiny_run_writes_a_model_and_card_that_load(tmp_path, capsys):
-    from edge.picking.ranker import StemRanker
+    from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, StemRanker
 
     out = tmp_path / "r.onnx"
     rc = cli.main(["model", "train-ranker", "--count", "24", "--val-count", "12", "--epochs", "1",
@@ -29,7 +29,8 @@ def test_a_tiny_run_writes_a_model_and_card_that_load(tmp_path, capsys):
     assert summary["onnx_max_abs_diff"] <= 1e-3
     ranker = StemRanker(out)
     assert ranker.top_n == 4 and ranker.card.metrics["val_top1"] == summary["val_top1"]
-    scores = ranker.scores(np.zeros((3, 4, 24, 24), np.float32), np.zeros((3, 3), np.float32))
+    scores = ranker.scores(np.zeros((3, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32),
+                           np.zeros((3, N_SCALARS), np.float32))
     assert scores.shape == (3,) and np.all(np.isfinite(scores))
 
 

@@ -205,8 +205,8 @@ def test_a_given_choice_of_piece_replaces_the_path_s_own():
     T = check_rigid(cfg.geometry.T_base_cam)
     seen = {}
 
-    def left_edge_only(seg, roi, box_roi, v_c, u_c):
-        seen.update(shape=roi.shape, box=box_roi, centre=(v_c, u_c))
+    def left_edge_only(seg, roi, depth_roi, box_roi, v_c, u_c):
+        seen.update(shape=roi.shape, depth_shape=depth_roi.shape, box=box_roi, centre=(v_c, u_c))
         mask = np.zeros(seg.shape, bool)
         mask[:, box_roi[0]] = True                        # the box's left column, a vertical line
         return StemChoice(mask, seg.clustering.k, 0, 0.0, False)
@@ -214,6 +214,7 @@ def test_a_given_choice_of_piece_replaces_the_path_s_own():
     r = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=left_edge_only)
     c0 = math.floor(STEM_BOX[0]) - cfg.picking.roi_margin_px
     assert r.status is PickStatus.OK and r.uv_px[0] == c0 + seen["box"][0]
+    assert seen["depth_shape"] == seen["shape"][:2]           # the ROI's own depth goes with it
     assert seen["centre"][0] + (math.floor(STEM_BOX[1]) - cfg.picking.roi_margin_px) == pytest.approx(60.0)
     none = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=lambda *_: None)
     assert none.status is PickStatus.NO_STEM_PIXELS

@@ -12,6 +12,10 @@ import pytest
 
 from edge.errors import ModelError
 from edge.picking.ranker import (
+    DEPTH_CLIP,
+    DEPTH_SCALE_MM,
+    IN_CHANNELS,
+    N_SCALARS,
     PATCH_PX,
     StemRanker,
     choose_stem,
@@ -51,8 +55,9 @@ def test_piece_inputs_centre_the_colour_and_average_the_mask():
     roi[:, :4] = (0, 0, 255)
     masks = np.zeros((2, 12, 8), bool)
     masks[0, :, :4] = True
-    x, s = piece_inputs(roi, (0, 0, 8, 12), masks, np.array([0.9, 0.1]), np.array([0, 3]))
-    assert x.shape == (2, 4, PATCH_PX, PATCH_PX) and x.dtype == np.float32
+    x, s = piece_inputs(roi, np.zeros((12, 8), np.uint16), (0, 0, 8, 12), masks, np.array([0.9, 0.1]),
+                        np.array([0, 3]))
+    assert x.shape == (2, IN_CHANNELS, PATCH_PX, PATCH_PX) and x.dtype == np.float32
     assert np.allclose(x[:, :3].mean(axis=(2, 3)), 0.0, atol=1e-5)      # the box's mean is removed
     assert np.array_equal(x[0, :3], x[1, :3])                           # one image, two masks
     assert math.isclose(float(x[0, 3].mean()), 0.5, abs_tol=1e-6) and not x[1, 3].any()
@@ -63,14 +68,39 @@ def test_piece_inputs_use_only_the_box():
     roi = np.zeros((20, 20, 3), np.uint8)
     roi[:5] = 255                                   # outside the box: must not count
     masks = np.ones((1, 10, 10), bool)
-    x, _ = piece_inputs(roi, (5, 8, 15, 18), masks, np.array([0.5]), np.array([0]))
-    assert not x[0, :3].any()
+    depth = np.full((20, 20), 600, np.uint16)
+    depth[:5] = 900
+    x, _ = piece_inputs(roi, depth, (5, 8, 15, 18), masks, np.array([0.5]), np.array([0]))
+    assert not x[0, :3].any() and not x[0, 5].any()
+    assert np.all(x[0, 4] == 1.0)
 
 
 def test_piece_inputs_refuse_masks_of_another_size():
     with pytest.raises(ValueError, match="box's size"):
-        piece_inputs(np.zeros((10, 10, 3), np.uint8), (0, 0, 10, 10), np.ones((1, 9, 10), bool),
-                     np.array([0.0]), np.array([0]))
+        piece_inputs(np.zeros((10, 10, 3), np.uint8), np.zeros((10, 10), np.uint16), (0, 0, 10, 10),
+                     np.ones((1, 9, 10), bool), np.array([0.0]), np.array([0]))
+    with pytest.raises(ValueError, match="ROI's size"):
+        piece_inputs(np.zeros((10, 10, 3), np.uint8), np.zeros((10, 9), np.uint16), (0, 0, 10, 10),
+                     np.ones((1, 10, 10), bool), np.array([0.0]), np.array([0]))
+
+
+def test_piece_inputs_give_depth_relative_to_the_box_median_where_valid():
+    roi = np.zeros((PATCH_PX, PATCH_PX, 3), np.uint8)                  # the patch's own size: no resampling
+    depth = np.full((PATCH_PX, PATCH_PX), 800, np.uint16)
+    depth[:, :4] = 0                                  # a hole
+    depth[:, 4:8] = 650                               # 150 mm in front of the median: clipped at -3
+    depth[:, 8:12] = 300                              # nearer than the window: invalid
+    depth[:, 12:14] = 2000                            # beyond it: invalid
+    box = (0, 0, PATCH_PX, PATCH_PX)
+    x, _ = piece_inputs(roi, depth, box, np.ones((1, PATCH_PX, PATCH_PX), bool), np.array([0.0]),
+                        np.array([0]), window_mm=(400, 1000))
+    valid, rel = x[0, 4], x[0, 5]
+    assert np.array_equal(valid[0], [0.0] * 4 + [1.0] * 4 + [0.0] * 6 + [1.0] * 10)
+    assert np.allclose(rel[0], [0.0] * 4 + [-DEPTH_CLIP] * 4 + [0.0] * 16)
+    depth[:, 4:8] = 790                               # 10 mm in front: -0.2 scales
+    x, _ = piece_inputs(roi, depth, box, np.ones((1, PATCH_PX, PATCH_PX), bool), np.array([0.0]),
+                        np.array([0]), window_mm=(400, 1000))
+    assert np.allclose(x[0, 5, :, 4:8], -10.0 / DEPTH_SCALE_MM)
 
 
 def test_candidates_are_the_best_pieces_by_shape_score_in_order():
@@ -103,7 +133,7 @@ def test_shipped_ranker_loads_with_its_card(shipped):
 def test_choose_stem_returns_one_of_the_candidates(shipped):
     roi = _stem_roi()
     seg = segment(roi, k_max=4)
-    choice = choose_stem(seg, roi, (0, 0, 20, 30), 14.5, 9.5, shipped)
+    choice = choose_stem(seg, roi, np.full((30, 20), 600, np.uint16), (0, 0, 20, 30), 14.5, 9.5, shipped)
     cands = candidate_pieces(seg, (0, 0, 20, 30), 14.5, 9.5, top_n=shipped.top_n)
     assert any(np.array_equal(choice.mask, m) for m in cands.masks)
     assert choice.k_fallback == (choice.k != seg.clustering.k)
@@ -200,8 +230,8 @@ def test_a_model_giving_non_finite_scores_is_an_error(tmp_path):
          helper.make_node("Log", ["minus_one"], ["nan"]),
          helper.make_node("Mul", ["sum", "nan"], ["scores"])],
         "nan_ranker",
-        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", 4, PATCH_PX, PATCH_PX]),
-         helper.make_tensor_value_info("scalars", TensorProto.FLOAT, ["n", 3])],
+        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", IN_CHANNELS, PATCH_PX, PATCH_PX]),
+         helper.make_tensor_value_info("scalars", TensorProto.FLOAT, ["n", N_SCALARS])],
         [helper.make_tensor_value_info("scores", TensorProto.FLOAT, ["n"])],
         [helper.make_tensor("axes", TensorProto.INT64, [1], [1]),
          helper.make_tensor("minus_one", TensorProto.FLOAT, [], [-1.0])])
@@ -211,4 +241,4 @@ def test_a_model_giving_non_finite_scores_is_an_error(tmp_path):
     (tmp_path / "nan.card.json").write_text(card.model_dump_json())
     ranker = StemRanker(path)
     with pytest.raises(ModelError, match="finite"):
-        ranker.scores(np.zeros((2, 4, PATCH_PX, PATCH_PX), np.float32), np.ones((2, 3), np.float32))
+        ranker.scores(np.zeros((2, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32), np.ones((2, N_SCALARS), np.float32))
