@@ -233,7 +233,9 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     stems of seeds from 60000 whose piece put the point on the stem, 153 had D more
     than 3 mm behind D1: D was within 2.5 mm for 47, D1 for 89. Of the 49 where no
     depth within 4 px agreed with D1 (to 2 mm), D was within 2.5 mm for 32 and D1
-    for 4; requiring three depths to agree with D kept 32 and lost 3. Where D is a
+    for 4; requiring three depths to agree with D kept 32 and lost 3 (on 7967 stems of
+    seeds from 40000: kept 218, lost 44). With it, ``eval picking`` on 1200 stems from
+    seed 20000 went from 0.856 to 0.873 pick_success. Where D is a
     hole there is nothing to fall back on: a D1 without support was right for 41 of
     99 stems, and the median, the densest depth or a line fitted near the point
     for 17 to 33.

@@ -87,8 +87,9 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         benchmark's reference path (scikit-learn, skimage) goes in here.
     choose_fn : callable, optional
         Replaces the choice of the stem's piece: called as ``choose_fn(seg, roi,
-        depth_roi, box_roi, centre_row, centre_col)``, it returns a StemChoice or None. The stem
-        ranker's training runs the rest of the path on each candidate through it.
+        depth_roi, box_roi, centre_row, centre_col)``, it returns a StemChoice or
+        None. The stem ranker's training runs the rest of the path on each candidate
+        through it.
 
     Returns
     -------

@@ -48,8 +48,8 @@ happens (``k_fallback``).
 
 With ``picking.stem_ranker`` set (the default), S only shortlists:
 :func:`candidate_pieces` hands the best pieces of every k by S to the learned ranker
-of :mod:`edge.picking.ranker`, which sees each piece's mask on the box's colours and depth and
-chooses among them.
+of :mod:`edge.picking.ranker`, which sees each piece's mask on the box's colours and
+depth and chooses among them.
 """
 
 from __future__ import annotations
@@ -105,6 +105,8 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     tile_layer = np.repeat(np.arange(m), counts)
     tile_label = np.arange(tile_layer.size) - np.repeat(np.cumsum(counts) - counts, counts)
     n_tiles = tile_layer.size
+    if n_tiles == 0:                                                 # no label is >= 0
+        return None
     tiles = np.zeros((bh, n_tiles, pitch), np.uint8)
     np.equal(sub.transpose(1, 0, 2)[:, tile_layer, :], tile_label.astype(sub.dtype)[None, :, None],
              out=tiles[..., :bw], casting="unsafe")
