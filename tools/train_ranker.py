@@ -88,7 +88,7 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
     from edge.picking.pipeline import pick_one
     from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, piece_inputs
     from edge.picking.segment import segment
-    from edge.picking.stem import StemChoice, candidate_pieces
+    from edge.picking.stem import candidate_pieces
     from edge.sim.scene import SceneOptions
     from edge.types import PickStatus
     from tomato_edge_tools.eval_picking import (
@@ -135,10 +135,7 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
             on_stem = np.zeros(m, bool)
             success = np.zeros(m, bool)
             for j in range(m):
-                mask = np.zeros(seg.shape, bool)
-                mask[box[1]:box[3], box[0]:box[2]] = cands.masks[j]
-                k = seg.clustering.k_min + int(cands.layer[j])
-                choice = StemChoice(mask, k, int(cands.label[j]), float(cands.score[j]), k != seg.clustering.k)
+                choice = cands.choice(j, seg, box)
                 res = pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
                                choose_fn=lambda *_, c=choice: c)
                 if res.uv_px is None:

@@ -261,9 +261,9 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
         return DepthResult(None, None, None, None, 0, "no valid depth at the point or under the eroded stem mask")
     if d1 is None:
         return DepthResult(d, "D", d, None, 0)
-    if d is None or abs(d1 - d) > k_mm:
-        return DepthResult(d1, "D1", d, d1, n)
-    if d_behind_mm is not None and d - d1 > d_behind_mm and not _supports_d_over_d1(near_mm, d, d1, trim_mm):
+    seen_through = (d is not None and d_behind_mm is not None and d - d1 > d_behind_mm
+                    and not _supports_d_over_d1(near_mm, d, d1, trim_mm))
+    if d is None or abs(d1 - d) > k_mm or seen_through:
         return DepthResult(d1, "D1", d, d1, n)
     return DepthResult(d, "D", d, d1, n)
 

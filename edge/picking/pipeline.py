@@ -175,18 +175,19 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     z = depth_roi[rows, cols]
     ok = (z >= lo) & (z <= hi)
     n1 = z[ok].astype(np.float32)
+    rows_n1, cols_n1 = rows[ok], cols[ok]
     direction = stem_direction(skeleton, point.u, point.v)
     s_px = None
     if pc.d1_statistic == "surface" and n1.size:
         # Position along the stem: projection on the principal axis of the pixels used.
-        du_px, dv_px = cols[ok] - point.u, rows[ok] - point.v
+        du_px, dv_px = cols_n1 - point.u, rows_n1 - point.v
         tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
         s_px = du_px * tx + dv_px * ty
     d_raw = float(depth_roi[point.v, point.u])
     near_mm = None
     if pc.d1_support_px is not None:
         w = pc.d1_support_px
-        near_mm = n1[(np.abs(rows[ok] - point.v) <= w) & (np.abs(cols[ok] - point.u) <= w)]
+        near_mm = n1[(np.abs(rows_n1 - point.v) <= w) & (np.abs(cols_n1 - point.u) <= w)]
     dres = depth_mod.secondary_extraction(d_raw, n1, k_mm=pc.secondary_k_mm, window_mm=pc.depth_window_mm,
                                           d1_statistic=pc.d1_statistic, s_px=s_px, trim_mm=pc.d1_trim_mm,
                                           d_behind_mm=pc.d_behind_mm, near_mm=near_mm)

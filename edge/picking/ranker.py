@@ -252,9 +252,4 @@ def choose_stem(seg: Segmentation, roi_bgr: np.ndarray, depth_roi_mm: np.ndarray
         return None
     patches, scalars = piece_inputs(roi_bgr, depth_roi_mm, box, cands.masks, cands.score, cands.layer,
                                     window_mm=window_mm)
-    best = int(np.argmax(ranker.scores(patches, scalars)))
-    c0, r0, c1, r1 = box
-    mask = np.zeros(seg.shape, bool)
-    mask[r0:r1, c0:c1] = cands.masks[best]
-    k = seg.clustering.k_min + int(cands.layer[best])
-    return StemChoice(mask, k, int(cands.label[best]), float(cands.score[best]), k != seg.clustering.k)
+    return cands.choice(int(np.argmax(ranker.scores(patches, scalars))), seg, box)

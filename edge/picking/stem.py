@@ -200,6 +200,14 @@ class Candidates:
     layer: np.ndarray
     label: np.ndarray
 
+    def choice(self, i: int, seg: Segmentation, box: tuple[int, int, int, int]) -> StemChoice:
+        """Candidate ``i`` as the stem's piece, its mask placed in the ROI."""
+        c0, r0, c1, r1 = box
+        mask = np.zeros(seg.shape, bool)
+        mask[r0:r1, c0:c1] = self.masks[i]
+        k = seg.clustering.k_min + int(self.layer[i])
+        return StemChoice(mask, k, int(self.label[i]), float(self.score[i]), k != seg.clustering.k)
+
 
 def candidate_pieces(seg: Segmentation, box: tuple[int, int, int, int], centre_row: float,
                      centre_col: float, *, top_n: int, min_area_px: int = 4) -> Candidates | None:
