@@ -31,6 +31,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     ("model", "export"): ("tomato_edge_tools.export", "Export a trained checkpoint to ONNX and OpenVINO IR with model cards (train extra)."),
     ("model", "quantise"): ("tomato_edge_tools.quantise", "INT8 post-training quantisation with an accuracy gate (train extra)."),
     ("model", "train-ranker"): ("tomato_edge_tools.train_ranker", "Train the stem ranker of the picking path on synthetic scenes (train extra)."),
+    ("model", "train-stem-map"): ("tomato_edge_tools.train_stem_map", "Train the stem map of the picking path on synthetic scenes (train extra)."),
     ("model", "eval"): ("tomato_edge_tools.evaluate", "P, R, mAP50, mAP50-95 of an ONNX or OpenVINO artefact on a data split."),
     ("eval", "picking"): ("tomato_edge_tools.eval_picking", "Picking-point success and depth error on synthetic scenes (oracle boxes)."),
     ("bench", "picking"): ("tomato_edge_tools.bench_picking", "Per-ROI time of the lean picking path against the reference path."),

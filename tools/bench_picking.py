@@ -4,18 +4,21 @@ Both paths run the same steps on the same ROIs (ground-truth boxes of synthetic
 scenes), one detection at a time, on one core (the BLAS and OpenMP thread pools are
 limited to one thread before NumPy loads):
 
-* **lean**: :func:`edge.picking.pick_one` as the appliance runs it (K-means and
-  silhouette on a pixel sample, the stem ranker, LUT Zhang-Suen);
+* **lean**: :func:`edge.picking.pick_one` as the appliance runs it (by default the
+  stem map, LUT Zhang-Suen); where that is the stem map, the lean K-means path
+  (``picking.stem_map: null``: K-means and silhouette on a pixel sample, the stem
+  ranker) is timed too, as ``kmeans_ms_*``, with ``lean_over_kmeans_p50`` the
+  median ratio of the two per ROI;
 * **reference**: the same function with the segmentation done as the paper's code
   does it, scikit-learn ``KMeans(init="k-means++", n_init=10)`` and
   ``silhouette_score`` on *every* pixel of the ROI for each k, and the thinning by
   ``skimage.morphology.skeletonize(method="zhang")``; the stem's piece is chosen
-  as the config says (the ranker by default) on both paths.
+  as the config says (the ranker by default) on both K-means paths.
 
 Each ROI is timed ``--repeat`` times per path and its best time is kept (the
 machine's other load only ever adds time); p50 and p95 are over the ROIs. The JSON
-also says how often the two paths chose the same k and the IoU of their stem
-masks, and where the lean path's time goes (``lean_steps_ms_p50``: segmentation,
+also says how often the two K-means paths chose the same k and the IoU of their
+stem masks, and where the lean path's time goes (``lean_steps_ms_p50``: segmentation,
 choice of the stem's piece, thinning and point, depth and geometry). The last line
 on stdout is one JSON object.
 """
@@ -129,22 +132,33 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
     from edge.picking.pipeline import pick_one
 
     T = geometry.check_rigid(config.geometry.T_base_cam)
-    lean_ms, ref_ms, lean_cpu, ref_cpu, same_k, ious = [], [], [], [], [], []
+    # The reference is the paper's K-means path; with the stem map on (the default) the
+    # lean K-means path is timed as well, so that its speed-up and its agreement with
+    # the reference are still measured.
+    kmeans_config = config
+    if config.picking.stem_map is not None:
+        kmeans_config = config.model_copy(update={"picking": config.picking.model_copy(update={"stem_map": None})})
+    timed = {"lean": config} if kmeans_config is config else {"lean": config, "kmeans": kmeans_config}
+    ms: dict[str, list[float]] = {name: [] for name in timed}
+    cpu: dict[str, list[float]] = {name: [] for name in timed}
+    ref_ms, ref_cpu, same_k, ious = [], [], [], []
     steps: dict[str, list[float]] = {}
     for frame, box in tqdm(rois, file=sys.stderr, disable=not progress, desc="bench picking", unit="roi"):
-        t, c, res = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T), repeat)
-        lean_ms.append(t)
-        lean_cpu.append(c)
-        for name, ms in res.debug.get("t_steps_ms", {}).items():
-            steps.setdefault(name, []).append(ms)
+        for name, cfg in timed.items():
+            t, c, res = _time(lambda f=frame, b=box, cf=cfg: pick_one(f, b, 1.0, cf, T), repeat)
+            ms[name].append(t)
+            cpu[name].append(c)
+            if name == "lean":
+                for step, v in res.debug.get("t_steps_ms", {}).items():
+                    steps.setdefault(step, []).append(v)
         if not reference:
             continue
         t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T, segment_fn=reference_segment,
                                                         thin_fn=reference_thin), 1)
         ref_ms.append(t)
         ref_cpu.append(c)
-        # Untimed runs keeping the masks, to compare what the two paths found.
-        lean = pick_one(frame, box, 1.0, config, T, keep_images=True)
+        # Untimed runs keeping the masks, to compare what the two K-means paths found.
+        lean = pick_one(frame, box, 1.0, kmeans_config, T, keep_images=True)
         ref = pick_one(frame, box, 1.0, config, T, keep_images=True, segment_fn=reference_segment,
                        thin_fn=reference_thin)
         same_k.append(lean.debug.get("k") == ref.debug.get("k"))
@@ -155,18 +169,23 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
     def pct(v, q):
         return round(float(np.percentile(v, q)), 3) if len(v) else None
 
+    def ratio(a, b):
+        return round(a / b, 1) if a is not None and b else None
+
     out = {
         "n_rois": len(rois),
         "repeat": repeat,
-        "lean_ms_p50": pct(lean_ms, 50),
-        "lean_ms_p95": pct(lean_ms, 95),
+        "segmenter": "stem_map" if "kmeans" in timed else "kmeans",
+        "lean_ms_p50": pct(ms["lean"], 50),
+        "lean_ms_p95": pct(ms["lean"], 95),
         "reference_ms_p50": pct(ref_ms, 50),
         "reference_ms_p95": pct(ref_ms, 95),
-        "speedup_p50": round(pct(ref_ms, 50) / pct(lean_ms, 50), 1) if ref_ms else None,
-        "lean_cpu_ms_p50": pct(lean_cpu, 50),
-        # Per step, from the last lean run of each ROI that reached a depth.
+        "speedup_p50": ratio(pct(ref_ms, 50), pct(ms["lean"], 50)),
+        "lean_cpu_ms_p50": pct(cpu["lean"], 50),
+        "lean_cpu_ms_p95": pct(cpu["lean"], 95),
+        # Per step, from the last lean run of each ROI that reached a depth ("segment"
+        # is the stem map where it is on, and "select" then next to nothing).
         "lean_steps_ms_p50": {name: pct(v, 50) for name, v in steps.items()},
-        "lean_cpu_ms_p95": pct(lean_cpu, 95),
         "reference_cpu_ms_p50": pct(ref_cpu, 50),
         "same_k_as_reference": round(float(np.mean(same_k)), 4) if same_k else None,
         "stem_iou_vs_reference_median": round(float(np.median(ious)), 4) if ious else None,
@@ -176,6 +195,10 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
         "load_avg_1m": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg") else None,
         "cpu_count": os.cpu_count(),
     }
+    if "kmeans" in timed:
+        out.update(kmeans_ms_p50=pct(ms["kmeans"], 50), kmeans_ms_p95=pct(ms["kmeans"], 95),
+                   speedup_kmeans_p50=ratio(pct(ref_ms, 50), pct(ms["kmeans"], 50)),
+                   lean_over_kmeans_p50=round(float(np.median(np.asarray(ms["lean"]) / np.asarray(ms["kmeans"]))), 3))
     return out
 
 
@@ -198,7 +221,9 @@ def main(args) -> int:
     else:
         out = bench(rois, config, repeat=args.repeat, reference=not args.lean_only)
     if not args.json:
-        for k in ("lean_ms_p50", "lean_ms_p95", "reference_ms_p50", "reference_ms_p95", "speedup_p50"):
-            print(f"{k}: {out[k]}")
+        for k in ("lean_ms_p50", "lean_ms_p95", "kmeans_ms_p50", "reference_ms_p50", "reference_ms_p95",
+                  "speedup_p50", "speedup_kmeans_p50"):
+            if k in out:
+                print(f"{k}: {out[k]}")
     print(json.dumps(out, sort_keys=True))
     return 0

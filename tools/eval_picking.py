@@ -53,6 +53,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-depth-noise", action="store_true", help="scenes without depth noise")
     parser.add_argument("--no-holes", action="store_true", help="scenes without thin-stem depth loss")
     parser.add_argument("--no-flying", action="store_true", help="scenes without flying pixels")
+    parser.add_argument("--box-jitter", type=float, default=0.0,
+                        help="move each edge of the true boxes by up to this share of the box's size, at random, "
+                             "as a detector's boxes would differ (default 0: the true boxes)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     parser.add_argument("--per-stem", metavar="FILE", default=None,
                         help="also write one JSON line per stem (truth, result, errors, debug) to FILE, "
@@ -113,9 +116,10 @@ def _mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
 
 def _stem_record(scene, index: int, truth, res, near_px: float | None, err) -> dict:
     """One stem's line of ``--per-stem``: where it came from, what the path did, how far off."""
-    keep = ("k", "stem_k", "stem_score", "k_fallback", "D_mm", "D1_mm", "n_valid", "width_px", "radius_mm",
+    keep = ("segmenter", "k", "stem_k", "stem_score", "k_fallback", "D_mm", "D1_mm", "n_valid", "width_px", "radius_mm",
             "t_ms")
     rec = {"scene_seed": scene.seed, "stem": index, "box_xyxy_px": [round(b, 2) for b in truth.box_xyxy_px],
+           "seen_box_xyxy_px": [round(b, 2) for b in res.box_xyxy_px],
            "visible_fraction": round(truth.visible_fraction, 3), "radius_mm": round(truth.radius_mm, 3),
            "truth_uv_px": [round(c, 2) for c in truth.pick_uv_px],
            "truth_xyz_cam_mm": [round(c, 2) for c in truth.pick_xyz_cam_mm],
@@ -129,10 +133,31 @@ def _stem_record(scene, index: int, truth, res, near_px: float | None, err) -> d
     return rec
 
 
-def evaluate(count: int, seed: int, config, options, *, progress: bool = True, per_stem=None) -> dict:
+def jitter_box(box, image_hw: tuple[int, int], share: float, rng: np.random.Generator) -> tuple[float, ...]:
+    """``box`` (x1, y1, x2, y2) with each edge moved by up to ``share`` of the box's size, in the image.
+
+    Examples
+    --------
+    >>> jitter_box((10.0, 20.0, 30.0, 60.0), (100, 100), 0.0, np.random.default_rng(0))
+    (10.0, 20.0, 30.0, 60.0)
+    """
+    x1, y1, x2, y2 = box
+    w, h = x2 - x1, y2 - y1
+    d = rng.uniform(-share, share, 4) * np.array([w, h, w, h])
+    x1, y1, x2, y2 = x1 + d[0], y1 + d[1], x2 + d[2], y2 + d[3]
+    # Keep at least half the box, inside the image.
+    x1, x2 = float(max(min(x1, x2 - w / 2), 0.0)), float(min(max(x2, x1 + w / 2), image_hw[1]))
+    y1, y2 = float(max(min(y1, y2 - h / 2), 0.0)), float(min(max(y2, y1 + h / 2), image_hw[0]))
+    return x1, y1, x2, y2
+
+
+def evaluate(count: int, seed: int, config, options, *, progress: bool = True, per_stem=None,
+             box_jitter: float = 0.0) -> dict:
     """Run the picking path on ``count`` labelled synthetic stems and summarise it.
 
     ``per_stem``, an open text file, gets one JSON line per stem (:func:`_stem_record`).
+    ``box_jitter`` > 0 moves each true box by :func:`jitter_box` (drawn from ``seed``)
+    before the path sees it, as a detector's boxes would differ; the truth is unchanged.
     """
     from tqdm import tqdm
 
@@ -144,9 +169,13 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
     n = success = on_mask = within = fallback = eroded_skip = with_depth = d1_used = 0
     dz: list[float] = []
     times: list[float] = []
+    rng = np.random.default_rng(seed)
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc="eval picking", unit="stem")
     for scene, stems in iter_stems(count, seed, options):
-        dets = Detections.from_boxes([s.box_xyxy_px for s in stems])
+        boxes = [s.box_xyxy_px for s in stems]
+        if box_jitter > 0:
+            boxes = [jitter_box(b, scene.frame.bgr.shape[:2], box_jitter, rng) for b in boxes]
+        dets = Detections.from_boxes(boxes)
         for index, (truth, res) in enumerate(zip(stems, pick(scene.frame, dets, config), strict=True)):
             n += 1
             status[res.status.value] += 1
@@ -195,6 +224,7 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
         "erosion_skipped": share(eroded_skip, n),
         "roi_ms_p50": round(float(np.nanmedian(t_a)), 3) if t_a.size else None,
         "seed": seed,
+        "box_jitter": box_jitter,
         "config": {k: v for k, v in config.picking.model_dump().items() if k != "debug_dir"},
         "scene_options": {"depth_noise": options.depth_noise, "depth_holes_thin": options.depth_holes_thin,
                           "flying_pixels": options.flying_pixels},
@@ -205,11 +235,15 @@ def main(args) -> int:
     if args.count < 1:
         print("tomato-edge eval picking: --count must be >= 1", file=sys.stderr)
         return 64
+    if not 0.0 <= args.box_jitter <= 0.5:
+        print(f"tomato-edge eval picking: --box-jitter must be in [0, 0.5], got {args.box_jitter}", file=sys.stderr)
+        return 64
     config = build_config(args)
     options = scene_options(args)
     t0 = time.perf_counter()
     with open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext() as per_stem:
-        out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress, per_stem=per_stem)
+        out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress, per_stem=per_stem,
+                       box_jitter=args.box_jitter)
     if args.per_stem:
         out["per_stem"] = args.per_stem
     out["wall_s"] = round(time.perf_counter() - t0, 1)

@@ -1,7 +1,8 @@
 """The picking path end to end: detections in, one PickResult per detection out.
 
 For each box (paper sections 2.3.4 to 2.3.7): crop the ROI, cluster its colours,
-choose the stem's piece, erode it (Eq. 2), thin it (Zhang-Suen) and prune its
+choose the stem's piece (or, by default, take the stem's mask from the learned stem
+map), erode it (Eq. 2), thin it (Zhang-Suen) and prune its
 spurs, read the picking point off the skeleton at the box's centre line, get its
 depth by secondary extraction, deproject with the colour intrinsics, optionally
 move the point to the stem's axis, transform it into the robot base frame and
@@ -11,6 +12,10 @@ OK only with a measured depth and a point inside the envelope.
 Where the defaults depart from the paper (each is one setting away, and
 ``tomato-edge eval picking`` measures both):
 
+* the stem's mask comes from a small learned stem map of the box's colour and depth
+  (``stem_map``; see :mod:`edge.picking.stem_map`), not from K-means: colour alone
+  cannot tell the stem from the vine and leaves of its own green. With
+  ``stem_map: null`` the paper's K-means segmentation runs, and:
 * the stem's piece is chosen among the pieces of every k: a small learned model
   scores the best of them by shape (``stem_ranker``; see :mod:`edge.picking.ranker`),
   or, with the model off, the best shape score wins and the clusterings of the
@@ -27,7 +32,7 @@ Where the defaults depart from the paper (each is one setting away, and
   happens where a nearer leaf in the piece pulls D1 forward;
 * the point is moved from the stem's surface to its axis (``surface_to_axis``).
 
-Paper-literal settings: ``stem_ranker: null, thin_eroded: true, stem_search_k: false,
+Paper-literal settings: ``stem_map: null, stem_ranker: null, thin_eroded: true, stem_search_k: false,
 d1_source: eroded, d1_statistic: mean, d_behind_mm: null, d1_support_px: null,
 surface_to_axis: false``.
 """
@@ -56,6 +61,8 @@ from edge.picking.roi import box_in_roi, crop_bounds
 from edge.picking.segment import segment
 from edge.picking.segment import warm_up as _warm_up_colour
 from edge.picking.stem import select_stem
+from edge.picking.stem_map import IN_CHANNELS as MAP_IN_CHANNELS
+from edge.picking.stem_map import choose_stem_by_map, load_stem_map
 from edge.types import Detections, Frame, PickResult, PickStatus
 
 logger = logging.getLogger(__name__)
@@ -110,23 +117,46 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     depth_roi = frame.depth_mm[r0:r1, c0:c1]
     box_roi, v_c, u_c = box_in_roi(box, (c0, r0, c1, r1))
 
-    # Step 2: segmentation and the stem's piece (section 2.3.5).
-    seg = (segment_fn or segment)(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max, n_init=pc.n_init,
-                  sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
-    t_segment = time.perf_counter()
-    dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist())
-    if choose_fn is not None:
-        choice = choose_fn(seg, roi, depth_roi, box_roi, v_c, u_c)
-    elif (ranker := load_ranker(pc.stem_ranker)) is not None:
-        choice = choose_stem(seg, roi, depth_roi, box_roi, v_c, u_c, ranker, window_mm=pc.depth_window_mm)
+    # Step 2: the stem's mask. By default from the learned stem map (beyond the paper);
+    # else, as the paper does, by K-means segmentation (section 2.3.5) and the choice
+    # of the stem's piece. A caller replacing the segmentation or the choice (the
+    # benchmark's reference path, the ranker's training) gets the K-means path.
+    stem_map = load_stem_map(pc.stem_map) if segment_fn is None and choose_fn is None else None
+    in_box = roi[box_roi[1]:box_roi[3], box_roi[0]:box_roi[2]]
+    if stem_map is not None and np.all(in_box == in_box[:1, :1]):
+        # Nothing in the box to see a stem by; the map would give its prior alone.
+        return _fail(PickStatus.NO_STEM_PIXELS, box, score, "the ROI has a single colour", dbg)
+    if stem_map is not None:
+        choice, prob_box = choose_stem_by_map(roi, depth_roi, box_roi, v_c, stem_map, window_mm=pc.depth_window_mm,
+                                              threshold=pc.stem_map_threshold)
+        t_segment = time.perf_counter()
+        dbg.update(k=None, segmenter="stem_map")
+        if keep_images:
+            labels = np.zeros(roi.shape[:2], np.int32)
+            b0, b1, b2, b3 = box_roi
+            labels[b1:b3, b0:b2] = 1 + (prob_box >= pc.stem_map_threshold)
+            dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=labels, box_roi=box_roi, centre_roi=(u_c, v_c))
+        if choice is None:
+            return _fail(PickStatus.NO_STEM_PIXELS, box, score,
+                         f"no pixel of the stem map reaches stem_map_threshold={pc.stem_map_threshold}", dbg)
     else:
-        choice = select_stem(seg, box_roi, v_c, u_c, min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
-    if keep_images:
-        dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=seg.labels, box_roi=box_roi, centre_roi=(u_c, v_c))
-    if choice is None:
-        reason = ("the ROI has a single colour" if seg.clustering.k < 2
-                  else "no cluster has a piece inside the box")
-        return _fail(PickStatus.NO_STEM_PIXELS, box, score, reason, dbg)
+        seg = (segment_fn or segment)(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max,
+                                      n_init=pc.n_init, sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
+        t_segment = time.perf_counter()
+        dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist(), segmenter="kmeans")
+        if choose_fn is not None:
+            choice = choose_fn(seg, roi, depth_roi, box_roi, v_c, u_c)
+        elif (ranker := load_ranker(pc.stem_ranker)) is not None:
+            choice = choose_stem(seg, roi, depth_roi, box_roi, v_c, u_c, ranker, window_mm=pc.depth_window_mm)
+        else:
+            choice = select_stem(seg, box_roi, v_c, u_c,
+                                 min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
+        if keep_images:
+            dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=seg.labels, box_roi=box_roi, centre_roi=(u_c, v_c))
+        if choice is None:
+            reason = ("the ROI has a single colour" if seg.clustering.k < 2
+                      else "no cluster has a piece inside the box")
+            return _fail(PickStatus.NO_STEM_PIXELS, box, score, reason, dbg)
     t_select = time.perf_counter()
     dbg.update(stem_k=choice.k, stem_score=round(choice.score, 4), k_fallback=choice.k_fallback)
 
@@ -224,15 +254,19 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
                       reason=f"{point.rule}, depth {dres.source}", debug=dbg, **common)
 
 
-def warm_up(space: str = "lab", *, stem_ranker: str | None = None) -> None:
+def warm_up(space: str = "lab", *, stem_ranker: str | None = None, stem_map: str | None = None) -> None:
     """Do the first ROI's one-off work at start-up, so the first stem does not pay it.
 
     OpenCV builds its colour-conversion tables on the first call (67 ms here, against
-    0.05 ms later); the stem ranker named by ``stem_ranker`` (a ``picking.stem_ranker``
-    setting) is loaded, checked against its card and run once. A missing or corrupt
-    ranker raises :class:`edge.errors.ModelError` here rather than on the first frame.
+    0.05 ms later); the stem map and the stem ranker named by ``stem_map`` and
+    ``stem_ranker`` (``picking`` settings) are loaded, checked against their cards
+    and run once. A missing or corrupt model raises :class:`edge.errors.ModelError`
+    here rather than on the first frame.
     """
     _warm_up_colour(space)
+    model = load_stem_map(stem_map)
+    if model is not None:
+        model.probabilities(np.zeros((1, MAP_IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32))
     ranker = load_ranker(stem_ranker)
     if ranker is not None:
         ranker.scores(np.zeros((1, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32),

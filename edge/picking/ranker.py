@@ -1,5 +1,8 @@
 """Step 2c, beyond the paper: a small learned model chooses the stem among the best pieces.
 
+It runs on the K-means path, with ``picking.stem_map: null``; by default the stem's
+mask comes from the stem map of :mod:`edge.picking.stem_map` instead.
+
 The shape score S of :mod:`edge.picking.stem` puts the stem's piece first for about
 nine stems in ten; for nearly all the rest it is among the six best pieces, behind a
 vine or a leaf edge of the same colour and a similar shape. Hand-made features did
@@ -52,48 +55,42 @@ with its search over k.
 from __future__ import annotations
 
 import functools
-import json
 import logging
 from pathlib import Path
-from typing import Literal
 
 import cv2
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import Field
 
 from edge.errors import ModelError
+from edge.picking.learned import (  # noqa: F401  (PATCH_PX and the scales are part of this module's interface)
+    DEPTH_CLIP,
+    DEPTH_SCALE_MM,
+    LAB_SCALE,
+    PATCH_PX,
+    LearnedCard,
+    box_colour,
+    box_depth,
+    check_box_inputs,
+    open_checked,
+)
 from edge.picking.segment import Segmentation
 from edge.picking.stem import StemChoice, candidate_pieces
 
 logger = logging.getLogger(__name__)
 
-PATCH_PX = 24
-LAB_SCALE = 32.0
 RANK_SCALE = 12.0
 LAYER_SCALE = 4.0
-DEPTH_SCALE_MM = 50.0
-DEPTH_CLIP = 3.0
 IN_CHANNELS = 6           # Lab (3), mask, depth valid, relative depth
 N_SCALARS = 3
 SHIPPED_RANKER = "stem_ranker.onnx"
 FEATURES_VERSION = 2      # bump when piece_inputs changes: older models are refused
 
 
-class RankerCard(BaseModel):
-    """What travels with a ranker model, beside it as ``<model>.card.json``."""
+class RankerCard(LearnedCard):
+    """The ranker's card: a learned model's card and how many pieces it scores."""
 
-    model_config = ConfigDict(extra="forbid")
-
-    name: str = Field(description="Model name.")
-    format: Literal["onnx"] = Field("onnx", description="Artefact format.")
-    features_version: int = Field(description="Version of edge.picking.ranker.piece_inputs the model was trained on.")
-    patch_px: int = Field(gt=0, description="Side of the square patch each box is resampled to.")
     top_n: int = Field(ge=1, le=64, description="Pieces scored per stem, the best by S.")
-    sha256: str = Field(description="sha256 of the .onnx file.")
-    training_data: str = Field("", description="Where the training data came from.")
-    training_command: str = Field("", description="The command that trained the model.")
-    metrics: dict[str, float] = Field(default_factory=dict, description="Validation figures.")
-    notes: str = Field("", description="Anything a user of the model must know.")
 
 
 def piece_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
@@ -131,32 +128,16 @@ def piece_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, 
     n = masks.shape[0]
     if masks.shape[1:] != (r1 - r0, c1 - c0):
         raise ValueError(f"masks {masks.shape[1:]} must be the box's size {(r1 - r0, c1 - c0)}")
-    if depth_roi_mm.shape != roi_bgr.shape[:2]:
-        raise ValueError(f"depth {depth_roi_mm.shape} must be the ROI's size {roi_bgr.shape[:2]}")
-    lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
-    lab -= lab.reshape(-1, 3).mean(axis=0)
-    lab /= LAB_SCALE
+    check_box_inputs(roi_bgr, depth_roi_mm, box)
     size = (PATCH_PX, PATCH_PX)
     patches = np.empty((n, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32)
-    patches[:, :3] = cv2.resize(lab, size, interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
+    patches[:, :3] = box_colour(roi_bgr, box)
     for i in range(n):
         patches[i, 3] = cv2.resize(masks[i].astype(np.float32), size, interpolation=cv2.INTER_AREA)
-    patches[:, 4:] = _depth_channels(depth_roi_mm[r0:r1, c0:c1], window_mm)
+    patches[:, 4:] = box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)
     scalars = np.stack([np.asarray(score, np.float32), np.arange(n, dtype=np.float32) / RANK_SCALE,
                         np.asarray(layer, np.float32) / LAYER_SCALE], axis=1)
     return patches, scalars
-
-
-def _depth_channels(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
-    """(2, PATCH_PX, PATCH_PX): where the box's depth is valid, and its depth relative to the median."""
-    z = depth_box_mm.astype(np.float32)
-    valid = (z >= window_mm[0]) & (z <= window_mm[1])
-    rel = np.zeros_like(z)
-    if valid.any():
-        rel[valid] = np.clip((z[valid] - np.median(z[valid])) / DEPTH_SCALE_MM, -DEPTH_CLIP, DEPTH_CLIP)
-    size = (PATCH_PX, PATCH_PX)
-    return np.stack([cv2.resize(valid.astype(np.float32), size, interpolation=cv2.INTER_AREA),
-                     cv2.resize(rel, size, interpolation=cv2.INTER_AREA)])
 
 
 class StemRanker:
@@ -170,38 +151,11 @@ class StemRanker:
     """
 
     def __init__(self, path: str | Path):
-        from edge.detect.card import card_path, sha256_of
-
         self.path = Path(path)
-        if not self.path.is_file():
-            raise ModelError(f"stem ranker {self.path} does not exist (make one with "
-                             "`tomato-edge model train-ranker`, or set picking.stem_ranker: null)")
-        cpath = card_path(self.path)
-        try:
-            self.card = RankerCard.model_validate(json.loads(cpath.read_text(encoding="utf-8")))
-        except FileNotFoundError:
-            raise ModelError(f"stem ranker {self.path} has no card {cpath.name}") from None
-        except (OSError, ValueError, ValidationError) as e:
-            raise ModelError(f"stem ranker card {cpath} is invalid: {e}") from None
-        if sha256_of(self.path) != self.card.sha256:
-            raise ModelError(f"stem ranker {self.path} does not match its card's sha256 (file changed or corrupt)")
-        if self.card.features_version != FEATURES_VERSION or self.card.patch_px != PATCH_PX:
-            raise ModelError(f"stem ranker {self.path} was trained on features v{self.card.features_version} "
-                             f"at {self.card.patch_px} px; this code makes v{FEATURES_VERSION} at {PATCH_PX} px "
-                             "(retrain it with `tomato-edge model train-ranker`)")
-        import onnxruntime as ort
-
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = 1
-        opts.inter_op_num_threads = 1
-        opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-        try:
-            self.session = ort.InferenceSession(str(self.path), opts, providers=["CPUExecutionProvider"])
-        except Exception as e:   # ORT raises its own exception types for bad graphs
-            raise ModelError(f"stem ranker {self.path} cannot be loaded by ONNX Runtime: {e}") from None
-        names = [i.name for i in self.session.get_inputs()]
-        if names != ["patches", "scalars"]:
-            raise ModelError(f"stem ranker {self.path} has inputs {names}, expected ['patches', 'scalars']")
+        self.card, self.session = open_checked(
+            self.path, RankerCard, what="stem ranker", features_version=FEATURES_VERSION,
+            input_names=["patches", "scalars"],
+            make_hint="make one with `tomato-edge model train-ranker`, or set picking.stem_ranker: null")
         self.top_n = self.card.top_n
 
     def scores(self, patches: np.ndarray, scalars: np.ndarray) -> np.ndarray:

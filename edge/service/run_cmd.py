@@ -78,7 +78,9 @@ def main(args: argparse.Namespace) -> int:
     from edge.picking import warm_up
     from firmware_link.api import open_link
 
-    warm_up(cfg.picking.feature_space, stem_ranker=cfg.picking.stem_ranker)
+    # The ranker only runs on the K-means path, which the stem map replaces.
+    warm_up(cfg.picking.feature_space, stem_map=cfg.picking.stem_map,
+            stem_ranker=cfg.picking.stem_ranker if cfg.picking.stem_map is None else None)
 
     totals = {"frames": 0, "detections": 0, "targets": 0}
     reasons: dict[str, int] = {}

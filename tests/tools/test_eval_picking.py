@@ -39,6 +39,23 @@ def test_eval_picking_overrides_reach_the_config(capsys):
     assert d["config"]["secondary_k_mm"] == 12.5 and d["scene_options"]["depth_holes_thin"] is False
 
 
+def test_eval_picking_with_jittered_boxes_moves_the_boxes_and_not_the_truth(capsys, tmp_path):
+    runs = []
+    for jitter in ("0", "0.2"):
+        lines = tmp_path / f"j{jitter}.jsonl"
+        assert main(["eval", "picking", "--count", "4", "--seed", "4000", "--json", "--no-progress",
+                     "--box-jitter", jitter, "--per-stem", str(lines)]) == 0
+        d = last_json(capsys.readouterr().out)
+        assert d["box_jitter"] == float(jitter) and d["n_stems"] == 4
+        runs.append([json.loads(line) for line in lines.read_text().splitlines()])
+    # The truth of each stem is the same; what the path saw is not.
+    assert [r["truth_uv_px"] for r in runs[0]] == [r["truth_uv_px"] for r in runs[1]]
+    assert all(r["seen_box_xyxy_px"] == r["box_xyxy_px"] for r in runs[0])
+    assert all(r["seen_box_xyxy_px"] != r["box_xyxy_px"] for r in runs[1])
+    assert main(["eval", "picking", "--count", "1", "--box-jitter", "0.7"]) == 64
+    assert "--box-jitter" in capsys.readouterr().err
+
+
 def test_eval_picking_bad_override_is_a_config_error(capsys):
     assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", "sample_px=3"]) == 78
     assert "sample_px" in capsys.readouterr().err
@@ -46,9 +63,17 @@ def test_eval_picking_bad_override_is_a_config_error(capsys):
 
 def test_eval_picking_with_a_missing_stem_ranker_is_a_clear_error(capsys, tmp_path):
     missing = tmp_path / "ranker.onnx"
-    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", f"stem_ranker={missing}"]) == 70
+    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", "stem_map=null",
+                 "--set", f"stem_ranker={missing}"]) == 70
     err = capsys.readouterr().err
     assert "ModelError" in err and str(missing) in err and "train-ranker" in err
+
+
+def test_eval_picking_with_a_missing_stem_map_is_a_clear_error(capsys, tmp_path):
+    missing = tmp_path / "map.onnx"
+    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", f"stem_map={missing}"]) == 70
+    err = capsys.readouterr().err
+    assert "ModelError" in err and str(missing) in err and "train-stem-map" in err
 
 
 def test_bench_picking_json(capsys):
@@ -59,6 +84,10 @@ def test_bench_picking_json(capsys):
     assert d["reference_ms_p50"] > 0 and d["speedup_p50"] == pytest.approx(
         d["reference_ms_p50"] / d["lean_ms_p50"], rel=0.05)
     assert 0.0 <= d["same_k_as_reference"] <= 1.0
+    # The default path is the stem map's; the K-means path is timed beside it.
+    assert d["segmenter"] == "stem_map" and 0 < d["kmeans_ms_p50"] <= d["kmeans_ms_p95"]
+    assert d["speedup_kmeans_p50"] == pytest.approx(d["reference_ms_p50"] / d["kmeans_ms_p50"], rel=0.05)
+    assert d["lean_over_kmeans_p50"] > 0
     steps = d["lean_steps_ms_p50"]
     assert set(steps) == {"segment", "select", "thin_point", "depth_geometry"}
     assert all(v > 0 for v in steps.values())

@@ -211,8 +211,8 @@ def test_the_ranker_finds_more_stems_than_the_shape_score_on_synthetic_scenes(si
                     hits += np.min(np.hypot(rows - r.uv_px[1], cols - r.uv_px[0])) <= 2.0
         return hits / n
 
-    learned = on_stem(parse_config({}))
-    shape = on_stem(parse_config({"picking": {"stem_ranker": None}}))
+    learned = on_stem(parse_config({"picking": {"stem_map": None}}))
+    shape = on_stem(parse_config({"picking": {"stem_map": None, "stem_ranker": None}}))
     assert learned >= shape and learned >= 0.85, (learned, shape)
 
 

@@ -1,0 +1,128 @@
+"""What the picking path's two learned models share: the box patch and the checked ONNX file.
+
+Both the stem ranker (:mod:`edge.picking.ranker`) and the stem map
+(:mod:`edge.picking.stem_map`) look at the detection box resampled to ``PATCH_PX``
+square:
+
+* its CIE L*a*b* less the box's mean, divided by ``LAB_SCALE`` (so a model sees
+  colour differences within the box, not absolute colour);
+* where its depth is valid (inside ``picking.depth_window_mm``, so a model is
+  retrained when the window changes);
+* its valid depth less the box's median valid depth, divided by ``DEPTH_SCALE_MM``
+  and clipped to +-``DEPTH_CLIP`` (0 where invalid), so a model sees what is in
+  front of what, not how far the plant is.
+
+Every channel is area-averaged (``cv2.INTER_AREA``). Each model ships as an ONNX
+file with a JSON card beside it (``<model>.card.json``) that records its features'
+version and the file's sha256; :func:`open_checked` refuses a file its card does
+not describe and runs it in ONNX Runtime on one thread.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Literal
+
+import cv2
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from edge.errors import ModelError
+
+PATCH_PX = 24
+LAB_SCALE = 32.0
+DEPTH_SCALE_MM = 50.0
+DEPTH_CLIP = 3.0
+
+
+class LearnedCard(BaseModel):
+    """What travels with a learned model of the picking path, beside it as ``<model>.card.json``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(description="Model name.")
+    format: Literal["onnx"] = Field("onnx", description="Artefact format.")
+    features_version: int = Field(description="Version of the inputs the model was trained on.")
+    patch_px: int = Field(gt=0, description="Side of the square patch each box is resampled to.")
+    sha256: str = Field(description="sha256 of the .onnx file.")
+    training_data: str = Field("", description="Where the training data came from.")
+    training_command: str = Field("", description="The command that trained the model.")
+    metrics: dict[str, float] = Field(default_factory=dict, description="Validation figures.")
+    notes: str = Field("", description="Anything a user of the model must know.")
+
+
+def box_colour(roi_bgr: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
+    """(3, PATCH_PX, PATCH_PX) float32: the box's Lab less its mean, over ``LAB_SCALE``."""
+    c0, r0, c1, r1 = box
+    lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
+    lab -= lab.reshape(-1, 3).mean(axis=0)
+    lab /= LAB_SCALE
+    return cv2.resize(lab, (PATCH_PX, PATCH_PX), interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
+
+
+def box_depth(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
+    """(2, PATCH_PX, PATCH_PX) float32: where the box's depth is valid, and its depth against the median."""
+    z = depth_box_mm.astype(np.float32)
+    valid = (z >= window_mm[0]) & (z <= window_mm[1])
+    rel = np.zeros_like(z)
+    if valid.any():
+        rel[valid] = np.clip((z[valid] - np.median(z[valid])) / DEPTH_SCALE_MM, -DEPTH_CLIP, DEPTH_CLIP)
+    size = (PATCH_PX, PATCH_PX)
+    return np.stack([cv2.resize(valid.astype(np.float32), size, interpolation=cv2.INTER_AREA),
+                     cv2.resize(rel, size, interpolation=cv2.INTER_AREA)])
+
+
+def check_box_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int]) -> None:
+    """Raise ValueError unless the depth is the ROI's size and the box a non-empty part of it."""
+    if depth_roi_mm.shape != roi_bgr.shape[:2]:
+        raise ValueError(f"depth {depth_roi_mm.shape} must be the ROI's size {roi_bgr.shape[:2]}")
+    c0, r0, c1, r1 = box
+    h, w = roi_bgr.shape[:2]
+    if not (0 <= c0 < c1 <= w and 0 <= r0 < r1 <= h):
+        raise ValueError(f"box {box} must be a non-empty part of the {w}x{h} ROI")
+
+
+def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, features_version: int,
+                 input_names: list[str], make_hint: str):
+    """Load ``path`` and its card, check them against each other and this code, open it in ONNX Runtime.
+
+    Returns ``(card, session)``.
+
+    Raises
+    ------
+    ModelError
+        The file or its card is missing or unreadable, the hash disagrees with the
+        card, the card's features are not this code's, or the graph's inputs are not
+        ``input_names``.
+    """
+    from edge.detect.card import card_path, sha256_of
+
+    if not path.is_file():
+        raise ModelError(f"{what} {path} does not exist ({make_hint})")
+    cpath = card_path(path)
+    try:
+        card = card_model.model_validate(json.loads(cpath.read_text(encoding="utf-8")))
+    except FileNotFoundError:
+        raise ModelError(f"{what} {path} has no card {cpath.name}") from None
+    except (OSError, ValueError, ValidationError) as e:
+        raise ModelError(f"{what} card {cpath} is invalid: {e}") from None
+    if sha256_of(path) != card.sha256:
+        raise ModelError(f"{what} {path} does not match its card's sha256 (file changed or corrupt)")
+    if card.features_version != features_version or card.patch_px != PATCH_PX:
+        raise ModelError(f"{what} {path} was trained on features v{card.features_version} at {card.patch_px} px; "
+                         f"this code makes v{features_version} at {PATCH_PX} px ({make_hint})")
+    import onnxruntime as ort
+
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    opts.inter_op_num_threads = 1
+    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    try:
+        session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+    except Exception as e:   # ORT raises its own exception types for bad graphs
+        raise ModelError(f"{what} {path} cannot be loaded by ONNX Runtime: {e}") from None
+    names = [i.name for i in session.get_inputs()]
+    if names != input_names:
+        raise ModelError(f"{what} {path} has inputs {names}, expected {input_names}")
+    return card, session

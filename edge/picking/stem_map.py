@@ -1,0 +1,185 @@
+"""Step 2, beyond the paper: the stem's mask from a small learned stem map.
+
+The paper finds the stem by K-means over pixel colour (:mod:`edge.picking.segment`)
+and a rule for which cluster is the stem (:mod:`edge.picking.stem`, with the learned
+ranker of :mod:`edge.picking.ranker` choosing among the candidates). Colour cannot
+separate the stem from the vine, rachis and leaves of its own green, so on the
+hardest stems no cluster has a piece that is the stem alone, and no choice among
+the pieces can be right.
+
+A stem map looks at the box as a whole. A small fully convolutional network sees
+the box's colour and depth (:mod:`edge.picking.learned`: five channels, resampled to
+24 x 24) and gives, for every patch pixel, the probability that it is stem. It is
+trained on the true stem masks of synthetic scenes by ``tomato-edge model
+train-stem-map`` and ships as ``models/stem_map.onnx`` with a card. Its dilated
+convolutions see the whole patch, so it learns the same cues the shape score S
+encodes (the stem spans its own box, is thin, crosses the centre line near the
+middle) together with the colour and depth ones no hand-made feature caught.
+
+The map is resized to the box (bilinear), thresholded at ``picking.stem_map_threshold``,
+and the stem's mask is the 8-connected piece holding the most probable pixel of the
+box's centre row; where that pixel is below the threshold, the piece with the most
+probability mass. The rest of the path (thinning, picking point, secondary
+extraction of depth, 3-D point) is unchanged.
+
+Measured with ``tomato-edge eval picking --count 600`` on seeds 10000 and 30000 and
+``--count 1200`` on seed 20000, against the K-means path with the shipped ranker
+(``picking.stem_map: null``): see the module notes' table in ``models/README.md``
+and the README's figures. The validation stems' figures are in the model's card.
+
+``picking.stem_map: null`` turns it off, and the K-means path runs as before.
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from edge.errors import ModelError
+from edge.picking.learned import (
+    PATCH_PX,
+    LearnedCard,
+    box_colour,
+    box_depth,
+    check_box_inputs,
+    open_checked,
+)
+from edge.picking.stem import StemChoice
+
+logger = logging.getLogger(__name__)
+
+IN_CHANNELS = 5           # Lab (3), depth valid, relative depth
+SHIPPED_STEM_MAP = "stem_map.onnx"
+FEATURES_VERSION = 1      # bump when map_inputs changes: older models are refused
+
+
+class StemMapCard(LearnedCard):
+    """The stem map's card (a learned model's card, :class:`edge.picking.learned.LearnedCard`)."""
+
+
+def map_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int], *,
+               window_mm: tuple[float, float] = (400, 1000)) -> np.ndarray:
+    """The stem map's input for one box: (1, IN_CHANNELS, PATCH_PX, PATCH_PX) float32.
+
+    Parameters
+    ----------
+    roi_bgr : (H, W, 3) uint8
+    depth_roi_mm : (H, W) uint16
+        The ROI's aligned depth, 0 = invalid.
+    box : (c0, r0, c1, r1)
+        The box in ROI pixels, ``c1``/``r1`` exclusive.
+    window_mm : (lo, hi)
+        Depths taken as valid (``picking.depth_window_mm``).
+
+    Examples
+    --------
+    >>> map_inputs(np.zeros((10, 8, 3), np.uint8), np.full((10, 8), 600, np.uint16), (0, 0, 8, 10)).shape
+    (1, 5, 24, 24)
+    """
+    check_box_inputs(roi_bgr, depth_roi_mm, box)
+    c0, r0, c1, r1 = box
+    x = np.empty((1, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32)
+    x[0, :3] = box_colour(roi_bgr, box)
+    x[0, 3:] = box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)
+    return x
+
+
+class StemMap:
+    """A stem-map model checked against its card, run by ONNX Runtime on one thread.
+
+    Raises
+    ------
+    ModelError
+        The file or its card is missing or unreadable, the hash disagrees with the
+        card, the card's features are not this code's, or the graph's input is not
+        ``patches``.
+    """
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        self.card, self.session = open_checked(
+            self.path, StemMapCard, what="stem map", features_version=FEATURES_VERSION, input_names=["patches"],
+            make_hint="make one with `tomato-edge model train-stem-map`, or set picking.stem_map: null")
+
+    def probabilities(self, patches: np.ndarray) -> np.ndarray:
+        """(n, PATCH_PX, PATCH_PX) float32 in [0, 1]: the stem probability of every patch pixel.
+
+        Raises
+        ------
+        ModelError
+            The model's output is not one finite probability per patch pixel.
+        """
+        out = np.asarray(self.session.run(None, {"patches": patches})[0], np.float32)
+        n = len(patches)
+        if out.size != n * PATCH_PX * PATCH_PX or not np.all(np.isfinite(out)) \
+                or out.min(initial=0.0) < 0.0 or out.max(initial=0.0) > 1.0:
+            raise ModelError(f"stem map {self.path} gave {out.shape} values, not {n} maps of "
+                             f"{PATCH_PX}x{PATCH_PX} probabilities")
+        return out.reshape(n, PATCH_PX, PATCH_PX)
+
+
+def stem_map_path(setting: str | None) -> Path | None:
+    """The model file a ``picking.stem_map`` setting names: "shipped", a path, or None (off)."""
+    if setting is None:
+        return None
+    if setting == "shipped":
+        from edge.detect.shipped import shipped_model_path
+
+        return shipped_model_path(SHIPPED_STEM_MAP)
+    return Path(setting)
+
+
+@functools.lru_cache(maxsize=8)
+def load_stem_map(setting: str | None) -> StemMap | None:
+    """The stem map a ``picking.stem_map`` setting names, loaded once per process (None: off)."""
+    path = stem_map_path(setting)
+    return None if path is None else StemMap(path.resolve())
+
+
+def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float) -> np.ndarray | None:
+    """The stem's mask in a box-sized probability map, or None when no pixel reaches ``threshold``.
+
+    The 8-connected piece of ``prob_box >= threshold`` that holds the most probable
+    pixel of row ``centre_row``; when that pixel is below the threshold, the piece
+    with the most probability mass.
+
+    Examples
+    --------
+    >>> p = np.zeros((5, 6), np.float32); p[:, 1] = 0.9; p[:, 4] = 0.6
+    >>> mask_from_map(p, 2, 0.5).nonzero()[1].tolist()
+    [1, 1, 1, 1, 1]
+    """
+    above = (prob_box >= threshold).astype(np.uint8)
+    n, labels = cv2.connectedComponents(above, connectivity=8)
+    if n < 2:
+        return None
+    row = min(max(centre_row, 0), prob_box.shape[0] - 1)
+    keep = labels[row, int(np.argmax(prob_box[row]))]
+    if keep == 0:
+        mass = np.bincount(labels.ravel(), weights=prob_box.ravel(), minlength=n)
+        keep = 1 + int(np.argmax(mass[1:]))
+    return labels == keep
+
+
+def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
+                       centre_row: float, model: StemMap, *, window_mm: tuple[float, float] = (400, 1000),
+                       threshold: float = 0.5) -> tuple[StemChoice | None, np.ndarray]:
+    """The stem's piece from the stem map, and the map resized to the box.
+
+    Returns ``(choice, prob_box)``; ``choice`` is None when no pixel of the box
+    reaches ``threshold``. The choice's mask is ROI-sized; its ``score`` is the mean
+    probability under it, its ``k`` and ``cluster`` are 0 and -1 (no clustering).
+    """
+    c0, r0, c1, r1 = box
+    prob = model.probabilities(map_inputs(roi_bgr, depth_roi_mm, box, window_mm=window_mm))[0]
+    prob_box = cv2.resize(prob, (c1 - c0, r1 - r0), interpolation=cv2.INTER_LINEAR)
+    piece = mask_from_map(prob_box, int(round(centre_row)) - r0, threshold)
+    if piece is None:
+        return None, prob_box
+    mask = np.zeros(roi_bgr.shape[:2], bool)
+    mask[r0:r1, c0:c1] = piece
+    return StemChoice(mask, 0, -1, float(prob_box[piece].mean()), False), prob_box

@@ -1,0 +1,199 @@
+"""The learned stem map: its input, the mask taken from it, its card checks, its place in the path."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from edge.errors import ModelError
+from edge.picking.learned import PATCH_PX
+from edge.picking.stem_map import (
+    IN_CHANNELS,
+    StemMap,
+    choose_stem_by_map,
+    load_stem_map,
+    map_inputs,
+    mask_from_map,
+    stem_map_path,
+)
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return load_stem_map("shipped")
+
+
+@pytest.fixture
+def map_copy(tmp_path, shipped):
+    """The shipped model and card copied to tmp_path, to be altered."""
+    dst = tmp_path / "m.onnx"
+    shutil.copy(shipped.path, dst)
+    shutil.copy(shipped.path.with_name("stem_map.card.json"), tmp_path / "m.card.json")
+    return dst
+
+
+def test_map_inputs_are_the_ranker_channels_without_a_mask():
+    from edge.picking.ranker import piece_inputs
+
+    rng = np.random.default_rng(0)
+    roi = rng.integers(0, 255, (30, 20, 3), dtype=np.uint8)
+    depth = rng.integers(300, 1100, (30, 20)).astype(np.uint16)
+    box = (2, 3, 18, 27)
+    x = map_inputs(roi, depth, box)
+    p, _ = piece_inputs(roi, depth, box, np.ones((1, 24, 16), bool), np.zeros(1), np.zeros(1))
+    assert x.shape == (1, IN_CHANNELS, PATCH_PX, PATCH_PX) and x.dtype == np.float32
+    assert np.array_equal(x[0], p[0, [0, 1, 2, 4, 5]])
+
+
+def test_map_inputs_refuse_a_box_outside_the_roi_and_a_depth_of_another_size():
+    roi = np.zeros((10, 10, 3), np.uint8)
+    with pytest.raises(ValueError, match="non-empty part"):
+        map_inputs(roi, np.zeros((10, 10), np.uint16), (0, 0, 11, 10))
+    with pytest.raises(ValueError, match="ROI's size"):
+        map_inputs(roi, np.zeros((10, 9), np.uint16), (0, 0, 10, 10))
+
+
+def test_the_mask_is_the_piece_through_the_centre_rows_most_probable_pixel():
+    p = np.zeros((9, 12), np.float32)
+    p[:, 2] = 0.7                      # a long vine
+    p[2:7, 8] = 0.9                    # the stem, brighter on the centre row
+    mask = mask_from_map(p, 4, 0.5)
+    assert np.array_equal(np.argwhere(mask), np.argwhere(p == 0.9))
+
+
+def test_where_the_centre_row_is_below_threshold_the_heaviest_piece_is_taken():
+    p = np.zeros((9, 12), np.float32)
+    p[0:3, 2] = 0.6                    # light and short
+    p[5:9, 8:10] = 0.8                 # heavier; neither crosses row 4
+    mask = mask_from_map(p, 4, 0.5)
+    assert mask.sum() == 8 and mask[5:9, 8:10].all()
+    assert mask_from_map(np.full((5, 5), 0.2, np.float32), 2, 0.5) is None
+
+
+def test_the_shipped_map_loads_with_its_card(shipped):
+    assert shipped.card.patch_px == PATCH_PX
+    assert shipped.card.metrics["val_centre_on_stem"] >= 0.9
+    assert load_stem_map("shipped") is shipped
+    assert load_stem_map(None) is None and stem_map_path(None) is None
+
+
+def test_the_shipped_map_finds_a_drawn_stem():
+    """A dark-green diagonal stem through the box's centre, a vine of the same green beside it."""
+    import cv2
+
+    shipped = load_stem_map("shipped")
+    rng = np.random.default_rng(1)
+    roi = np.full((44, 24, 3), (60, 140, 80), np.uint8)
+    cv2.line(roi, (17, 4), (7, 39), (40, 100, 60), 3)
+    roi = np.clip(roi + rng.normal(0, 2, roi.shape), 0, 255).astype(np.uint8)
+    depth = np.full((44, 24), 800, np.uint16)
+    stem = np.zeros((44, 24), np.uint8)
+    cv2.line(stem, (17, 4), (7, 39), 1, 3)
+    depth[stem > 0] = 760                         # the stem stands in front of the leaf
+    choice, prob_box = choose_stem_by_map(roi, depth, (4, 4, 20, 40), 21.5, shipped)
+    assert prob_box.shape == (36, 16)
+    assert choice is not None and choice.mask.shape == (44, 24)
+    assert (choice.mask & (stem > 0)).sum() / max(choice.mask.sum(), 1) >= 0.5
+    assert not choice.mask[:4].any() and not choice.mask[:, :4].any()      # only inside the box
+
+
+def test_a_missing_map_is_a_clear_error(tmp_path):
+    with pytest.raises(ModelError, match="does not exist.*train-stem-map"):
+        StemMap(tmp_path / "nope.onnx")
+
+
+def test_a_changed_map_file_is_refused(map_copy):
+    data = bytearray(map_copy.read_bytes())
+    data[-1] ^= 0xFF
+    map_copy.write_bytes(bytes(data))
+    with pytest.raises(ModelError, match="sha256"):
+        StemMap(map_copy)
+
+
+@pytest.mark.parametrize(("field", "value", "match"), [
+    ("features_version", 99, "features v99"),
+    ("patch_px", 32, "at 32 px"),
+    ("top_n", 6, "card .* is invalid"),            # a ranker's card is not a stem map's
+])
+def test_a_card_for_other_features_is_refused(map_copy, field, value, match):
+    card_file = map_copy.with_name("m.card.json")
+    card = json.loads(card_file.read_text())
+    card[field] = value
+    card_file.write_text(json.dumps(card))
+    with pytest.raises(ModelError, match=match):
+        StemMap(map_copy)
+
+
+def test_a_ranker_file_is_refused_as_a_map(tmp_path):
+    from edge.detect.card import sha256_of
+    from edge.picking.ranker import load_ranker
+    from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
+
+    ranker = load_ranker("shipped")
+    path = tmp_path / "r.onnx"
+    shutil.copy(ranker.path, path)
+    card = StemMapCard(name="r", features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
+    (tmp_path / "r.card.json").write_text(card.model_dump_json())
+    with pytest.raises(ModelError, match="has inputs"):
+        StemMap(path)
+
+
+def test_a_model_giving_values_outside_0_1_is_an_error(tmp_path):
+    onnx = pytest.importorskip("onnx")
+    from onnx import TensorProto, helper
+
+    from edge.detect.card import sha256_of
+    from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
+
+    # out = 2 * the first channel: not a probability where the input exceeds 0.5.
+    graph = helper.make_graph(
+        [helper.make_node("Slice", ["patches", "starts", "ends", "axes"], ["first"]),
+         helper.make_node("Mul", ["first", "two"], ["stem_probability"])],
+        "not_probabilities",
+        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", IN_CHANNELS, PATCH_PX, PATCH_PX])],
+        [helper.make_tensor_value_info("stem_probability", TensorProto.FLOAT, ["n", 1, PATCH_PX, PATCH_PX])],
+        [helper.make_tensor("starts", TensorProto.INT64, [1], [0]), helper.make_tensor("ends", TensorProto.INT64, [1], [1]),
+         helper.make_tensor("axes", TensorProto.INT64, [1], [1]), helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])])
+    path = tmp_path / "bad.onnx"
+    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
+    card = StemMapCard(name="bad", features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
+    (tmp_path / "bad.card.json").write_text(card.model_dump_json())
+    model = StemMap(path)
+    assert model.probabilities(np.full((1, IN_CHANNELS, PATCH_PX, PATCH_PX), 0.25, np.float32)).max() == 0.5
+    with pytest.raises(ModelError, match="probabilities"):
+        model.probabilities(np.ones((2, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32))
+
+
+def test_warm_up_refuses_a_missing_map_before_the_first_frame(tmp_path):
+    from edge.picking import warm_up
+
+    with pytest.raises(ModelError, match="does not exist"):
+        warm_up("lab", stem_map=str(tmp_path / "missing.onnx"))
+
+
+def test_the_map_finds_more_stems_than_the_kmeans_path_on_synthetic_scenes(sim_scenes):
+    """On the package's synthetic stems (seeds from 4000, not trained on), the stem map's
+    point lies on the true stem at least as often as the K-means path's with its ranker."""
+    from edge.config import parse_config
+    from edge.picking import pick_one
+    from edge.picking.geometry import check_rigid
+    from edge.types import PickStatus
+
+    def on_stem(cfg):
+        T = check_rigid(cfg.geometry.T_base_cam)
+        hits = n = 0
+        for sc in sim_scenes:
+            for t in sc.labelled:
+                r = pick_one(sc.frame, t.box_xyxy_px, 1.0, cfg, T)
+                n += 1
+                if r.status is PickStatus.OK:
+                    rows, cols = np.nonzero(t.mask)
+                    hits += np.min(np.hypot(rows - r.uv_px[1], cols - r.uv_px[0])) <= 2.0
+        return hits / n
+
+    learned = on_stem(parse_config({}))
+    kmeans = on_stem(parse_config({"picking": {"stem_map": None}}))
+    assert learned >= kmeans and learned >= 0.9, (learned, kmeans)
