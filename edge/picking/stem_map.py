@@ -22,10 +22,37 @@ box's centre row; where that pixel is below the threshold, the piece with the mo
 probability mass. The rest of the path (thinning, picking point, secondary
 extraction of depth, 3-D point) is unchanged.
 
-Measured with ``tomato-edge eval picking --count 600`` on seeds 10000 and 30000 and
-``--count 1200`` on seed 20000, against the K-means path with the shipped ranker
-(``picking.stem_map: null``): see the module notes' table in ``models/README.md``
-and the README's figures. The validation stems' figures are in the model's card.
+A box whose pixels are all one colour gives no target ("the ROI has a single
+colour"), as on the K-means path: the map would give its prior alone there.
+
+Why a map rather than a better choice among the K-means pieces: on 1200 validation
+stems (seeds from 60000) the best of the six pieces the ranker sees gave the right
+result for 0.966 of them and the ranker's choice for 0.898 to 0.906 (two
+architectures, two seeds each, with and without flipped copies or a second model
+averaged in); the pieces themselves are the limit. The most probable pixel of a
+prototype map's centre row lay on the true stem for 0.984 of the same stems.
+
+Measured with ``tomato-edge eval picking --count 600`` on the true boxes, against
+the K-means path with the shipped ranker (``picking.stem_map: null``):
+
+====================== ============= ============= ================
+                       seed 10000    seed 30000    seed 20000, 1200
+====================== ============= ============= ================
+pick_success           0.962 / 0.892 0.953 / 0.888 0.958 / 0.892
+point on the stem      0.983 / 0.923 0.982 / 0.932 0.988
+depth_within_2_5mm     0.925 / 0.852 0.924 / 0.817 0.916 / 0.838
+depth error p95 (mm)   3.6 / 9.1     3.9 / 12.1    4.4
+====================== ============= ============= ================
+
+With every box edge moved at random by up to 15 % of the box's size
+(``--box-jitter 0.15``), seed 10000 gives pick_success 0.933 against 0.865 for the
+K-means path. ``tomato-edge bench picking --rois 100``: 1.85 ms per ROI p50 against
+4.7 ms for the K-means path (0.39 times it, ROI by ROI), of which the map's step
+(inputs, ONNX Runtime, mask) is 0.88 ms.
+
+Why ONNX Runtime (the detector's runtime, a core dependency) and not OpenCV's DNN
+module, which reads the same file: on one 24 x 24 patch, one thread, median of 300
+runs, 0.38 ms against 0.89 ms, with outputs equal to 6e-7.
 
 ``picking.stem_map: null`` turns it off, and the K-means path runs as before.
 """
