@@ -28,7 +28,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import shlex
 import sys
 import time
 from pathlib import Path
@@ -258,23 +257,18 @@ def export(net, out: Path, card_fields: dict) -> Path:
     """Write the ONNX model and its card; returns the card's path."""
     import torch
 
-    from edge.detect.card import card_path, sha256_of
     from edge.picking.ranker import FEATURES_VERSION, IN_CHANNELS, N_SCALARS, PATCH_PX, RankerCard
+    from tomato_edge_tools._learned_export import export_with_card
 
-    out.parent.mkdir(parents=True, exist_ok=True)
     dummy = (torch.zeros(2, IN_CHANNELS, PATCH_PX, PATCH_PX), torch.zeros(2, N_SCALARS))
-    torch.onnx.export(net, dummy, str(out), input_names=["patches", "scalars"], output_names=["scores"],
-                      dynamic_axes={"patches": {0: "n"}, "scalars": {0: "n"}, "scores": {0: "n"}},
-                      opset_version=17, dynamo=False)
-    card = RankerCard(features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(out), **card_fields)
-    path = card_path(out)
-    path.write_text(json.dumps(card.model_dump(), indent=2) + "\n", encoding="utf-8")
-    return path
+    return export_with_card(net, dummy, out, ["patches", "scalars"], "scores", RankerCard,
+                            features_version=FEATURES_VERSION, patch_px=PATCH_PX, **card_fields)
 
 
 def main(args) -> int:
     from edge.config import load_config
     from edge.picking.ranker import StemRanker
+    from tomato_edge_tools._learned_export import training_command
 
     _check_args(args)
     config = load_config(args.config)
@@ -295,8 +289,7 @@ def main(args) -> int:
         "train_stems": len(data["right"]),
     }
     out = Path(args.out)
-    command = "tomato-edge model train-ranker " + " ".join(shlex.quote(a) for a in sys.argv[3:]) \
-        if sys.argv[1:3] == ["model", "train-ranker"] else ""
+    command = training_command("train-ranker")
     card = export(net, out, {
         "name": f"stem-ranker-c{args.channels}", "top_n": n, "metrics": metrics, "training_command": command,
         "training_data": f"synthetic scenes: {metrics['train_stems']} stems from seed {args.seed}, "

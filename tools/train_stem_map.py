@@ -28,7 +28,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import shlex
 import sys
 import time
 from pathlib import Path
@@ -222,26 +221,21 @@ def export(net, out: Path, card_fields: dict) -> Path:
     """Write the ONNX model (probabilities out) and its card; returns the card's path."""
     import torch
 
-    from edge.detect.card import card_path, sha256_of
     from edge.picking.learned import PATCH_PX
     from edge.picking.stem_map import FEATURES_VERSION, IN_CHANNELS, StemMapCard
+    from tomato_edge_tools._learned_export import export_with_card
 
-    out.parent.mkdir(parents=True, exist_ok=True)
-    dummy = torch.zeros(1, IN_CHANNELS, PATCH_PX, PATCH_PX)
     # The sigmoid goes into the graph, so that the appliance reads probabilities.
-    torch.onnx.export(torch.nn.Sequential(net, torch.nn.Sigmoid()).eval(), (dummy,), str(out), input_names=["patches"],
-                      output_names=["stem_probability"],
-                      dynamic_axes={"patches": {0: "n"}, "stem_probability": {0: "n"}},
-                      opset_version=17, dynamo=False)
-    card = StemMapCard(features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(out), **card_fields)
-    path = card_path(out)
-    path.write_text(json.dumps(card.model_dump(), indent=2) + "\n", encoding="utf-8")
-    return path
+    return export_with_card(torch.nn.Sequential(net, torch.nn.Sigmoid()).eval(),
+                            (torch.zeros(1, IN_CHANNELS, PATCH_PX, PATCH_PX),), out, ["patches"],
+                            "stem_probability", StemMapCard, features_version=FEATURES_VERSION, patch_px=PATCH_PX,
+                            **card_fields)
 
 
 def main(args) -> int:
     from edge.config import load_config
     from edge.picking.stem_map import StemMap
+    from tomato_edge_tools._learned_export import training_command
 
     _check_args(args)
     config = load_config(args.config)
@@ -259,8 +253,7 @@ def main(args) -> int:
     metrics = validation_metrics(val_prob, val, config.picking.stem_map_threshold)
     metrics["train_stems"] = len(data["patches"])
     out = Path(args.out)
-    command = "tomato-edge model train-stem-map " + " ".join(shlex.quote(a) for a in sys.argv[3:]) \
-        if sys.argv[1:3] == ["model", "train-stem-map"] else ""
+    command = training_command("train-stem-map")
     card = export(net, out, {
         "name": f"stem-map-w{args.width}", "metrics": metrics, "training_command": command,
         "training_data": f"synthetic scenes: {metrics['train_stems']} stems from seed {args.seed}"

@@ -73,6 +73,31 @@ def box_depth(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.nd
                      cv2.resize(rel, size, interpolation=cv2.INTER_AREA)])
 
 
+def box_channels(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
+                 window_mm: tuple[float, float]) -> np.ndarray:
+    """(5, PATCH_PX, PATCH_PX) float32: :func:`box_colour` then :func:`box_depth` of the box.
+
+    Raises
+    ------
+    ValueError
+        As :func:`check_box_inputs`.
+    """
+    check_box_inputs(roi_bgr, depth_roi_mm, box)
+    c0, r0, c1, r1 = box
+    return np.concatenate([box_colour(roi_bgr, box), box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)])
+
+
+def model_path(setting: str | None, shipped_name: str) -> Path | None:
+    """The model file a setting names: "shipped" (``models/<shipped_name>``), a path, or None (off)."""
+    if setting is None:
+        return None
+    if setting == "shipped":
+        from edge.detect.shipped import shipped_model_path
+
+        return shipped_model_path(shipped_name)
+    return Path(setting)
+
+
 def check_box_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int]) -> None:
     """Raise ValueError unless the depth is the ROI's size and the box a non-empty part of it."""
     if depth_roi_mm.shape != roi_bgr.shape[:2]:

@@ -69,9 +69,8 @@ from edge.picking.learned import (  # noqa: F401  (PATCH_PX and the scales are p
     LAB_SCALE,
     PATCH_PX,
     LearnedCard,
-    box_colour,
-    box_depth,
-    check_box_inputs,
+    box_channels,
+    model_path,
     open_checked,
 )
 from edge.picking.segment import Segmentation
@@ -128,13 +127,13 @@ def piece_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, 
     n = masks.shape[0]
     if masks.shape[1:] != (r1 - r0, c1 - c0):
         raise ValueError(f"masks {masks.shape[1:]} must be the box's size {(r1 - r0, c1 - c0)}")
-    check_box_inputs(roi_bgr, depth_roi_mm, box)
+    box_image = box_channels(roi_bgr, depth_roi_mm, box, window_mm)
     size = (PATCH_PX, PATCH_PX)
     patches = np.empty((n, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32)
-    patches[:, :3] = box_colour(roi_bgr, box)
+    patches[:, :3] = box_image[:3]
     for i in range(n):
         patches[i, 3] = cv2.resize(masks[i].astype(np.float32), size, interpolation=cv2.INTER_AREA)
-    patches[:, 4:] = box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)
+    patches[:, 4:] = box_image[3:]
     scalars = np.stack([np.asarray(score, np.float32), np.arange(n, dtype=np.float32) / RANK_SCALE,
                         np.asarray(layer, np.float32) / LAYER_SCALE], axis=1)
     return patches, scalars
@@ -174,13 +173,7 @@ class StemRanker:
 
 def ranker_path(setting: str | None) -> Path | None:
     """The model file a ``picking.stem_ranker`` setting names: "shipped", a path, or None (off)."""
-    if setting is None:
-        return None
-    if setting == "shipped":
-        from edge.detect.shipped import shipped_model_path
-
-        return shipped_model_path(SHIPPED_RANKER)
-    return Path(setting)
+    return model_path(setting, SHIPPED_RANKER)
 
 
 @functools.lru_cache(maxsize=8)

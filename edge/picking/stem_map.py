@@ -67,14 +67,7 @@ import cv2
 import numpy as np
 
 from edge.errors import ModelError
-from edge.picking.learned import (
-    PATCH_PX,
-    LearnedCard,
-    box_colour,
-    box_depth,
-    check_box_inputs,
-    open_checked,
-)
+from edge.picking.learned import PATCH_PX, LearnedCard, box_channels, model_path, open_checked
 from edge.picking.stem import StemChoice
 
 logger = logging.getLogger(__name__)
@@ -107,12 +100,7 @@ def map_inputs(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, in
     >>> map_inputs(np.zeros((10, 8, 3), np.uint8), np.full((10, 8), 600, np.uint16), (0, 0, 8, 10)).shape
     (1, 5, 24, 24)
     """
-    check_box_inputs(roi_bgr, depth_roi_mm, box)
-    c0, r0, c1, r1 = box
-    x = np.empty((1, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32)
-    x[0, :3] = box_colour(roi_bgr, box)
-    x[0, 3:] = box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)
-    return x
+    return box_channels(roi_bgr, depth_roi_mm, box, window_mm)[None]
 
 
 class StemMap:
@@ -151,13 +139,7 @@ class StemMap:
 
 def stem_map_path(setting: str | None) -> Path | None:
     """The model file a ``picking.stem_map`` setting names: "shipped", a path, or None (off)."""
-    if setting is None:
-        return None
-    if setting == "shipped":
-        from edge.detect.shipped import shipped_model_path
-
-        return shipped_model_path(SHIPPED_STEM_MAP)
-    return Path(setting)
+    return model_path(setting, SHIPPED_STEM_MAP)
 
 
 @functools.lru_cache(maxsize=8)
