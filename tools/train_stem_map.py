@@ -4,7 +4,10 @@ For every labelled stem of the training scenes the box is cropped as the picking
 path crops it (:func:`edge.picking.roi.crop_bounds`, ``picking.roi_margin_px``) and
 turned into the stem map's input (:func:`edge.picking.stem_map.map_inputs`); the
 target is the stem's true mask in the box, area-averaged to the same 24 x 24 patch
-(the share of each patch pixel that is stem). A small fully convolutional network
+(the share of each patch pixel that is stem). Each training box's edges are first
+moved at random by up to ``--box-jitter`` of its size (default 0.15), as a
+detector's boxes differ from the true ones; the validation boxes are the true ones.
+A small fully convolutional network
 (3x3 convolutions dilated 1, 2, 4 and 8, so that every output sees the whole patch)
 is trained on the per-pixel binary cross-entropy; boxes are flipped left-right and
 up-down at random, as the stem's geometry allows.
@@ -44,9 +47,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=40000, help="seed of the first training scene (default 40000)")
     parser.add_argument("--val-count", type=int, default=1200, help="validation stems (default 1200)")
     parser.add_argument("--val-seed", type=int, default=60000, help="seed of the first validation scene (default 60000)")
-    parser.add_argument("--box-jitter", type=float, default=0.0,
+    parser.add_argument("--box-jitter", type=float, default=0.15,
                         help="move each edge of a training box by up to this share of the box's size, at random, "
-                             "as a detector's boxes differ from the true ones (default 0: the true boxes)")
+                             "as a detector's boxes differ from the true ones (default 0.15; 0: the true boxes)")
     parser.add_argument("--width", type=int, default=16, help="channels of the network's first layers (default 16)")
     parser.add_argument("--epochs", type=int, default=20, help="training epochs (default 20)")
     parser.add_argument("--batch", type=int, default=64, help="boxes per batch (default 64)")

@@ -32,23 +32,27 @@ architectures, two seeds each, with and without flipped copies or a second model
 averaged in); the pieces themselves are the limit. The most probable pixel of a
 prototype map's centre row lay on the true stem for 0.984 of the same stems.
 
-Measured with ``tomato-edge eval picking --count 600`` on the true boxes, against
-the K-means path with the shipped ranker (``picking.stem_map: null``):
+Measured with ``tomato-edge eval picking --count 600`` on the true boxes, shipped
+model / the K-means path with the shipped ranker (``picking.stem_map: null``):
 
 ====================== ============= ============= ================
                        seed 10000    seed 30000    seed 20000, 1200
 ====================== ============= ============= ================
-pick_success           0.962 / 0.892 0.953 / 0.888 0.958 / 0.892
-point on the stem      0.983 / 0.923 0.982 / 0.932 0.988
-depth_within_2_5mm     0.925 / 0.852 0.924 / 0.817 0.916 / 0.838
-depth error p95 (mm)   3.6 / 9.1     3.9 / 12.1    4.4
+pick_success           0.963 / 0.892 0.953 / 0.888 0.965 / 0.892
+point on the stem      0.983 / 0.923 0.980 / 0.932 0.988
+depth_within_2_5mm     0.928 / 0.852 0.924 / 0.817 0.917 / 0.838
+depth error p95 (mm)   3.6 / 9.1     3.4 / 12.1    3.9
 ====================== ============= ============= ================
 
 With every box edge moved at random by up to 15 % of the box's size
-(``--box-jitter 0.15``), seed 10000 gives pick_success 0.933 against 0.865 for the
-K-means path. ``tomato-edge bench picking --rois 100``: 1.85 ms per ROI p50 against
-4.7 ms for the K-means path (0.39 times it, ROI by ROI), of which the map's step
-(inputs, ONNX Runtime, mask) is 0.88 ms.
+(``--box-jitter 0.15``), pick_success is 0.937 and 0.940 on seeds 10000 and 30000,
+against 0.865 and 0.843 for the K-means path. The shipped model was trained on
+boxes jittered so (``train-stem-map --box-jitter``, default 0.15): against a model
+trained on the true boxes alone it gave the same on the true boxes (0.963 and 0.953
+against 0.962 and 0.953) and more on jittered ones (0.937 and 0.940 against 0.933
+and 0.928). ``tomato-edge bench picking --rois 100``: 1.85 to 1.92 ms per ROI p50
+against 4.7 to 4.9 ms for the K-means path (0.39 times it, ROI by ROI), of which the
+map's step (inputs, ONNX Runtime, mask) is 0.88 to 0.92 ms.
 
 Why ONNX Runtime (the detector's runtime, a core dependency) and not OpenCV's DNN
 module, which reads the same file: on one 24 x 24 patch, one thread, median of 300
