@@ -56,18 +56,23 @@ def box_colour(roi_bgr: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarra
     """(3, PATCH_PX, PATCH_PX) float32: the box's Lab less its mean, over ``LAB_SCALE``."""
     c0, r0, c1, r1 = box
     lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
-    lab -= lab.reshape(-1, 3).mean(axis=0)
+    lab -= np.asarray(cv2.mean(lab)[:3], np.float32)       # cv2.mean: 1.6 us against NumPy's 31 us here
     lab /= LAB_SCALE
     return cv2.resize(lab, (PATCH_PX, PATCH_PX), interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
 
 
 def box_depth(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
     """(2, PATCH_PX, PATCH_PX) float32: where the box's depth is valid, and its depth against the median."""
-    z = depth_box_mm.astype(np.float32)
-    valid = (z >= window_mm[0]) & (z <= window_mm[1])
-    rel = np.zeros_like(z)
+    # On the integer depths, and masked after: 39 us against 61 us for float depths indexed twice.
+    valid = (depth_box_mm >= window_mm[0]) & (depth_box_mm <= window_mm[1])
     if valid.any():
-        rel[valid] = np.clip((z[valid] - np.median(z[valid])) / DEPTH_SCALE_MM, -DEPTH_CLIP, DEPTH_CLIP)
+        rel = depth_box_mm.astype(np.float32)
+        rel -= np.float32(np.median(depth_box_mm[valid]))
+        rel /= np.float32(DEPTH_SCALE_MM)
+        np.clip(rel, -DEPTH_CLIP, DEPTH_CLIP, out=rel)
+        rel[~valid] = 0.0
+    else:
+        rel = np.zeros(depth_box_mm.shape, np.float32)
     size = (PATCH_PX, PATCH_PX)
     return np.stack([cv2.resize(valid.astype(np.float32), size, interpolation=cv2.INTER_AREA),
                      cv2.resize(rel, size, interpolation=cv2.INTER_AREA)])
