@@ -54,6 +54,11 @@ and 0.928). ``tomato-edge bench picking --rois 100``: 1.85 to 1.92 ms per ROI p5
 against 4.7 to 4.9 ms for the K-means path (0.39 times it, ROI by ROI), of which the
 map's step (inputs, ONNX Runtime, mask) is 0.88 to 0.92 ms.
 
+A narrower map (12 channels instead of 16, trained the same way) was both less
+accurate (pick_success 0.958 and 0.945 on seeds 10000 and 30000) and slower in ONNX
+Runtime (1.13 times the time per patch, median of 500 alternating runs: its channel
+counts are not multiples of 16).
+
 Why ONNX Runtime (the detector's runtime, a core dependency) and not OpenCV's DNN
 module, which reads the same file: on one 24 x 24 patch, one thread, median of 300
 runs, 0.38 ms against 0.89 ms, with outputs equal to 6e-7.
