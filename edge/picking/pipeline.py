@@ -32,9 +32,9 @@ Where the defaults depart from the paper (each is one setting away, and
   happens where a nearer leaf in the piece pulls D1 forward;
 * the point is moved from the stem's surface to its axis (``surface_to_axis``).
 
-Paper-literal settings: ``stem_map: null, stem_ranker: null, thin_eroded: true, stem_search_k: false,
-d1_source: eroded, d1_statistic: mean, d_behind_mm: null, d1_support_px: null,
-surface_to_axis: false``.
+Paper-literal settings: ``stem_map: null, stem_ranker: null, thin_eroded: true,
+stem_search_k: false, d1_source: eroded, d1_statistic: mean, d_behind_mm: null,
+d1_support_px: null, surface_to_axis: false``.
 """
 
 from __future__ import annotations
@@ -122,11 +122,11 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
     # of the stem's piece. A caller replacing the segmentation or the choice (the
     # benchmark's reference path, the ranker's training) gets the K-means path.
     stem_map = load_stem_map(pc.stem_map) if segment_fn is None and choose_fn is None else None
-    in_box = roi[box_roi[1]:box_roi[3], box_roi[0]:box_roi[2]]
-    if stem_map is not None and np.all(in_box == in_box[:1, :1]):
-        # Nothing in the box to see a stem by; the map would give its prior alone.
-        return _fail(PickStatus.NO_STEM_PIXELS, box, score, "the ROI has a single colour", dbg)
     if stem_map is not None:
+        in_box = roi[box_roi[1]:box_roi[3], box_roi[0]:box_roi[2]]
+        if np.all(in_box == in_box[:1, :1]):
+            # Nothing in the box to see a stem by; the map would give its prior alone.
+            return _fail(PickStatus.NO_STEM_PIXELS, box, score, "the ROI has a single colour", dbg)
         choice, prob_box = choose_stem_by_map(roi, depth_roi, box_roi, v_c, stem_map, window_mm=pc.depth_window_mm,
                                               threshold=pc.stem_map_threshold)
         t_segment = time.perf_counter()

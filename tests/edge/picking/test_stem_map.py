@@ -142,26 +142,11 @@ def test_a_ranker_file_is_refused_as_a_map(tmp_path):
 
 
 def test_a_model_giving_values_outside_0_1_is_an_error(tmp_path):
-    onnx = pytest.importorskip("onnx")
-    from onnx import TensorProto, helper
-
-    from edge.detect.card import sha256_of
-    from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
-
     # out = 2 * the first channel: not a probability where the input exceeds 0.5.
-    graph = helper.make_graph(
-        [helper.make_node("Slice", ["patches", "starts", "ends", "axes"], ["first"]),
-         helper.make_node("Mul", ["first", "two"], ["stem_probability"])],
-        "not_probabilities",
-        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", IN_CHANNELS, PATCH_PX, PATCH_PX])],
-        [helper.make_tensor_value_info("stem_probability", TensorProto.FLOAT, ["n", 1, PATCH_PX, PATCH_PX])],
-        [helper.make_tensor("starts", TensorProto.INT64, [1], [0]), helper.make_tensor("ends", TensorProto.INT64, [1], [1]),
-         helper.make_tensor("axes", TensorProto.INT64, [1], [1]), helper.make_tensor("two", TensorProto.FLOAT, [], [2.0])])
-    path = tmp_path / "bad.onnx"
-    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
-    card = StemMapCard(name="bad", features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
-    (tmp_path / "bad.card.json").write_text(card.model_dump_json())
-    model = StemMap(path)
+    helper = pytest.importorskip("onnx.helper")
+
+    model = StemMap(_map_model(tmp_path, "not_probabilities",
+                               [helper.make_node("Mul", ["first", "two"], ["stem_probability"])], {"two": 2.0}))
     assert model.probabilities(np.full((1, IN_CHANNELS, PATCH_PX, PATCH_PX), 0.25, np.float32)).max() == 0.5
     with pytest.raises(ModelError, match="probabilities"):
         model.probabilities(np.ones((2, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32))
@@ -197,3 +182,48 @@ def test_the_map_finds_more_stems_than_the_kmeans_path_on_synthetic_scenes(sim_s
     learned = on_stem(parse_config({}))
     kmeans = on_stem(parse_config({"picking": {"stem_map": None}}))
     assert learned >= kmeans and learned >= 0.9, (learned, kmeans)
+
+
+def _map_model(tmp_path, name: str, nodes: list, scalars: dict[str, float]):
+    """A stem-map file with its card: ``nodes`` turn ``first`` (the patch's first channel) into
+    ``stem_probability``, with the named float ``scalars`` as constants."""
+    onnx = pytest.importorskip("onnx")
+    from onnx import TensorProto, helper
+
+    from edge.detect.card import sha256_of
+    from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
+
+    ints = [helper.make_tensor(k, TensorProto.INT64, [1], [v]) for k, v in (("starts", 0), ("ends", 1), ("axes", 1))]
+    floats = [helper.make_tensor(k, TensorProto.FLOAT, [], [v]) for k, v in scalars.items()]
+    graph = helper.make_graph(
+        [helper.make_node("Slice", ["patches", "starts", "ends", "axes"], ["first"]), *nodes], name,
+        [helper.make_tensor_value_info("patches", TensorProto.FLOAT, ["n", IN_CHANNELS, PATCH_PX, PATCH_PX])],
+        [helper.make_tensor_value_info("stem_probability", TensorProto.FLOAT, ["n", 1, PATCH_PX, PATCH_PX])],
+        ints + floats)
+    path = tmp_path / f"{name}.onnx"
+    onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
+    card = StemMapCard(name=name, features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
+    (tmp_path / f"{name}.card.json").write_text(card.model_dump_json())
+    return path
+
+
+def _constant_map(tmp_path, value: float):
+    """A stem map that gives ``value`` for every pixel (0 * the first channel + value)."""
+    helper = pytest.importorskip("onnx.helper")
+
+    return _map_model(tmp_path, "constant", [helper.make_node("Mul", ["first", "zero"], ["nothing"]),
+                                             helper.make_node("Add", ["nothing", "value"], ["stem_probability"])],
+                      {"zero": 0.0, "value": value})
+
+
+def test_a_map_with_no_stem_pixel_gives_no_target_and_says_why(tmp_path, sim_scenes):
+    from edge.config import parse_config
+    from edge.picking import pick_one
+    from edge.picking.geometry import check_rigid
+    from edge.types import PickStatus
+
+    cfg = parse_config({"picking": {"stem_map": str(_constant_map(tmp_path, 0.2))}})
+    sc = sim_scenes[0]
+    r = pick_one(sc.frame, sc.labelled[0].box_xyxy_px, 1.0, cfg, check_rigid(cfg.geometry.T_base_cam))
+    assert r.status is PickStatus.NO_STEM_PIXELS and "stem_map_threshold=0.5" in r.reason
+    assert r.xyz_base_mm is None and r.debug["segmenter"] == "stem_map"
