@@ -135,10 +135,10 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
     # The reference is the paper's K-means path; with the stem map on (the default) the
     # lean K-means path is timed as well, so that its speed-up and its agreement with
     # the reference are still measured.
-    kmeans_config = config
+    timed = {"lean": config}
     if config.picking.stem_map is not None:
-        kmeans_config = config.model_copy(update={"picking": config.picking.model_copy(update={"stem_map": None})})
-    timed = {"lean": config} if kmeans_config is config else {"lean": config, "kmeans": kmeans_config}
+        timed["kmeans"] = config.model_copy(update={"picking": config.picking.model_copy(update={"stem_map": None})})
+    kmeans_config = timed.get("kmeans", config)
     ms: dict[str, list[float]] = {name: [] for name in timed}
     cpu: dict[str, list[float]] = {name: [] for name in timed}
     ref_ms, ref_cpu, same_k, ious = [], [], [], []

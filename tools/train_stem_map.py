@@ -39,9 +39,6 @@ import numpy as np
 
 logger = logging.getLogger(__name__)
 
-ON_STEM_PX = 2.0          # as eval picking's ON_MASK_PX
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--count", type=int, default=16000, help="training stems (default 16000)")
     parser.add_argument("--seed", type=int, default=40000, help="seed of the first training scene (default 40000)")
@@ -196,25 +193,20 @@ def predict(net, patches: np.ndarray, batch: int = 256) -> np.ndarray:
 
 def validation_metrics(prob: np.ndarray, val: dict, threshold: float) -> dict[str, float]:
     """The card's figures (see the module notes) from the validation maps ``prob`` (n, P, P)."""
-    import cv2
-
-    from edge.picking.stem_map import mask_from_map
+    from edge.picking.stem_map import centre_pixel, map_to_box, mask_from_map
+    from tomato_edge_tools.eval_picking import ON_MASK_PX, _mask_distance_px
 
     ious, on_stem = [], []
     for p, truth, row in zip(prob, val["box_masks"], val["centre_rows"], strict=True):
-        h, w = truth.shape
-        prob_box = cv2.resize(p, (w, h), interpolation=cv2.INTER_LINEAR)
+        prob_box = map_to_box(p, truth.shape)
         mask = mask_from_map(prob_box, row, threshold)
         if mask is None:
             ious.append(0.0)
         else:
             union = (mask | truth).sum()
             ious.append(float((mask & truth).sum() / union) if union else 0.0)
-        r = min(max(row, 0), h - 1)
-        u = int(np.argmax(prob_box[r]))
-        rows, cols = np.nonzero(truth)
-        near = np.sqrt(np.min((rows - r) ** 2 + (cols - u) ** 2)) if rows.size else np.inf
-        on_stem.append(near <= ON_STEM_PX)
+        v, u = centre_pixel(prob_box, row)
+        on_stem.append(_mask_distance_px(truth, u, v) <= ON_MASK_PX)
     return {"val_iou_median": round(float(np.median(ious)), 4) if ious else 0.0,
             "val_centre_on_stem": round(float(np.mean(on_stem)), 4) if on_stem else 0.0,
             "val_stems": len(ious)}

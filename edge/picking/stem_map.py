@@ -158,6 +158,17 @@ def load_stem_map(setting: str | None) -> StemMap | None:
     return None if path is None else StemMap(path.resolve())
 
 
+def map_to_box(prob: np.ndarray, box_hw: tuple[int, int]) -> np.ndarray:
+    """The (PATCH_PX, PATCH_PX) map resized (bilinear) to a box of ``box_hw`` = (rows, columns)."""
+    return cv2.resize(prob, (box_hw[1], box_hw[0]), interpolation=cv2.INTER_LINEAR)
+
+
+def centre_pixel(prob_box: np.ndarray, centre_row: int) -> tuple[int, int]:
+    """(row, column) of the most probable pixel of the box's centre row (the row clipped to the box)."""
+    row = min(max(centre_row, 0), prob_box.shape[0] - 1)
+    return row, int(np.argmax(prob_box[row]))
+
+
 def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float) -> np.ndarray | None:
     """The stem's mask in a box-sized probability map, or None when no pixel reaches ``threshold``.
 
@@ -175,8 +186,7 @@ def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float) -> np
     n, labels = cv2.connectedComponents(above, connectivity=8)
     if n < 2:
         return None
-    row = min(max(centre_row, 0), prob_box.shape[0] - 1)
-    keep = labels[row, int(np.argmax(prob_box[row]))]
+    keep = labels[centre_pixel(prob_box, centre_row)]
     if keep == 0:
         mass = np.bincount(labels.ravel(), weights=prob_box.ravel(), minlength=n)
         keep = 1 + int(np.argmax(mass[1:]))
@@ -194,7 +204,7 @@ def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple
     """
     c0, r0, c1, r1 = box
     prob = model.probabilities(map_inputs(roi_bgr, depth_roi_mm, box, window_mm=window_mm))[0]
-    prob_box = cv2.resize(prob, (c1 - c0, r1 - r0), interpolation=cv2.INTER_LINEAR)
+    prob_box = map_to_box(prob, (r1 - r0, c1 - c0))
     piece = mask_from_map(prob_box, int(round(centre_row)) - r0, threshold)
     if piece is None:
         return None, prob_box
