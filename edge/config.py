@@ -11,15 +11,17 @@ from __future__ import annotations
 
 import logging
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from edge.camera.settings import CameraConfig
 from edge.detect.settings import DetectorConfig
 from edge.errors import ConfigError
 from edge.picking.settings import PickingConfig
+from edge.service.settings import ServiceConfig
 from firmware_link.settings import LinkConfig
 
 logger = logging.getLogger(__name__)
@@ -31,17 +33,6 @@ _IDENTITY = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0), (
 
 class _Section(BaseModel):
     model_config = ConfigDict(extra="forbid")
-
-
-class CameraConfig(_Section):
-    source: Literal["synthetic", "realsense", "playback"] = Field(
-        "synthetic", description="Where frames come from: the synthetic scene generator, a live D455, or a recording.")
-    serial: str | None = Field(None, description="Serial number of the D455 to open; unset takes the first one found.")
-    playback_path: str | None = Field(None, description="Recording (.bag or .db3) played when source is playback.")
-    width_px: int = Field(1280, ge=160, le=3840, description="Colour stream width in pixels.")
-    height_px: int = Field(720, ge=120, le=2160, description="Colour stream height in pixels.")
-    fps: int = Field(15, ge=1, le=90, description="Frame rate asked of the camera.")
-    seed: int = Field(0, description="Seed of the synthetic camera's first scene.")
 
 
 class GeometryConfig(_Section):
@@ -64,12 +55,6 @@ class GeometryConfig(_Section):
         if not np.allclose(m[3], (0, 0, 0, 1)):
             raise ValueError(f"last row must be 0 0 0 1, got {m[3].tolist()}")
         return v
-
-
-class ServiceConfig(_Section):
-    stage_deadline_s: float = Field(2.0, gt=0, le=60, description="A stage that has not beaten within this many seconds is stalled; the watchdog ping stops.")
-    max_frames: int | None = Field(None, ge=1, description="Stop after this many frames (demo and tests); unset runs until stopped.")
-    log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = Field("INFO", description="Logging level.")
 
 
 class AppConfig(_Section):

@@ -1,0 +1,50 @@
+"""What every camera source offers the loop, so that the loop cannot tell them apart.
+
+A source is opened once, read frame by frame, and closed; it is a context manager.
+``read`` returns an aligned :class:`edge.types.Frame` (depth registered to colour,
+uint16 millimetres) or raises :class:`edge.errors.CameraError` when no frame came
+within ``timeout_s``. Sources are built by :func:`edge.camera.open_camera` from the
+``camera:`` section, through a table of lazy import paths, so pyrealsense2 is
+imported only when a RealSense source is configured.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+from edge.types import Frame, Intrinsics
+
+
+@dataclass(frozen=True, slots=True)
+class CameraCounters:
+    """A snapshot of a source's counters since it was built (reopens included)."""
+
+    frames: int = 0        # frames handed to the caller
+    timeouts: int = 0      # reads that raised CameraError for want of a frame
+    reconnects: int = 0    # successful reopens after a loss
+    dropped: int = 0       # frames the source had but nobody read (superseded)
+
+
+class Camera(Protocol):
+    """One RGB-D source: synthetic scenes, a live D455, or a recording."""
+
+    def open(self) -> None:
+        """Start streaming; raises CameraError with what was found and what to do."""
+
+    def read(self, timeout_s: float = 1.0) -> Frame:
+        """The next aligned frame; CameraError if none came within ``timeout_s``."""
+
+    def close(self) -> None:
+        """Stop streaming and release the device; idempotent."""
+
+    @property
+    def intrinsics(self) -> Intrinsics:
+        """Intrinsics of the colour stream that frames are aligned to."""
+
+    def counters(self) -> CameraCounters:
+        """Counters snapshot."""
+
+    def __enter__(self) -> Camera: ...
+
+    def __exit__(self, *exc: object) -> None: ...
