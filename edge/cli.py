@@ -24,6 +24,7 @@ EX_SOFTWARE = 70
 # (group, name) -> (module, one-line help). group None is a top-level command.
 COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     (None, "run"): ("edge.service.run_cmd", "Run the appliance loop (--demo: synthetic camera, shipped model, simulated controller)."),
+    (None, "record"): ("edge.camera.record_cmd", "Record the camera (a D455 or the synthetic one) to a librealsense .db3 file."),
     (None, "synth"): ("edge.sim.synth_cmd", "Write a synthetic YOLO data set with depth and ground truth."),
     (None, "calibrate-k"): ("tomato_edge_tools.calibrate_k", "Compute the secondary-extraction reference k from stems with complete depth."),
     (None, "config"): ("edge.config_cmd", "Check a config file, or print the defaults or the config reference."),
@@ -36,6 +37,8 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     ("eval", "picking"): ("tomato_edge_tools.eval_picking", "Picking-point success and depth error on synthetic scenes (oracle boxes)."),
     ("bench", "picking"): ("tomato_edge_tools.bench_picking", "Per-ROI time of the lean picking path against the reference path."),
     ("bench", "detector"): ("tomato_edge_tools.bench_detector", "Detector latency per backend and precision."),
+    ("bench", "camera"): ("edge.camera.bench_cmd", "Frames per second of each camera source and the cost of alignment and each depth filter."),
+    ("bench", "loop"): ("edge.service.bench_loop", "The appliance loop end to end: fps, latency per stage, CPU and memory."),
     ("bench", "synth"): ("edge.sim.bench", "Synthetic scenes per second on one core."),
     ("bench", "link"): ("firmware_link.bench", "Encode/decode time and wire size of the arm-controller protocol."),
 }
