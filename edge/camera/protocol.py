@@ -13,7 +13,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Protocol
 
+from edge.errors import CameraError
 from edge.types import Frame, Intrinsics
+
+
+class EndOfRecording(CameraError):
+    """A recording (or a finite synthetic sequence) has no more frames: an end, not a fault."""
 
 
 @dataclass(frozen=True, slots=True)
