@@ -1,0 +1,126 @@
+"""A simulated arm controller on a pseudo-terminal pair, for ``run --demo`` and benches.
+
+The appliance's framed link opens the pty's slave end as if it were a UART; this
+controller sits on the master end, as a microcontroller would: it answers the
+appliance's HELLO, ACKs each TARGETS, sends HEARTBEATs, and reports what it decodes.
+The pair comes from :func:`os.openpty`, so the demo needs no socat.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import select
+import threading
+import time
+import tty
+from collections.abc import Callable
+
+from firmware_link.codec import SPEC, Decoder, Frame, encode
+from firmware_link.messages import Ack, Command, Heartbeat, Hello, Message, Role, Status, Targets
+
+logger = logging.getLogger(__name__)
+
+#: Called with (frame_seq, t_capture_us, [(x_mm, y_mm, z_mm, score), ...], t_received_s).
+TargetsCallback = Callable[[int, int, list[tuple[float, float, float, float]], float], None]
+
+
+class SimulatedController:
+    """The controller end of the framed link, on the master side of an ``openpty`` pair.
+
+    Parameters
+    ----------
+    on_targets : callable, optional
+        Called in the controller's thread for every TARGETS it decodes (resends of
+        the seq it just ACKed are not reported twice, as a real controller must do).
+    heartbeat_s : float
+        Period of the controller's HEARTBEAT.
+    """
+
+    def __init__(self, on_targets: TargetsCallback | None = None, *, heartbeat_s: float = 0.1) -> None:
+        self.on_targets = on_targets
+        self.heartbeat_s = heartbeat_s
+        self._master, self._slave = os.openpty()
+        tty.setraw(self._slave)
+        tty.setraw(self._master)
+        self.port = os.ttyname(self._slave)
+        self.decoder = Decoder()
+        self.last_status: Status | None = None
+        self.targets_frames = 0
+        self.clears = 0
+        self._last_targets_seq: int | None = None
+        self._seq = 0
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="sim-controller")
+
+    def start(self) -> SimulatedController:
+        self._thread.start()
+        return self
+
+    def send(self, msg: Message) -> None:
+        """Send one frame to the appliance (thread-safe)."""
+        with self._lock:
+            data = encode(msg, self._seq)
+            self._seq = (self._seq + 1) & 0xFFFF
+            os.write(self._master, data)
+
+    def command(self, code: int) -> None:
+        """Send a COMMAND (pause, resume, request_targets ...)."""
+        self.send(Command(int(code)))
+
+    def close(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(2.0)
+        for fd in (self._master, self._slave):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+
+    def __enter__(self) -> SimulatedController:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _run(self) -> None:
+        next_hb, counter, t0 = 0.0, 0, time.monotonic()
+        while not self._stop.is_set():
+            ready, _, _ = select.select([self._master], [], [], 0.01)
+            if ready:
+                try:
+                    data = os.read(self._master, 4096)
+                except OSError:
+                    data = b""   # the appliance closed its end; keep heartbeating
+                for ev in self.decoder.feed(data):
+                    if isinstance(ev, Frame):
+                        self._on_frame(ev)
+            now = time.monotonic()
+            if now >= next_hb:
+                self.send(Heartbeat(counter, int((now - t0) * 1000) & 0xFFFFFFFF))
+                counter, next_hb = (counter + 1) & 0xFFFF, now + self.heartbeat_s
+
+    def _on_frame(self, frame: Frame) -> None:
+        msg = frame.message
+        if isinstance(msg, Hello) and msg.role == Role.APPLIANCE:
+            self.send(Hello(SPEC.protocol_version, Role.CONTROLLER, 1, SPEC.schema_hash))
+        elif isinstance(msg, Status):
+            self.last_status = msg
+        elif isinstance(msg, Targets):
+            self.send(Ack(frame.msg_type, frame.seq))
+            if frame.seq == self._last_targets_seq:
+                return                      # a resend of what was just ACKed
+            self._last_targets_seq = frame.seq
+            self._on_targets(msg)
+
+    def _on_targets(self, msg: Targets) -> None:
+        t_received_s = time.monotonic()
+        if not msg.targets:
+            self.clears += 1
+        self.targets_frames += 1
+        points = [(t.x_tenth_mm / 10, t.y_tenth_mm / 10, t.z_tenth_mm / 10, t.score_permille / 1000)
+                  for t in msg.targets]
+        if self.on_targets is not None:
+            self.on_targets(msg.frame_seq, msg.t_capture_us, points, t_received_s)

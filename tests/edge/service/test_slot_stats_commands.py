@@ -1,0 +1,63 @@
+"""The loop's small parts: the latest-frame slot, rolling statistics, controller commands."""
+
+from __future__ import annotations
+
+import math
+import threading
+
+from edge.service.commands import CommandState
+from edge.service.slot import LatestSlot
+from edge.service.stats import RollingStats
+from firmware_link.messages import CommandCode
+
+
+def test_slot_keeps_the_latest_and_counts_what_it_overwrote():
+    slot: LatestSlot[int] = LatestSlot()
+    for i in range(5):
+        slot.put(i)
+    assert slot.take(0.0) == 4
+    assert slot.dropped == 4 and slot.put_count == 5
+    assert slot.take(0.01) is None
+
+
+def test_slot_take_wakes_on_put_and_on_close():
+    slot: LatestSlot[int] = LatestSlot()
+    threading.Timer(0.05, slot.put, args=(7,)).start()
+    assert slot.take(2.0) == 7
+    t = threading.Timer(0.05, slot.close)
+    t.start()
+    assert slot.take(2.0) is None
+    t.join()
+
+
+def test_slot_discard_forgets_an_untaken_frame():
+    slot: LatestSlot[int] = LatestSlot()
+    slot.put(1)
+    slot.discard()
+    assert slot.take(0.0) is None and slot.dropped == 0
+
+
+def test_rolling_stats_window_and_percentiles():
+    st = RollingStats(window=10)
+    assert math.isnan(st.percentile("detect", 50)) and st.fps() == 0.0
+    for i in range(20):
+        st.add({"capture": 1.0, "detect": float(i), "pick": 2.0, "publish": 0.1}, 10.0 + i, t_done_s=i * 0.1)
+    assert st.frames == 20
+    # Only the last 10 (10..19) count.
+    assert st.percentile("detect", 50) == 14.5
+    assert abs(st.fps() - 10.0) < 1e-9
+    s = st.summary()
+    assert set(s["stage_ms_p50"]) == {"capture", "detect", "pick", "publish"}
+    assert s["latency_ms_p50"] == 24.5
+
+
+def test_commands_pause_resume_and_one_request():
+    c = CommandState()
+    c.apply(CommandCode.PAUSE)
+    assert c.paused
+    c.apply(CommandCode.REQUEST_TARGETS)
+    assert c.take_one_shot() is True and c.take_one_shot() is False
+    c.apply(CommandCode.RESUME)
+    assert not c.paused
+    c.apply(99)
+    assert c.received == {"pause": 1, "request_targets": 1, "resume": 1, "unknown": 1}
