@@ -22,7 +22,7 @@ picked: at least ``min_visible_fraction`` of it visible, at least
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
@@ -30,7 +30,7 @@ import numpy as np
 from edge.sim import plants
 from edge.sim.camera_model import D455_COLOUR_1280x720, project_points
 from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
-from edge.sim.photometry import Lighting, apply_lighting, sample_lighting
+from edge.sim.photometry import Lighting, apply_lighting, bank_crop, sample_lighting
 from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
 from edge.types import Frame, Intrinsics
 
@@ -81,7 +81,7 @@ class Scene:
         return [s for s in self.stems if s.labelled]
 
 
-def _background(cv: Canvas, rng: np.random.Generator, z0: float) -> None:
+def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.ndarray | None = None) -> None:
     """Glass roof and far structure (no depth return), then rows of foliage behind.
 
     Rendered at quarter resolution and scaled up: at 1.3 m and more the background is
@@ -109,7 +109,7 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float) -> None:
     leaf_bgr = np.array([40, 95, 55], np.float32) * rng.uniform(0.6, 1.2)
     tone = (0.35 + 0.65 * fine)[..., None] * leaf_bgr[None, None, :]
     small[cover] = tone[cover]
-    depth[cover] = z_bg[cover]
+    depth[cover] = z_bg[cover] if offset_mm is None else z_bg[cover] - offset_mm[2]
     cv.bgr[:] = cv2.resize(np.clip(small, 0, 255).astype(np.uint8), (w, h), interpolation=cv2.INTER_LINEAR)
     cv.depth_mm[:] = cv2.resize(depth, (w, h), interpolation=cv2.INTER_NEAREST)
     # Heating pipes low in the view, between the rows (kept inside the field of view,
@@ -119,6 +119,8 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float) -> None:
         y = rng.uniform(0.3, 0.5) * zp
         xs = np.linspace(-1.05, 1.05, 9) * zp
         axis = np.stack([xs, np.full(9, y), np.full(9, zp)], 1)
+        if offset_mm is not None:
+            axis = axis - offset_mm
         draw_tube(cv, axis, 25.0, (195, 195, 190), 0)
 
 
@@ -171,17 +173,66 @@ def _truth(cv: Canvas, obj_id: int, tube: plants.Tube, window: tuple[int, int, i
                      (float(xyz[0]), float(xyz[1]), float(xyz[2])), tube.radius_mm, length, reason)
 
 
+def _moved(items: list[tuple[float, str, object]], offset_mm: np.ndarray) -> list[tuple[float, str, object]]:
+    """The scene's objects seen from a camera moved by ``offset_mm`` (camera frame)."""
+    out = []
+    for key, kind, g in items:
+        if kind == "fruit":
+            g = replace(g, centre_mm=g.centre_mm - offset_mm)
+        elif kind == "leaf":
+            g = replace(g, poly_mm=g.poly_mm - offset_mm)
+        else:
+            g = replace(g, axis_mm=g.axis_mm - offset_mm)
+        out.append((key - float(offset_mm[2]), kind, g))
+    return out
+
+
+def _sensor_noise(bgr: np.ndarray, light: Lighting, rng: np.random.Generator) -> np.ndarray:
+    """The colour sensor's noise and JPEG step of :func:`apply_lighting`, drawn from ``rng``."""
+    h, w = bgr.shape[:2]
+    if light.noise_sigma > 0:
+        a = light.noise_sigma / 16.0   # photometry's noise bank has std 16
+        bgr = cv2.addWeighted(bgr, 1.0, bank_crop(rng, h, w, 3), a, -128.0 * a)
+    if light.jpeg_quality < 100:
+        ok, buf = cv2.imencode(".jpg", bgr, [cv2.IMWRITE_JPEG_QUALITY, light.jpeg_quality])
+        if ok:
+            bgr = cv2.imdecode(buf, cv2.IMREAD_COLOR)
+    return bgr
+
+
 def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0,
-                 t_capture_s: float = 0.0) -> Scene:
-    """Render one scene; the same ``seed`` and ``options`` always give the same scene."""
+                 t_capture_s: float = 0.0, noise_seed: int | None = None,
+                 camera_offset_mm: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> Scene:
+    """Render one scene; the same ``seed`` and ``options`` always give the same scene.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of everything in the scene: plants, lighting and, unless ``noise_seed``
+        is given, the sensors' noise.
+    options : SceneOptions, optional
+        Switches and the camera's intrinsics.
+    seq, t_capture_s : int, float
+        Copied into the frame.
+    noise_seed : int, optional
+        Seed of the depth noise, depth drop-outs and colour noise only, so the same
+        scene can be served over several frames with fresh sensor noise in each
+        (a sequence). The default draws them from ``seed`` as always.
+    camera_offset_mm : (3,) float
+        Where the camera is, in the unmoved camera's frame (mm); +z is towards the
+        plants. The ground truth follows. The far background, a flat picture, only
+        comes nearer in depth.
+    """
     opts = options or SceneOptions()
+    offset = np.asarray(camera_offset_mm, dtype=np.float64)
+    moved = bool(np.any(offset != 0.0))
     rng = np.random.default_rng(seed)
     cv2.setRNGSeed(int(seed) & 0x7FFFFFFF)   # cv2.randn draws from OpenCV's own RNG
     intr = opts.intrinsics
     cv = Canvas.new(intr)
     z0 = float(rng.uniform(470, 980))        # the crop row: stems end up in 400..1000 mm
     half_h = 0.62 * z0 * intr.height_px / intr.fx_px
-    _background(cv, rng, z0)
+    _background(cv, rng, z0, offset if moved else None)
 
     items: list[tuple[float, str, object]] = []   # (depth key, kind, geometry)
     n_vines = int(rng.choice([1, 1, 2]))
@@ -216,6 +267,8 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
         for lf in plants.leaf(rng, anchor):
             items.append((float(lf.poly_mm[:, 2].mean()), "leaf", lf))
 
+    if moved:
+        items = _moved(items, offset)
     light_dir = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.8, -0.2), 0.6])
     light_dir /= np.linalg.norm(light_dir)
     thin: list[ThinStructure] = []
@@ -247,8 +300,19 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
 
     truths = [t for t in (_truth(cv, oid, tube, win, opts) for oid, tube, win in stems) if t is not None]
     depth_true = cv.depth_mm
-    depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), rng)
-    light = sample_lighting(rng, enabled=opts.photometry)
-    bgr = apply_lighting(cv.bgr, depth_true, light, rng) if opts.photometry else cv.bgr
+    if noise_seed is None:
+        depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), rng)
+        light = sample_lighting(rng, enabled=opts.photometry)
+        bgr = apply_lighting(cv.bgr, depth_true, light, rng) if opts.photometry else cv.bgr
+    else:
+        # The scene's own rng still draws the lighting and its illumination field, so
+        # they stay the same over a sequence; the noise comes from noise_rng.
+        noise_rng = np.random.default_rng([int(seed), int(noise_seed)])
+        depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), noise_rng)
+        light = sample_lighting(rng, enabled=opts.photometry)
+        bgr = cv.bgr
+        if opts.photometry:
+            quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
+            bgr = _sensor_noise(apply_lighting(cv.bgr, depth_true, quiet, rng), light, noise_rng)
     frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
     return Scene(seed, frame, truths, depth_true, light if opts.photometry else None)
