@@ -16,6 +16,11 @@ from typing import Protocol
 from edge.errors import CameraError
 from edge.types import Frame, Intrinsics
 
+# How a source's ``t_capture_s`` was obtained (its ``timestamp_domain`` attribute).
+# Device clocks are mapped to time.monotonic() by an offset fixed at the first frame
+# after each open; "host_monotonic" is time.monotonic() taken when the frame arrived.
+TIMESTAMP_DOMAINS = ("hardware_clock", "global_time", "host_monotonic")
+
 
 class EndOfRecording(CameraError):
     """A recording (or a finite synthetic sequence) has no more frames: an end, not a fault."""
@@ -29,6 +34,8 @@ class CameraCounters:
     timeouts: int = 0      # reads that raised CameraError for want of a frame
     reconnects: int = 0    # successful reopens after a loss
     dropped: int = 0       # frames the source had but nobody read (superseded)
+    hardware_timestamps: int = 0  # frames whose time came from the device's clock
+    host_timestamps: int = 0      # frames stamped with time.monotonic() on arrival
 
 
 class Camera(Protocol):
@@ -46,6 +53,10 @@ class Camera(Protocol):
     @property
     def intrinsics(self) -> Intrinsics:
         """Intrinsics of the colour stream that frames are aligned to."""
+
+    @property
+    def timestamp_domain(self) -> str:
+        """Where the last frame's time came from: one of :data:`TIMESTAMP_DOMAINS`."""
 
     def counters(self) -> CameraCounters:
         """Counters snapshot."""

@@ -1,0 +1,146 @@
+"""Writing frames that no D455 took into a real librealsense recording.
+
+An ``rs.software_device`` with a stereo module (Z16 depth) and an RGB camera (BGR8
+colour) is wrapped by ``rs.recorder``; every pushed frame is written by librealsense
+itself, so the file is what RealSense Viewer and :class:`~edge.camera.playback.PlaybackCamera`
+open, intrinsics, extrinsic, depth units and timestamps included. The synthetic
+camera records this way, and so the tests' recordings are real ones made here.
+
+Facts this is shaped by (pyrealsense2 2.59): a software device works with
+``rs.syncer`` and not with ``rs.pipeline``; the context keeps only a weak reference
+to it, so this object keeps its own; recording writes ROS2 .db3 files only.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections import deque
+from pathlib import Path
+
+import numpy as np
+
+from edge.camera.rsframes import import_rs, intrinsics_to_rs
+from edge.errors import CameraError
+from edge.types import Intrinsics
+
+logger = logging.getLogger(__name__)
+
+_IDENTITY_R = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+
+
+class SoftwareRecording:
+    """A .db3 recording written from arrays.
+
+    Parameters
+    ----------
+    path : str or Path
+        Output file; must end in .db3 (librealsense writes nothing else).
+    colour : Intrinsics
+        Colour stream intrinsics.
+    fps : int
+        Nominal rate of both streams.
+    depth : Intrinsics, optional
+        Depth stream intrinsics; default the colour's (depth already registered).
+    depth_to_colour : (rotation (9,) row-major, translation (3,) metres), optional
+        Extrinsic from the depth to the colour stream; default identity.
+    depth_units_m : float
+        Metres per depth unit; the default makes the raw Z16 values millimetres.
+    name, serial : str
+        What the recording says the device is.
+    """
+
+    def __init__(self, path: str | Path, colour: Intrinsics, fps: int, *, depth: Intrinsics | None = None,
+                 depth_to_colour: tuple | None = None, depth_units_m: float = 0.001,
+                 name: str = "Synthetic D455", serial: str = "SYNTHETIC") -> None:
+        self._rs = rs = import_rs()
+        self.path = Path(path)
+        if self.path.suffix.lower() != ".db3":
+            raise CameraError(f"librealsense records only ROS2 .db3 files; got {self.path.name!r}: "
+                              "give an output path ending in .db3")
+        if not self.path.parent.is_dir():
+            raise CameraError(f"cannot record to {self.path}: directory {self.path.parent} does not exist")
+        depth = depth or colour
+        self._depth_units = float(depth_units_m)
+        self._device = dev = rs.software_device()   # our reference keeps it alive
+        if dev.supports(rs.camera_info.name):
+            dev.update_info(rs.camera_info.name, name)
+        else:
+            dev.register_info(rs.camera_info.name, name)
+        dev.register_info(rs.camera_info.serial_number, serial)
+        self._dsensor = dev.add_sensor("Stereo Module")
+        self._csensor = dev.add_sensor("RGB Camera")
+        self._dsensor.add_read_only_option(rs.option.depth_units, self._depth_units)
+        self._dprof = self._dsensor.add_video_stream(
+            self._stream(rs.stream.depth, 0, depth, fps, 2, rs.format.z16)).as_video_stream_profile()
+        self._cprof = self._csensor.add_video_stream(
+            self._stream(rs.stream.color, 1, colour, fps, 3, rs.format.bgr8)).as_video_stream_profile()
+        ext = rs.extrinsics()
+        rot, trans = depth_to_colour or (_IDENTITY_R, (0.0, 0.0, 0.0))
+        ext.rotation, ext.translation = [float(v) for v in rot], [float(v) for v in trans]
+        self._dprof.register_extrinsics_to(self._cprof, ext)
+        dev.create_matcher(rs.matchers.dlr_c)
+        self._shape_c = (colour.height_px, colour.width_px, 3)
+        self._shape_d = (depth.height_px, depth.width_px)
+        try:
+            self._recorder = rs.recorder(str(self.path), dev)
+        except RuntimeError as e:
+            raise CameraError(f"librealsense cannot record to {self.path}: {e}") from None
+        self._sync = rs.syncer()
+        self._dsensor.open(self._dprof)
+        self._csensor.open(self._cprof)
+        self._dsensor.start(self._sync)
+        self._csensor.start(self._sync)
+        # librealsense holds the pushed buffers by pointer; keep the last few alive.
+        self._held: deque[np.ndarray] = deque(maxlen=16)
+        self.frames = 0
+        self._open = True
+
+    def _stream(self, kind, uid: int, intr: Intrinsics, fps: int, bpp: int, fmt):
+        s = self._rs.video_stream()
+        s.type, s.index, s.uid = kind, 0, uid
+        s.width, s.height, s.fps, s.bpp, s.fmt = intr.width_px, intr.height_px, fps, bpp, fmt
+        s.intrinsics = intrinsics_to_rs(self._rs, intr)
+        return s
+
+    def write(self, frame_number: int, t_ms: float, bgr: np.ndarray, depth_raw: np.ndarray) -> None:
+        """Push one colour+depth pair, both stamped ``t_ms`` on the device clock."""
+        if not self._open:
+            raise CameraError("the recording is closed")
+        if bgr.shape != self._shape_c or bgr.dtype != np.uint8:
+            raise CameraError(f"colour must be {self._shape_c} uint8, got {bgr.shape} {bgr.dtype}")
+        if depth_raw.shape != self._shape_d or depth_raw.dtype != np.uint16:
+            raise CameraError(f"depth must be {self._shape_d} uint16, got {depth_raw.shape} {depth_raw.dtype}")
+        rs = self._rs
+        for sensor, prof, arr, bpp in ((self._dsensor, self._dprof, depth_raw, 2),
+                                       (self._csensor, self._cprof, bgr, 3)):
+            arr = np.ascontiguousarray(arr)
+            self._held.append(arr)
+            f = rs.software_video_frame()
+            f.pixels, f.stride, f.bpp = arr, arr.shape[1] * bpp, bpp
+            f.timestamp, f.domain, f.frame_number = float(t_ms), rs.timestamp_domain.hardware_clock, int(frame_number)
+            f.profile = prof
+            if bpp == 2:
+                f.depth_units = self._depth_units
+            sensor.on_video_frame(f)
+        # Drain the syncer so its queue never fills; the recorder has the frames already.
+        while self._sync.poll_for_frames():
+            pass
+        self.frames += 1
+
+    def close(self) -> None:
+        """Stop the sensors and let librealsense finish the file; idempotent."""
+        if not self._open:
+            return
+        self._open = False
+        for s in (self._dsensor, self._csensor):
+            s.stop()
+            s.close()
+        del self._recorder   # the file is complete once the recorder is gone
+        self._held.clear()
+        logger.info("recorded %d frames to %s (%d bytes)", self.frames, self.path, self.path.stat().st_size)
+
+    def __enter__(self) -> SoftwareRecording:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
