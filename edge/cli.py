@@ -4,6 +4,9 @@ Subcommands are listed here by import path and imported only when invoked, so
 ``tomato-edge run`` never loads the train-time tools (torch, ultralytics) and a
 missing optional extra is a clear error, not an ImportError at start-up.
 A command module provides ``add_arguments(parser)`` and ``main(args) -> int``.
+Every error a command raises on purpose ends here, as one line on stderr and the
+exit status :data:`edge.errors.EXIT_STATUS` gives its family. Logs go to stderr
+and data to stdout, so ``tomato-edge run | jq`` sees only data.
 """
 
 from __future__ import annotations
@@ -11,15 +14,12 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import os
 import sys
 
-from edge.errors import ConfigError, TomatoEdgeError
+from edge.errors import EX_USAGE, ConfigError, DependencyError, exit_status_of
 
 logger = logging.getLogger(__name__)
-
-EX_CONFIG = 78   # sysexits.h
-EX_USAGE = 64
-EX_SOFTWARE = 70
 
 # (group, name) -> (module, one-line help). group None is a top-level command.
 COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
@@ -50,14 +50,88 @@ GROUP_HELP = {
 }
 
 
+# sd-daemon.h: a "<N>" line prefix is the syslog priority journald files the line under.
+_SYSLOG_PRIORITY = ((logging.CRITICAL, 2), (logging.ERROR, 3), (logging.WARNING, 4), (logging.INFO, 6))
+_SYSLOG_DEBUG = 7
+
+
+def syslog_priority(levelno: int) -> int:
+    """The syslog priority of a logging level: 3 error, 4 warning, 6 info, 7 debug.
+
+    Examples
+    --------
+    >>> syslog_priority(logging.WARNING), syslog_priority(logging.DEBUG)
+    (4, 7)
+    """
+    for level, priority in _SYSLOG_PRIORITY:
+        if levelno >= level:
+            return priority
+    return _SYSLOG_DEBUG
+
+
+def stderr_is_journal(stream=None, environ=None) -> bool:
+    """Whether ``stream`` (default: sys.stderr) is systemd's journal stream.
+
+    systemd sets ``JOURNAL_STREAM=<device>:<inode>`` for a service whose output
+    goes to the journal; a child whose stderr was redirected elsewhere inherits the
+    variable, so the stream's own device and inode are compared with it.
+    """
+    stream = sys.stderr if stream is None else stream
+    value = (os.environ if environ is None else environ).get("JOURNAL_STREAM", "")
+    try:
+        device, inode = (int(part) for part in value.split(":"))
+        st = os.fstat(stream.fileno())
+    except (ValueError, OSError, AttributeError):
+        return False
+    return (st.st_dev, st.st_ino) == (device, inode)
+
+
+class JournalFormatter(logging.Formatter):
+    """Each line of a record prefixed with its syslog priority; journald adds the time."""
+
+    def __init__(self) -> None:
+        super().__init__("%(name)s: %(message)s")
+
+    def format(self, record: logging.LogRecord) -> str:
+        prefix = f"<{syslog_priority(record.levelno)}>"
+        return "\n".join(prefix + line for line in super().format(record).split("\n"))
+
+
+class _StderrHandler(logging.StreamHandler):
+    """Writes to whatever ``sys.stderr`` is when a record comes (as logging.lastResort)."""
+
+    def __init__(self) -> None:
+        super().__init__(sys.stderr)
+
+    @property
+    def stream(self):
+        return sys.stderr
+
+    @stream.setter
+    def stream(self, _value) -> None:
+        pass
+
+
 def setup_logging(level: str = "INFO") -> None:
-    """Log to stdout, one line per record, which journald timestamps itself."""
+    """Log to stderr, one line per record; under journald with the priority, else with the time."""
     root = logging.getLogger()
-    if not root.handlers:
-        h = logging.StreamHandler(sys.stdout)
-        h.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
-        root.addHandler(h)
+    handler = next((h for h in root.handlers if isinstance(h, _StderrHandler)), None)
+    if handler is None:
+        handler = _StderrHandler()
+        root.addHandler(handler)
+    if stderr_is_journal():
+        handler.setFormatter(JournalFormatter())
+    else:
+        handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     root.setLevel(level)
+
+
+def report(message: str) -> None:
+    """A command's final error on stderr, each line at error priority under journald."""
+    prefix = f"<{syslog_priority(logging.ERROR)}>" if stderr_is_journal() else ""
+    if not message.startswith("tomato-edge"):
+        message = f"tomato-edge: {message}"
+    print("\n".join(prefix + line for line in message.split("\n")), file=sys.stderr, flush=True)
 
 
 def _load(module: str):
@@ -72,14 +146,26 @@ def _load(module: str):
             hint = ' (install the appliance extra: pip install "tomato-edge[appliance]")'
         elif missing.startswith("tomato_edge_"):
             hint = " (train-time tools ship with the source tree; install from a checkout)"
-        raise SystemExit(f"tomato-edge: this command needs {missing!r}, which is not installed{hint}") from None
+        raise DependencyError(f"this command needs {missing!r}, which is not installed{hint}") from None
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser, but a bad command line exits EX_USAGE (64), not 2."""
+
+    def error(self, message: str):
+        self.print_usage(sys.stderr)
+        self.exit(EX_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _add_global_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--log-level", default=None, choices=["DEBUG", "INFO", "WARNING", "ERROR"],
+                        help="override the config's logging level")
 
 
 def build_parser(only: tuple[str | None, str] | None = None) -> argparse.ArgumentParser:
     """Build the parser; with ``only``, import just that command's module."""
-    parser = argparse.ArgumentParser(prog="tomato-edge", description=__doc__.split("\n")[0])
-    parser.add_argument("--log-level", default=None, choices=["DEBUG", "INFO", "WARNING", "ERROR"],
-                        help="override the config's logging level")
+    parser = _Parser(prog="tomato-edge", description=__doc__.split("\n")[0])
+    _add_global_options(parser)
     top = parser.add_subparsers(dest="command", metavar="COMMAND")
     groups: dict[str, argparse._SubParsersAction] = {}
     for (group, name), (module, help_) in COMMANDS.items():
@@ -96,8 +182,37 @@ def build_parser(only: tuple[str | None, str] | None = None) -> argparse.Argumen
     return parser
 
 
+def _global_options_with_a_value() -> list[str]:
+    parser = argparse.ArgumentParser(add_help=False)
+    _add_global_options(parser)
+    return [s for a in parser._actions if a.nargs != 0 for s in a.option_strings]
+
+
+def _takes_a_value(arg: str, options: list[str]) -> bool:
+    """``arg`` is a global option, or an abbreviation argparse accepts, whose value follows it."""
+    if "=" in arg or not arg.startswith("--"):
+        return arg in options
+    return any(o.startswith(arg) for o in options)
+
+
 def _which(argv: list[str]) -> tuple[str | None, str] | None:
-    words = [a for a in argv if not a.startswith("-")]
+    """The (group, name) of the command ``argv`` asks for, without parsing its options.
+
+    The values of the global options before the command word are skipped, so that
+    ``--log-level DEBUG run`` finds ``run``, not ``DEBUG``.
+    """
+    options = _global_options_with_a_value()
+    words: list[str] = []
+    skip = False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--":
+            break
+        elif arg.startswith("-"):
+            skip = not words and _takes_a_value(arg, options)
+        else:
+            words.append(arg)
     if not words:
         return None
     if (None, words[0]) in COMMANDS:
@@ -107,10 +222,34 @@ def _which(argv: list[str]) -> tuple[str | None, str] | None:
     return None
 
 
+def _run(key: tuple[str | None, str], args: argparse.Namespace) -> int:
+    """Run a command; an error of a family in the exit-status table becomes its status."""
+    try:
+        return int(_load(COMMANDS[key][0]).main(args) or 0)
+    except SystemExit as e:
+        # A command refuses its arguments with SystemExit("message"), as argparse does.
+        if not isinstance(e.code, str):
+            raise
+        report(e.code)
+        return EX_USAGE
+    except BaseException as e:
+        status = exit_status_of(e)
+        if status is None:
+            raise
+        if isinstance(e, ConfigError):
+            report(str(e))
+        elif isinstance(e, Exception):
+            report(f"{type(e).__name__}: {e}")
+        return status
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    key = _which(argv)
-    parser = build_parser(only=key)
+    try:
+        parser = build_parser(only=_which(argv))
+    except DependencyError as e:
+        report(str(e))
+        return exit_status_of(e)
     args = parser.parse_args(argv)
     if getattr(args, "_key", None) is None:
         # `tomato-edge` or `tomato-edge model` alone: show what there is.
@@ -119,17 +258,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return EX_USAGE
     setup_logging(args.log_level or "INFO")
-    module = _load(COMMANDS[args._key][0])
-    try:
-        return int(module.main(args) or 0)
-    except ConfigError as e:
-        print(f"tomato-edge: {e}", file=sys.stderr)
-        return EX_CONFIG
-    except TomatoEdgeError as e:
-        print(f"tomato-edge: {type(e).__name__}: {e}", file=sys.stderr)
-        return EX_SOFTWARE
-    except KeyboardInterrupt:
-        return 130
+    return _run(args._key, args)
 
 
 if __name__ == "__main__":

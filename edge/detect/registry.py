@@ -2,7 +2,8 @@
 
 ``detector.backend`` picks one entry; its module is imported then and only then,
 so a machine without, say, OpenVINO runs the ONNX Runtime backend untouched, and
-asking for OpenVINO there is one clear :class:`ModelError` naming what to install.
+asking for OpenVINO there is one clear :class:`ModelRuntimeMissingError` naming
+what to install.
 Core code never tests a backend's name: everything a backend needs to say lives
 in its entry and its module.
 """
@@ -16,7 +17,7 @@ from dataclasses import dataclass
 
 from edge.detect.protocol import Detector
 from edge.detect.settings import DetectorConfig
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelRuntimeMissingError
 from edge.types import Detections
 
 logger = logging.getLogger(__name__)
@@ -57,13 +58,15 @@ def load_backend(name: str) -> Callable[..., Detector]:
 
     Raises
     ------
-    ModelError
-        Unknown name, or the backend's runtime is not installed (or broken).
+    ModelConfigError
+        Unknown name (a config error).
+    ModelRuntimeMissingError
+        The backend's runtime is not installed (or broken).
     """
     try:
         entry = BACKENDS[name]
     except KeyError:
-        raise ModelError(f"unknown detector backend {name!r}; choose one of {sorted(BACKENDS)}") from None
+        raise ModelConfigError(f"unknown detector backend {name!r}; choose one of {sorted(BACKENDS)}") from None
     module_name, _, attr = entry.target.partition(":")
     try:
         module = importlib.import_module(module_name)
@@ -71,7 +74,7 @@ def load_backend(name: str) -> Callable[..., Detector]:
         missing = (getattr(e, "name", None) or "").split(".")[0]
         if entry.runtime is not None and (missing == entry.runtime or entry.runtime in str(e)):
             what = "is not installed" if isinstance(e, ModuleNotFoundError) else f"cannot be imported ({e})"
-            raise ModelError(f"detector backend {name!r} needs {entry.runtime}, which {what}: "
+            raise ModelRuntimeMissingError(f"detector backend {name!r} needs {entry.runtime}, which {what}: "
                              f"{entry.install}") from None
         raise
     return getattr(module, attr)
@@ -94,8 +97,13 @@ def build_detector(config: DetectorConfig, *,
 
     Raises
     ------
+    ModelConfigError
+        Unknown backend; missing model or card; an artefact that disagrees with
+        its card or a card with the config (a config error, exit status 78).
+    ModelRuntimeMissingError
+        The backend's runtime is not installed.
     ModelError
-        Missing runtime, missing or inconsistent model and card, corrupt file.
+        A model that passes its card but cannot run (corrupt weights, bad layout).
     """
     factory = load_backend(config.backend)
     detector = factory(config, ground_truth=ground_truth)

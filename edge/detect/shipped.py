@@ -11,7 +11,7 @@ import importlib.resources
 import logging
 from pathlib import Path
 
-from edge.errors import ModelError
+from edge.errors import ModelConfigError
 
 logger = logging.getLogger(__name__)
 
@@ -28,13 +28,13 @@ def shipped_models_dir() -> Path:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         The package is not installed.
     """
     try:
         root = importlib.resources.files(SHIPPED_PACKAGE)
     except ModuleNotFoundError:
-        raise ModelError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
+        raise ModelConfigError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
                          f"(install tomato-edge from a checkout, or set detector.model_path)") from None
     return Path(str(root))
 
@@ -44,12 +44,12 @@ def shipped_model_path(filename: str) -> Path:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         The file is not there; the message says how to make one.
     """
     path = shipped_models_dir() / filename
     if not path.is_file():
-        raise ModelError(f"no shipped model {filename} in {path.parent}: {_HOW_TO_MAKE}")
+        raise ModelConfigError(f"no shipped model {filename} in {path.parent}: {_HOW_TO_MAKE}")
     return path
 
 
@@ -64,17 +64,17 @@ def resolve_model_path(config, default_models: dict[str, str]) -> Path:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         No such file, or no shipped default for the precision.
     """
     if config.model_path is not None:
         path = Path(config.model_path).expanduser()
         if not path.is_file():
-            raise ModelError(f"model file not found: {path} (detector.model_path)")
+            raise ModelConfigError(f"model file not found: {path} (detector.model_path)")
         return path
     try:
         filename = default_models[config.precision]
     except KeyError:
-        raise ModelError(f"backend {config.backend!r} ships no {config.precision} model; "
+        raise ModelConfigError(f"backend {config.backend!r} ships no {config.precision} model; "
                          f"set detector.model_path") from None
     return shipped_model_path(filename)

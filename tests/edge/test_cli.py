@@ -47,3 +47,35 @@ def test_run_never_loads_train_time_packages():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
     assert "LOADED []" in r.stdout
+
+
+@pytest.mark.parametrize("before", [
+    [],                                   # no global option
+    ["--log-level", "DEBUG"],             # option and value as two words: "DEBUG" is not the command
+    ["--log-level=WARNING"],              # one word
+    ["--log", "ERROR"],                   # an abbreviation argparse accepts
+])
+def test_global_options_before_the_command(before, capsys):
+    with pytest.raises(SystemExit) as e:
+        main([*before, "run", "--help"])
+    assert e.value.code == 0
+    assert "--demo" in capsys.readouterr().out, "the run command's own options were not loaded"
+
+
+@pytest.mark.parametrize("argv,key", [
+    (["--log-level", "DEBUG", "run", "--demo"], (None, "run")),
+    (["--log-level", "INFO", "model", "eval", "--model", "run"], ("model", "eval")),
+    (["run", "--config", "model"], (None, "run")),          # a value after the command is not a command
+    (["--log-level", "DEBUG"], None),
+])
+def test_which_finds_the_command_word(argv, key):
+    from edge.cli import _which
+
+    assert _which(argv) == key
+
+
+def test_log_level_before_a_command_runs_it(tmp_path, capsys):
+    p = tmp_path / "good.yaml"
+    p.write_text("camera: {fps: 30}\n")
+    assert main(["--log-level", "DEBUG", "config", "--check", str(p)]) == 0
+    assert capsys.readouterr().out == f"{p}: valid\n"
