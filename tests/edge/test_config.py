@@ -6,10 +6,11 @@ import subprocess
 import sys
 
 import pytest
+from pydantic import ValidationError
 
 from edge.cli import main
 from edge.config import AppConfig, config_reference_markdown, load_config, parse_config
-from edge.errors import ConfigError
+from edge.errors import ConfigError, PickingError
 
 
 def test_defaults_need_no_file():
@@ -43,6 +44,20 @@ def test_reference_lists_every_field():
      "geometry.T_base_cam", "rigid"),                             # not a rigid transform
     ("- just\n- a list\n", "mapping", "list"),                    # not a mapping at all
     ("camera: [unclosed\n", "not valid YAML", "camera"),          # broken YAML
+    ("camera: {fps: 30}\ncamera: {fps: 15}\n", "camera", "twice"),  # duplicate key, last would win
+    ("camera:\n  fps: 30\n  fps: 15\n", "camera.fps", "lines 2 and 3"),  # duplicate inside a section
+    # inverted envelope: every point outside, zero targets and exit 0
+    ("geometry: {envelope_min_mm: [2000,2000,2000], envelope_max_mm: [-2000,-2000,-2000]}\n",
+     "geometry.envelope_max_mm", "on x"),
+    ("geometry: {envelope_max_mm: [1000, 1000, -2000]}\n",       # empty on one axis only
+     "geometry.envelope_max_mm", "on z"),
+    ("geometry: {envelope_min_mm: [.nan, 0, 0]}\n", "geometry.envelope_min_mm.0", "nan"),  # NaN corner
+    ("geometry: {envelope_max_mm: [.inf, .inf, .inf]}\n", "geometry.envelope_max_mm", "inf"),  # check off
+    ("geometry: {envelope_min_mm: [-.inf, 0, 0]}\n", "geometry.envelope_min_mm.0", "-inf"),
+    ("geometry:\n  T_base_cam: [[1,0,0,.nan],[0,1,0,0],[0,0,1,0],[0,0,0,1]]\n",
+     "geometry.T_base_cam", "nan"),                               # NaN in the transform
+    ("picking: {secondary_k_mm: .inf}\n", "picking.secondary_k_mm", "inf"),  # another stage's section
+    ("camera: {open_timeout_s: .nan}\n", "camera.open_timeout_s", "nan"),
 ])
 def test_bad_config_exits_78_naming_the_field(tmp_path, capsys, yaml_text, field, given):
     p = tmp_path / "bad.yaml"
@@ -51,6 +66,68 @@ def test_bad_config_exits_78_naming_the_field(tmp_path, capsys, yaml_text, field
     err = capsys.readouterr().err
     assert field in err and given in err
     assert "Traceback" not in err
+
+
+def test_config_that_is_not_utf8_exits_78(tmp_path, capsys):
+    p = tmp_path / "latin1.yaml"
+    p.write_bytes(b'detector: {backend: oracle}\nlink: {port: "/dev/\xff"}\n')
+    assert main(["config", "--check", str(p)]) == 78
+    err = capsys.readouterr().err
+    assert "not UTF-8" in err and "line 2" in err and "Traceback" not in err
+
+
+def test_alias_bomb_is_refused_at_once(tmp_path, capsys):
+    # 334 bytes that expand to 9**9 values: validation and its error message never ended.
+    lines = ["detector: {backend: oracle}", "a: &a [x,x,x,x,x,x,x,x,x]"]
+    lines += [f"{n}: &{n} [{','.join([f'*{p}'] * 9)}]" for p, n in zip("abcdefgh", "bcdefghi", strict=True)]
+    p = tmp_path / "bomb.yaml"
+    p.write_text("\n".join(lines) + "\n")
+    assert main(["config", "--check", str(p)]) == 78
+    err = capsys.readouterr().err
+    assert "refused" in err and "aliases" in err and len(err) < 500
+
+
+def test_error_message_quotes_a_huge_value_short():
+    # Shared references, as YAML aliases make them: 9**6 strings behind 55 lists.
+    value = ["x"] * 9
+    for _ in range(5):
+        value = [value] * 9
+    with pytest.raises(ConfigError) as err:
+        parse_config({"detector": {"backend": "oracle"}, "huge": value, "x" * 10_000: 1})
+    message = str(err.value)
+    assert "unknown key 'huge'" in message and "..." in message
+    assert len(message) < 1000
+
+
+def test_oversized_config_file_is_refused(tmp_path, capsys):
+    p = tmp_path / "big.yaml"
+    p.write_text("# padding\n" * 30_000)
+    assert main(["config", "--check", str(p)]) == 78
+    assert "bytes: not a config" in capsys.readouterr().err
+
+
+def test_nan_given_as_text_is_refused():
+    with pytest.raises(ConfigError, match="picking.secondary_k_mm"):
+        parse_config({"picking": {"secondary_k_mm": "nan"}})
+
+
+def test_envelope_corners_may_touch_nothing_else():
+    cfg = parse_config({"geometry": {"envelope_min_mm": [-1, -1, 0], "envelope_max_mm": [1, 1, 0.5]}})
+    assert cfg.geometry.envelope_max_mm == (1.0, 1.0, 0.5)
+    with pytest.raises(ConfigError, match="on y"):
+        parse_config({"geometry": {"envelope_min_mm": [0, 1, 0], "envelope_max_mm": [1, 1, 1]}})
+
+
+def test_config_and_picking_path_share_one_rigid_check():
+    from edge.config import GeometryConfig
+    from edge.picking.geometry import check_rigid
+
+    bad = ((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, -1, 0), (0, 0, 0, 1))   # a reflection: det -1
+    with pytest.raises(PickingError) as direct:
+        check_rigid(bad)
+    with pytest.raises(ValidationError) as via_config:
+        GeometryConfig(T_base_cam=bad)
+    assert str(direct.value) in str(via_config.value)
 
 
 def test_missing_file_exits_78(tmp_path, capsys):
