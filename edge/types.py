@@ -124,6 +124,7 @@ class PickStatus(str, enum.Enum):
     NO_VALID_DEPTH = "no_valid_depth"          # neither D nor D1 inside the depth window
     OUTSIDE_ENVELOPE = "outside_envelope"      # measured, but outside the work envelope
     ROI_TOO_SMALL = "roi_too_small"            # box too small to segment
+    BAD_INPUT = "bad_input"                    # the box itself is unusable (not finite)
 
 
 @dataclass(frozen=True, eq=False)

@@ -130,22 +130,26 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
 
     from edge.picking import geometry
     from edge.picking.pipeline import pick_one
+    from edge.picking.segmenter import kmeans_segmenter_for, segmenter_for
 
-    T = geometry.check_rigid(config.geometry.T_base_cam)
+    picking, geo = config.picking, config.geometry
+    T = geometry.check_rigid(geo.T_base_cam)
     # The reference is the paper's K-means path; with the stem map on (the default) the
     # lean K-means path is timed as well, so that its speed-up and its agreement with
     # the reference are still measured.
-    timed = {"lean": config}
-    if config.picking.stem_map is not None:
-        timed["kmeans"] = config.model_copy(update={"picking": config.picking.model_copy(update={"stem_map": None})})
-    kmeans_config = timed.get("kmeans", config)
+    timed = {"lean": segmenter_for(picking)}
+    if picking.stem_map is not None:
+        timed["kmeans"] = kmeans_segmenter_for(picking)
+    lean_kmeans = timed.get("kmeans", timed["lean"])
+    ref_segmenter = kmeans_segmenter_for(picking, segment_fn=reference_segment, thin_fn=reference_thin)
     ms: dict[str, list[float]] = {name: [] for name in timed}
     cpu: dict[str, list[float]] = {name: [] for name in timed}
     ref_ms, ref_cpu, same_k, ious = [], [], [], []
     steps: dict[str, list[float]] = {}
     for frame, box in tqdm(rois, file=sys.stderr, disable=not progress, desc="bench picking", unit="roi"):
-        for name, cfg in timed.items():
-            t, c, res = _time(lambda f=frame, b=box, cf=cfg: pick_one(f, b, 1.0, cf, T), repeat)
+        for name, seg in timed.items():
+            t, c, res = _time(lambda f=frame, b=box, sg=seg: pick_one(f, b, 1.0, picking, geo, T, segmenter=sg),
+                              repeat)
             ms[name].append(t)
             cpu[name].append(c)
             if name == "lean":
@@ -153,14 +157,12 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
                     steps.setdefault(step, []).append(v)
         if not reference:
             continue
-        t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, config, T, segment_fn=reference_segment,
-                                                        thin_fn=reference_thin), 1)
+        t, c, _ = _time(lambda f=frame, b=box: pick_one(f, b, 1.0, picking, geo, T, segmenter=ref_segmenter), 1)
         ref_ms.append(t)
         ref_cpu.append(c)
         # Untimed runs keeping the masks, to compare what the two K-means paths found.
-        lean = pick_one(frame, box, 1.0, kmeans_config, T, keep_images=True)
-        ref = pick_one(frame, box, 1.0, config, T, keep_images=True, segment_fn=reference_segment,
-                       thin_fn=reference_thin)
+        lean = pick_one(frame, box, 1.0, picking, geo, T, segmenter=lean_kmeans, keep_images=True)
+        ref = pick_one(frame, box, 1.0, picking, geo, T, segmenter=ref_segmenter, keep_images=True)
         same_k.append(lean.debug.get("k") == ref.debug.get("k"))
         iou = _iou(lean.debug.get("stem_mask"), ref.debug.get("stem_mask"))
         if iou is not None:
@@ -183,8 +185,8 @@ def bench(rois, config, *, repeat: int = 3, reference: bool = True, progress: bo
         "speedup_p50": ratio(pct(ref_ms, 50), pct(ms["lean"], 50)),
         "lean_cpu_ms_p50": pct(cpu["lean"], 50),
         "lean_cpu_ms_p95": pct(cpu["lean"], 95),
-        # Per step, from the last lean run of each ROI that reached a depth ("segment"
-        # is the stem map where it is on, and "select" then next to nothing).
+        # Per step, from the last lean run of each ROI that reached a depth ("mask" is
+        # the ROI and the stem's mask, by whichever segmenter the config chooses).
         "lean_steps_ms_p50": {name: pct(v, 50) for name, v in steps.items()},
         "reference_cpu_ms_p50": pct(ref_cpu, 50),
         "same_k_as_reference": round(float(np.mean(same_k)), 4) if same_k else None,

@@ -175,8 +175,8 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
         boxes = [s.box_xyxy_px for s in stems]
         if box_jitter > 0:
             boxes = [jitter_box(b, scene.frame.bgr.shape[:2], box_jitter, rng) for b in boxes]
-        dets = Detections.from_boxes(boxes)
-        for index, (truth, res) in enumerate(zip(stems, pick(scene.frame, dets, config), strict=True)):
+        results = pick(scene.frame, Detections.from_boxes(boxes), config.picking, config.geometry)
+        for index, (truth, res) in enumerate(zip(stems, results, strict=True)):
             n += 1
             status[res.status.value] += 1
             times.append(res.debug.get("t_ms", float("nan")))

@@ -87,6 +87,7 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
     from edge.picking.pipeline import pick_one
     from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, piece_inputs
     from edge.picking.segment import segment
+    from edge.picking.segmenter import KMeansSegmenter
     from edge.picking.stem import candidate_pieces
     from edge.sim.scene import SceneOptions
     from edge.types import PickStatus
@@ -97,46 +98,51 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
         iter_stems,
     )
 
-    T = geometry.check_rigid(config.geometry.T_base_cam)
+    picking, geo = config.picking, config.geometry
+    T = geometry.check_rigid(geo.T_base_cam)
     patches = np.zeros((count, candidates, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float16)
     scalars = np.zeros((count, candidates, N_SCALARS), np.float32)
     right = np.zeros((count, candidates), bool)
     used = np.zeros((count, candidates), bool)
     n = 0
 
+    class Candidate(KMeansSegmenter):
+        """One clustering per stem; the piece is the candidate set in ``choice`` (None: only the shortlist)."""
+
+        def __init__(self):
+            super().__init__(picking, segment_fn=self._segment_once)
+            self.seg = self.roi = self.cands = self.choice = None
+
+        def _segment_once(self, roi_bgr, **kwargs):
+            if self.seg is None:
+                self.seg = segment(roi_bgr, **kwargs)
+            return self.seg
+
+        def pick_piece(self, seg, roi):
+            if self.cands is None:
+                self.roi, self.cands = roi, candidate_pieces(seg, roi.box, roi.centre_row, roi.centre_col,
+                                                             top_n=candidates)
+            return self.choice
+
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc=desc, unit="stem")
     for scene, stems in iter_stems(count, seed, SceneOptions()):
         for truth in stems:
             bar.update(1)
-            shortlist = {}
-
-            def segment_once(roi, _held=shortlist, **kwargs):
-                # One clustering per stem, for the shortlist and for every candidate's run.
-                if "seg" not in _held:
-                    _held["seg"] = segment(roi, **kwargs)
-                return _held["seg"]
-
-            def shortlist_fn(seg, roi, depth_roi, box, v_c, u_c, _held=shortlist):
-                _held.update(roi=roi, depth_roi=depth_roi, box=box,
-                             cands=candidate_pieces(seg, box, v_c, u_c, top_n=candidates))
-                return None                                  # stop: only the shortlist is wanted
-
-            pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
-                     choose_fn=shortlist_fn)
-            cands = shortlist.get("cands")
+            cand = Candidate()
+            pick_one(scene.frame, truth.box_xyxy_px, 1.0, picking, geo, T, segmenter=cand)
+            cands = cand.cands
             if cands is None:
                 continue
             m = len(cands.score)
-            box, seg = shortlist["box"], shortlist["seg"]
-            x, s = piece_inputs(shortlist["roi"], shortlist["depth_roi"], box, cands.masks, cands.score,
-                                cands.layer, window_mm=config.picking.depth_window_mm)
+            roi, seg = cand.roi, cand.seg
+            x, s = piece_inputs(roi.bgr, roi.depth_mm, roi.box, cands.masks, cands.score, cands.layer,
+                                window_mm=picking.depth_window_mm)
             patches[n, :m], scalars[n, :m], used[n, :m] = x, s, True
             on_stem = np.zeros(m, bool)
             success = np.zeros(m, bool)
             for j in range(m):
-                choice = cands.choice(j, seg, box)
-                res = pick_one(scene.frame, truth.box_xyxy_px, 1.0, config, T, segment_fn=segment_once,
-                               choose_fn=lambda *_, c=choice: c)
+                cand.choice = cands.choice(j, seg, roi.box)
+                res = pick_one(scene.frame, truth.box_xyxy_px, 1.0, picking, geo, T, segmenter=cand)
                 if res.uv_px is None:
                     continue
                 on_stem[j] = _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX

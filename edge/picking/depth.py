@@ -20,9 +20,11 @@ the mean of |D1 - D| (section 3.3, Table 5: k = 215.68 mm) or its maximum (secti
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
+
+from edge.picking.point import principal_axis
 
 logger = logging.getLogger(__name__)
 
@@ -47,6 +49,7 @@ class DepthResult:
     d1_mm: float | None           # D1: statistic of the valid depths under the mask
     n_valid: int                  # how many mask pixels had a valid depth
     reason: str = ""
+    n_mask_px: int = 0            # pixels of the mask D1 was read from (valid or not)
 
 
 def valid_depths(depth_mm: np.ndarray, mask: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
@@ -275,6 +278,75 @@ def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm:
     near = np.asarray(near_mm, dtype=np.float64)
     return (not np.any(np.abs(near - d1) <= tol_mm)
             and int(np.count_nonzero(np.abs(near - d) <= tol_mm)) >= MIN_SUPPORT_PX)
+
+
+def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *,
+                direction: tuple[float, float], k_mm: float, window_mm: tuple[float, float],
+                d1_statistic: str = "mean", trim_mm: float = 2.0, d_behind_mm: float | None = None,
+                support_px: int | None = None, half_rows_px: int | None = None) -> DepthResult:
+    """The picking point's depth: D at ``(u, v)`` against D1 from the mask's depths (section 2.3.7).
+
+    Parameters
+    ----------
+    depth_roi_mm : (H, W) uint16
+        The ROI's aligned depth, 0 = invalid.
+    d1_mask : (H, W) bool
+        The pixels whose depths make D1 (the eroded stem mask in the paper).
+    u, v : int
+        The picking point, ROI column and row.
+    direction : (float, float)
+        The stem's unit direction at the point; the positions along the stem for
+        ``d1_statistic="surface"`` use it where fewer than three depths are valid.
+    k_mm, window_mm, d1_statistic, trim_mm, d_behind_mm
+        As :func:`secondary_extraction`.
+    support_px : int, optional
+        Half side of the square window around the point whose valid D1 depths are
+        the ``near_mm`` of :func:`secondary_extraction`; None leaves the check out.
+    half_rows_px : int, optional
+        Keep only the mask's rows within this many of the point; None keeps all.
+
+    Returns
+    -------
+    DepthResult
+        With ``n_mask_px``, the mask pixels D1 was read from.
+
+    Notes
+    -----
+    For "surface", each depth's position along the stem is its pixel's offset from
+    the point projected on the principal axis of the pixels used
+    (:func:`edge.picking.point.principal_axis`), so a stem leaning in the image is
+    followed along its own length.
+
+    Examples
+    --------
+    >>> d = np.zeros((5, 5), np.uint16); d[:, 2] = 600
+    >>> m = np.zeros((5, 5), bool); m[:, 2] = True
+    >>> r = point_depth(d, m, 2, 2, direction=(0.0, 1.0), k_mm=215.68, window_mm=(400, 1000))
+    >>> r.source, r.depth_mm, r.n_mask_px
+    ('D', 600.0, 5)
+    """
+    if half_rows_px is not None:
+        d1_mask = d1_mask.copy()
+        d1_mask[: max(v - half_rows_px, 0)] = False
+        d1_mask[v + half_rows_px + 1:] = False
+    lo, hi = window_mm
+    rows, cols = np.nonzero(d1_mask)
+    z = depth_roi_mm[rows, cols]
+    ok = (z >= lo) & (z <= hi)
+    n1 = z[ok].astype(np.float32)
+    rows_n1, cols_n1 = rows[ok], cols[ok]
+    s_px = None
+    if d1_statistic == "surface" and n1.size:
+        du_px, dv_px = cols_n1 - u, rows_n1 - v
+        tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
+        s_px = du_px * tx + dv_px * ty
+    near_mm = None
+    if support_px is not None:
+        near_mm = n1[(np.abs(rows_n1 - v) <= support_px) & (np.abs(cols_n1 - u) <= support_px)]
+    res = secondary_extraction(float(depth_roi_mm[v, u]), n1, k_mm=k_mm, window_mm=window_mm,
+                               d1_statistic=d1_statistic, s_px=s_px, trim_mm=trim_mm,
+                               d_behind_mm=d_behind_mm, near_mm=near_mm)
+    return replace(res, n_mask_px=int(rows.size))
 
 
 def calibrate_k(d_mm, d1_mm, *, rule: str = "mean") -> dict[str, float]:

@@ -28,6 +28,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from edge.artefacts import card_path, open_onnx_session, sha256_of, shipped_artefact
 from edge.errors import ModelError
 
 PATCH_PX = 24
@@ -92,14 +93,18 @@ def box_channels(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, 
     return np.concatenate([box_colour(roi_bgr, box), box_depth(depth_roi_mm[r0:r1, c0:c1], window_mm)])
 
 
-def model_path(setting: str | None, shipped_name: str) -> Path | None:
-    """The model file a setting names: "shipped" (``models/<shipped_name>``), a path, or None (off)."""
+def model_path(setting: str | None, shipped_name: str, *, make_hint: str) -> Path | None:
+    """The model file a setting names: "shipped" (``models/<shipped_name>``), a path, or None (off).
+
+    Raises
+    ------
+    ModelError
+        "shipped" and the shipped file is not there; ``make_hint`` says what to do.
+    """
     if setting is None:
         return None
     if setting == "shipped":
-        from edge.detect.shipped import shipped_model_path
-
-        return shipped_model_path(shipped_name)
+        return shipped_artefact(shipped_name, how_to_make=make_hint)
     return Path(setting)
 
 
@@ -126,8 +131,6 @@ def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, featur
         card, the card's features are not this code's, or the graph's inputs are not
         ``input_names``.
     """
-    from edge.detect.card import card_path, sha256_of
-
     if not path.is_file():
         raise ModelError(f"{what} {path} does not exist ({make_hint})")
     cpath = card_path(path)
@@ -142,16 +145,7 @@ def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, featur
     if card.features_version != features_version or card.patch_px != PATCH_PX:
         raise ModelError(f"{what} {path} was trained on features v{card.features_version} at {card.patch_px} px; "
                          f"this code makes v{features_version} at {PATCH_PX} px ({make_hint})")
-    import onnxruntime as ort
-
-    opts = ort.SessionOptions()
-    opts.intra_op_num_threads = 1
-    opts.inter_op_num_threads = 1
-    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
-    try:
-        session = ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
-    except Exception as e:   # ORT raises its own exception types for bad graphs
-        raise ModelError(f"{what} {path} cannot be loaded by ONNX Runtime: {e}") from None
+    session = open_onnx_session(path, what=what)
     names = [i.name for i in session.get_inputs()]
     if names != input_names:
         raise ModelError(f"{what} {path} has inputs {names}, expected {input_names}")

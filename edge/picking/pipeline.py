@@ -1,40 +1,24 @@
 """The picking path end to end: detections in, one PickResult per detection out.
 
-For each box (paper sections 2.3.4 to 2.3.7): crop the ROI, cluster its colours,
-choose the stem's piece (or, by default, take the stem's mask from the learned stem
-map), erode it (Eq. 2), thin it (Zhang-Suen) and prune its
-spurs, read the picking point off the skeleton at the box's centre line, get its
-depth by secondary extraction, deproject with the colour intrinsics, optionally
-move the point to the stem's axis, transform it into the robot base frame and
-check the work envelope. Every detection gets a status and a reason; a result is
-OK only with a measured depth and a point inside the envelope.
+For each box, the paper's steps (sections 2.3.4 to 2.3.7), one function each:
 
-Where the defaults depart from the paper (each is one setting away, and
-``tomato-edge eval picking`` measures both):
+1. crop the ROI around the box (:mod:`edge.picking.roi`);
+2. make the stem's mask, by the segmenter the settings choose
+   (:mod:`edge.picking.segmenter`: the learned stem map by default, or the paper's
+   K-means and a choice of the stem's piece);
+3. erode it (Eq. 2) and thin it (Zhang-Suen) with its spurs pruned
+   (:mod:`edge.picking.morphology`);
+4. read the picking point off the skeleton at the box's centre line
+   (:mod:`edge.picking.point`);
+5. get its depth by secondary extraction (:mod:`edge.picking.depth`);
+6. deproject it with the colour intrinsics, optionally move it to the stem's axis
+   (:mod:`edge.picking.geometry`);
+7. transform it into the robot base frame and check the work envelope.
 
-* the stem's mask comes from a small learned stem map of the box's colour and depth
-  (``stem_map``; see :mod:`edge.picking.stem_map`), not from K-means: colour alone
-  cannot tell the stem from the vine and leaves of its own green. With
-  ``stem_map: null`` the paper's K-means segmentation runs, and:
-* the stem's piece is chosen among the pieces of every k: a small learned model
-  scores the best of them by shape (``stem_ranker``; see :mod:`edge.picking.ranker`),
-  or, with the model off, the best shape score wins and the clusterings of the
-  other k are searched when the silhouette's k has no stem-like piece
-  (``stem_search_k``; see :mod:`edge.picking.stem`);
-* the skeleton comes from the stem's piece itself, not from its eroded mask
-  (``thin_eroded``): stems are 1 to 8 px wide, and a 3x3 erosion breaks most of them;
-* D1 is read from the stem's whole piece, un-eroded, and fitted as a line along the
-  stem with the depths seen through it trimmed away (``d1_source``, ``d1_statistic``),
-  and a D lying more than ``d_behind_mm`` behind D1 is taken as seen through: the
-  paper's mean of the whole mask mixes the stem with the background that thin stems
-  let through, and its k of 215.68 mm only catches a background that far behind;
-  unless the depths near the point back D and not D1 (``d1_support_px``), which
-  happens where a nearer leaf in the piece pulls D1 forward;
-* the point is moved from the stem's surface to its axis (``surface_to_axis``).
-
-Paper-literal settings: ``stem_map: null, stem_ranker: null, thin_eroded: true,
-stem_search_k: false, d1_source: eroded, d1_statistic: mean, d_behind_mm: null,
-d1_support_px: null, surface_to_axis: false``.
+Every detection gets a status and a reason; a result is OK only with a measured
+depth and a point inside the envelope. Where the defaults depart from the paper,
+:mod:`edge.picking.settings` says so, and :meth:`PickingConfig.paper_literal
+<edge.picking.settings.PickingConfig.paper_literal>` gives the paper's own settings.
 """
 
 from __future__ import annotations
@@ -42,28 +26,35 @@ from __future__ import annotations
 import logging
 import math
 import time
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from edge.errors import PickingError
 from edge.picking import debug as debug_io
-from edge.picking import depth as depth_mod
-from edge.picking import geometry, morphology
-from edge.picking.point import (
-    main_branch,
-    pick_point,
-    principal_axis,
-    stem_direction,
-    stem_width_px,
+from edge.picking import morphology
+from edge.picking.depth import point_depth
+from edge.picking.geometry import (
+    check_rigid,
+    deproject,
+    in_envelope,
+    radius_from_width,
+    surface_to_axis,
+    to_base,
 )
-from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, choose_stem, load_ranker
-from edge.picking.roi import box_in_roi, crop_bounds
-from edge.picking.segment import segment
+from edge.picking.point import PickPoint, main_branch, pick_point, stem_direction, stem_width_px
+from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, load_ranker
+from edge.picking.roi import Roi, crop_roi
 from edge.picking.segment import warm_up as _warm_up_colour
-from edge.picking.stem import select_stem
+from edge.picking.segmenter import Segmenter, segmenter_for
 from edge.picking.stem_map import IN_CHANNELS as MAP_IN_CHANNELS
-from edge.picking.stem_map import choose_stem_by_map, load_stem_map
+from edge.picking.stem_map import load_stem_map
 from edge.types import Detections, Frame, PickResult, PickStatus
+
+if TYPE_CHECKING:
+    from edge.config import GeometryConfig
+    from edge.picking.settings import PickingConfig
 
 logger = logging.getLogger(__name__)
 
@@ -72,8 +63,46 @@ def _fail(status: PickStatus, box, score: float, reason: str, dbg: dict, **kw) -
     return PickResult(status=status, box_xyxy_px=box, score=score, reason=reason, debug=dbg, **kw)
 
 
-def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.ndarray,
-             *, keep_images: bool = False, segment_fn=None, thin_fn=None, choose_fn=None) -> PickResult:
+@dataclass(frozen=True)
+class _Thinned:
+    """The cleaned stem of step 3 and the point of step 4, in ROI pixels."""
+
+    eroded: np.ndarray | None
+    skeleton: np.ndarray
+    main: np.ndarray
+    point: PickPoint | None
+    erosion_skipped: bool
+
+
+def _thin_and_point(mask: np.ndarray, roi: Roi, picking: PickingConfig, thin_fn, keep_images: bool) -> _Thinned:
+    """Steps 3 and 4: erosion (Eq. 2), thinning and pruning, then the point on the centre line.
+
+    The paper thins the eroded mask; stems here are 1 to 8 px wide and even the
+    smallest kernel breaks many of them, so by default the skeleton comes from the
+    stem's own mask and the erosion only decides which pixels feed D1
+    (``thin_eroded`` restores the paper, falling back to the un-eroded mask where
+    the erosion leaves less than a 3-pixel branch). With neither use configured the
+    erosion is made only for the debug figures.
+    """
+    need_eroded = picking.thin_eroded or picking.d1_source == "eroded" or keep_images
+    eroded = morphology.erode(mask, kernel_px=picking.erode_kernel_px) if need_eroded else None
+    point = None
+    if picking.thin_eroded:
+        skeleton = morphology.skeletonize(eroded, method=picking.thin_method, prune_px=picking.prune_spur_px,
+                                          thin_fn=thin_fn)
+        main = main_branch(skeleton)
+        point = pick_point(skeleton, roi.centre_row, roi.centre_col, main=main)
+    skipped = point is None or point.branch_px < 3
+    if skipped:
+        skeleton = morphology.skeletonize(mask, method=picking.thin_method, prune_px=picking.prune_spur_px,
+                                          thin_fn=thin_fn)
+        main = main_branch(skeleton)
+        point = pick_point(skeleton, roi.centre_row, roi.centre_col, main=main)
+    return _Thinned(eroded, skeleton, main, point, skipped and picking.thin_eroded)
+
+
+def pick_one(frame: Frame, box_xyxy_px, score: float, picking: PickingConfig, geometry: GeometryConfig,
+             T_base_cam: np.ndarray, *, segmenter: Segmenter | None = None, keep_images: bool = False) -> PickResult:
     """Run the picking path on one detection box.
 
     Parameters
@@ -83,171 +112,94 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
         The box, full-image pixels, ``x2``/``y2`` exclusive.
     score : float
         The detector's score, passed through.
-    config : AppConfig
-        ``config.picking`` and ``config.geometry`` are used.
+    picking : PickingConfig
+    geometry : GeometryConfig
+        Its work envelope is used; the transform comes checked as ``T_base_cam``.
     T_base_cam : (4, 4) float64
-        Checked camera-to-base transform.
+        Checked camera-to-base transform (:func:`edge.picking.geometry.check_rigid`).
+    segmenter : Segmenter, optional
+        Makes the stem's mask; by default the one ``picking`` asks for
+        (:func:`edge.picking.segmenter.segmenter_for`). :func:`pick` builds it once
+        per frame.
     keep_images : bool
         Keep the intermediate images in ``result.debug`` (for the debug figures).
-    segment_fn, thin_fn : callable, optional
-        Replace :func:`edge.picking.segment.segment` and the Zhang-Suen thinning; the
-        benchmark's reference path (scikit-learn, skimage) goes in here.
-    choose_fn : callable, optional
-        Replaces the choice of the stem's piece: called as ``choose_fn(seg, roi,
-        depth_roi, box_roi, centre_row, centre_col)``, it returns a StemChoice or
-        None. The stem ranker's training runs the rest of the path on each candidate
-        through it.
 
     Returns
     -------
     PickResult
     """
     t_start = time.perf_counter()
-    pc = config.picking
     box = tuple(float(b) for b in box_xyxy_px)
     dbg: dict = {}
     if not all(math.isfinite(b) for b in box):
-        return _fail(PickStatus.ROI_TOO_SMALL, box, score, "box is not finite", dbg)
-    h_img, w_img = frame.bgr.shape[:2]
-    c0, r0, c1, r1 = crop_bounds(box, (h_img, w_img), margin_px=pc.roi_margin_px)
-    if c1 - c0 < pc.min_roi_px or r1 - r0 < pc.min_roi_px:
-        return _fail(PickStatus.ROI_TOO_SMALL, box, score,
-                     f"ROI {c1 - c0}x{r1 - r0} px after clipping is below min_roi_px={pc.min_roi_px}", dbg)
-    roi = frame.bgr[r0:r1, c0:c1]
-    depth_roi = frame.depth_mm[r0:r1, c0:c1]
-    box_roi, v_c, u_c = box_in_roi(box, (c0, r0, c1, r1))
+        return _fail(PickStatus.BAD_INPUT, box, score, "box is not finite", dbg)
+    # Step 1 (section 2.3.4): the ROI.
+    roi = crop_roi(frame.bgr, frame.depth_mm, box, margin_px=picking.roi_margin_px)
+    if roi.width < picking.min_roi_px or roi.height < picking.min_roi_px:
+        return _fail(PickStatus.ROI_TOO_SMALL, box, score, f"ROI {roi.width}x{roi.height} px after clipping "
+                     f"is below min_roi_px={picking.min_roi_px}", dbg)
 
-    # Step 2: the stem's mask. By default from the learned stem map (beyond the paper);
-    # else, as the paper does, by K-means segmentation (section 2.3.5) and the choice
-    # of the stem's piece. A caller replacing the segmentation or the choice (the
-    # benchmark's reference path, the ranker's training) gets the K-means path.
-    stem_map = load_stem_map(pc.stem_map) if segment_fn is None and choose_fn is None else None
-    if stem_map is not None:
-        in_box = roi[box_roi[1]:box_roi[3], box_roi[0]:box_roi[2]]
-        if np.all(in_box == in_box[:1, :1]):
-            # Nothing in the box to see a stem by; the map would give its prior alone.
-            return _fail(PickStatus.NO_STEM_PIXELS, box, score, "the ROI has a single colour", dbg)
-        choice, prob_box = choose_stem_by_map(roi, depth_roi, box_roi, v_c, stem_map, window_mm=pc.depth_window_mm,
-                                              threshold=pc.stem_map_threshold)
-        t_segment = time.perf_counter()
-        dbg.update(k=None, segmenter="stem_map")
-        if keep_images:
-            labels = np.zeros(roi.shape[:2], np.int32)
-            b0, b1, b2, b3 = box_roi
-            labels[b1:b3, b0:b2] = 1 + (prob_box >= pc.stem_map_threshold)
-            dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=labels, box_roi=box_roi, centre_roi=(u_c, v_c))
-        if choice is None:
-            return _fail(PickStatus.NO_STEM_PIXELS, box, score,
-                         f"no pixel of the stem map reaches stem_map_threshold={pc.stem_map_threshold}", dbg)
-    else:
-        seg = (segment_fn or segment)(roi, space=pc.feature_space, k_min=pc.k_min, k_max=pc.k_max,
-                                      n_init=pc.n_init, sample_px=pc.sample_px, max_iter=pc.max_iter, seed=pc.seed)
-        t_segment = time.perf_counter()
-        dbg.update(k=seg.clustering.k, silhouettes=seg.clustering.silhouettes.tolist(), segmenter="kmeans")
-        if choose_fn is not None:
-            choice = choose_fn(seg, roi, depth_roi, box_roi, v_c, u_c)
-        elif (ranker := load_ranker(pc.stem_ranker)) is not None:
-            choice = choose_stem(seg, roi, depth_roi, box_roi, v_c, u_c, ranker, window_mm=pc.depth_window_mm)
-        else:
-            choice = select_stem(seg, box_roi, v_c, u_c,
-                                 min_score=pc.stem_min_score if pc.stem_search_k else -np.inf)
-        if keep_images:
-            dbg.update(roi_xyxy=(c0, r0, c1, r1), labels=seg.labels, box_roi=box_roi, centre_roi=(u_c, v_c))
-        if choice is None:
-            reason = ("the ROI has a single colour" if seg.clustering.k < 2
-                      else "no cluster has a piece inside the box")
-            return _fail(PickStatus.NO_STEM_PIXELS, box, score, reason, dbg)
-    t_select = time.perf_counter()
+    # Step 2 (section 2.3.5): the stem's mask.
+    segmenter = segmenter if segmenter is not None else segmenter_for(picking)
+    seg = segmenter.choose(roi, keep_images=keep_images)
+    t_mask = time.perf_counter()
+    dbg.update(seg.trace)
+    if keep_images:
+        dbg.update(roi_xyxy=roi.bounds, labels=seg.labels, box_roi=roi.box, centre_roi=(roi.centre_col, roi.centre_row))
+    choice = seg.choice
+    if choice is None:
+        return _fail(PickStatus.NO_STEM_PIXELS, box, score, seg.reason, dbg)
     dbg.update(stem_k=choice.k, stem_score=round(choice.score, 4), k_fallback=choice.k_fallback)
 
-    # Step 3: erosion (Eq. 2), thinning and pruning (section 2.3.5). The paper thins
-    # the eroded mask; stems here are 1 to 8 px wide and even the smallest kernel
-    # breaks many of them, so by default the skeleton comes from the stem's own mask
-    # and the erosion decides which pixels feed D1 (thin_eroded restores the paper).
-    # The erosion's only uses are the paper's thinning input and its D1 pixels; with
-    # neither configured it is made only for the debug figures.
-    need_eroded = pc.thin_eroded or pc.d1_source == "eroded" or keep_images
-    eroded = morphology.erode(choice.mask, kernel_px=pc.erode_kernel_px) if need_eroded else None
-    point = None
-    if pc.thin_eroded:
-        skeleton = morphology.skeletonize(eroded, method=pc.thin_method, prune_px=pc.prune_spur_px,
-                                           thin_fn=thin_fn)
-        main = main_branch(skeleton)
-        point = pick_point(skeleton, v_c, u_c, main=main)
-    erosion_skipped = point is None or point.branch_px < 3
-    if erosion_skipped:
-        skeleton = morphology.skeletonize(choice.mask, method=pc.thin_method, prune_px=pc.prune_spur_px,
-                                           thin_fn=thin_fn)
-        main = main_branch(skeleton)
-        point = pick_point(skeleton, v_c, u_c, main=main)
-    dbg["erosion_skipped"] = erosion_skipped and pc.thin_eroded
+    # Steps 3 and 4 (sections 2.3.5, 2.3.6): erosion, thinning, pruning; the point.
+    th = _thin_and_point(choice.mask, roi, picking, segmenter.thin_fn, keep_images)
+    dbg["erosion_skipped"] = th.erosion_skipped
     if keep_images:
-        dbg.update(stem_mask=choice.mask, eroded=eroded, skeleton=skeleton)
+        dbg.update(stem_mask=choice.mask, eroded=th.eroded, skeleton=th.skeleton)
+    point = th.point
     if point is None:
         return _fail(PickStatus.NO_SKELETON, box, score, "nothing left of the stem after erosion and thinning", dbg)
-    u_px, v_px = c0 + point.u, r0 + point.v
+    c0, r0 = roi.bounds[:2]
+    uv_px = (float(c0 + point.u), float(r0 + point.v))
     t_thin = time.perf_counter()
     dbg.update(rule=point.rule)
 
-    # Step 5: depth by secondary extraction (section 2.3.7): D at the point, D1 from
-    # the valid depths under the eroded mask (the paper), the centre line or the
-    # stem's whole piece (the centre line where the choice is empty), optionally
-    # only near the point.
-    d1_mask = {"eroded": eroded, "centre_line": main, "stem_mask": choice.mask}[pc.d1_source]
+    # Step 5 (section 2.3.7): depth by secondary extraction. D1 from the eroded mask
+    # (the paper), the centre line or the stem's whole piece; the centre line where
+    # the chosen pixels are empty.
+    d1_mask = {"eroded": th.eroded, "centre_line": th.main, "stem_mask": choice.mask}[picking.d1_source]
     if not d1_mask.any():
-        d1_mask = main
-    if pc.d1_half_rows_px is not None:
-        d1_mask = d1_mask.copy()
-        d1_mask[: max(point.v - pc.d1_half_rows_px, 0)] = False
-        d1_mask[point.v + pc.d1_half_rows_px + 1:] = False
-    lo, hi = pc.depth_window_mm
-    rows, cols = np.nonzero(d1_mask)
-    z = depth_roi[rows, cols]
-    ok = (z >= lo) & (z <= hi)
-    n1 = z[ok].astype(np.float32)
-    rows_n1, cols_n1 = rows[ok], cols[ok]
-    direction = stem_direction(skeleton, point.u, point.v)
-    s_px = None
-    if pc.d1_statistic == "surface" and n1.size:
-        # Position along the stem: projection on the principal axis of the pixels used.
-        du_px, dv_px = cols_n1 - point.u, rows_n1 - point.v
-        tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
-        s_px = du_px * tx + dv_px * ty
-    d_raw = float(depth_roi[point.v, point.u])
-    near_mm = None
-    if pc.d1_support_px is not None:
-        w = pc.d1_support_px
-        near_mm = n1[(np.abs(rows_n1 - point.v) <= w) & (np.abs(cols_n1 - point.u) <= w)]
-    dres = depth_mod.secondary_extraction(d_raw, n1, k_mm=pc.secondary_k_mm, window_mm=pc.depth_window_mm,
-                                          d1_statistic=pc.d1_statistic, s_px=s_px, trim_mm=pc.d1_trim_mm,
-                                          d_behind_mm=pc.d_behind_mm, near_mm=near_mm)
-    dbg.update(D_mm=dres.d_mm, D1_mm=dres.d1_mm, n_valid=dres.n_valid, d1_px=int(rows.size))
+        d1_mask = th.main
+    direction = stem_direction(th.skeleton, point.u, point.v)
+    dres = point_depth(roi.depth_mm, d1_mask, point.u, point.v, direction=direction, k_mm=picking.secondary_k_mm,
+                       window_mm=picking.depth_window_mm, d1_statistic=picking.d1_statistic,
+                       trim_mm=picking.d1_trim_mm, d_behind_mm=picking.d_behind_mm,
+                       support_px=picking.d1_support_px, half_rows_px=picking.d1_half_rows_px)
+    dbg.update(D_mm=dres.d_mm, D1_mm=dres.d1_mm, n_valid=dres.n_valid, d1_px=dres.n_mask_px)
     if dres.depth_mm is None:
-        return _fail(PickStatus.NO_VALID_DEPTH, box, score, dres.reason, dbg,
-                     uv_px=(float(u_px), float(v_px)), rule=point.rule)
+        return _fail(PickStatus.NO_VALID_DEPTH, box, score, dres.reason, dbg, uv_px=uv_px, rule=point.rule)
 
-    # Step 6: 3-D point (colour intrinsics, distortion included), axis, base frame.
-    xyz_cam = geometry.deproject(frame.intrinsics, u_px, v_px, dres.depth_mm)
-    if pc.surface_to_axis:
-        width = stem_width_px(choice.mask, skeleton, point.u, point.v, direction=direction)
-        radius = geometry.radius_from_width(width, dres.depth_mm, frame.intrinsics.fx_px)
-        if pc.stem_radius_mm is not None:
+    # Step 6: the 3-D point (colour intrinsics, distortion included), on the stem's axis.
+    xyz_cam = deproject(frame.intrinsics, uv_px[0], uv_px[1], dres.depth_mm)
+    if picking.surface_to_axis:
+        width = stem_width_px(choice.mask, th.skeleton, point.u, point.v, direction=direction)
+        radius = radius_from_width(width, dres.depth_mm, frame.intrinsics.fx_px)
+        if picking.stem_radius_mm is not None:
             # The mask's edge is uncertain by about a pixel (blur, JPEG, clustering), a
             # millimetre of width at working range: keep the estimate to what stems are.
-            radius = float(np.clip(radius, *pc.stem_radius_mm))
-        xyz_cam = geometry.surface_to_axis(xyz_cam, radius)
+            radius = float(np.clip(radius, *picking.stem_radius_mm))
+        xyz_cam = surface_to_axis(xyz_cam, radius)
         dbg.update(width_px=round(width, 3), radius_mm=round(radius, 3))
-    xyz_base = geometry.to_base(T_base_cam, xyz_cam)
+
+    # Step 7: the robot base frame and the work envelope.
+    base = tuple(float(x) for x in to_base(T_base_cam, xyz_cam))
     cam = tuple(float(x) for x in xyz_cam)
-    base = tuple(float(x) for x in xyz_base)
-    common = dict(uv_px=(float(u_px), float(v_px)), depth_mm=float(dres.depth_mm), depth_source=dres.source,
-                  rule=point.rule)
-    geo = config.geometry
+    common = dict(uv_px=uv_px, depth_mm=float(dres.depth_mm), depth_source=dres.source, rule=point.rule)
     t_end = time.perf_counter()
-    # Where the time goes, for `tomato-edge bench picking` (perf_counter costs ~0.1 us).
-    dbg["t_steps_ms"] = {"segment": (t_segment - t_start) * 1e3, "select": (t_select - t_segment) * 1e3,
-                         "thin_point": (t_thin - t_select) * 1e3, "depth_geometry": (t_end - t_thin) * 1e3}
-    if not geometry.in_envelope(base, geo.envelope_min_mm, geo.envelope_max_mm):
+    # Where the time goes, for `tomato-edge bench picking`.
+    dbg["t_steps_ms"] = {"mask": (t_mask - t_start) * 1e3, "thin_point": (t_thin - t_mask) * 1e3,
+                         "depth_geometry": (t_end - t_thin) * 1e3}
+    if not in_envelope(base, geometry.envelope_min_mm, geometry.envelope_max_mm):
         return _fail(PickStatus.OUTSIDE_ENVELOPE, box, score,
                      f"point {tuple(round(x, 1) for x in base)} mm is outside the work envelope", dbg, **common)
     return PickResult(status=PickStatus.OK, box_xyxy_px=box, score=score, xyz_cam_mm=cam, xyz_base_mm=base,
@@ -257,8 +209,8 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, config, T_base_cam: np.nda
 def warm_up(space: str = "lab", *, stem_ranker: str | None = None, stem_map: str | None = None) -> None:
     """Do the first ROI's one-off work at start-up, so the first stem does not pay it.
 
-    OpenCV builds its colour-conversion tables on the first call (67 ms here, against
-    0.05 ms later); the stem map and the stem ranker named by ``stem_map`` and
+    OpenCV builds its colour-conversion tables on the first call, tens of times
+    the cost of any later one; the stem map and the stem ranker named by ``stem_map`` and
     ``stem_ranker`` (``picking`` settings) are loaded, checked against their cards
     and run once. A missing or corrupt model raises :class:`edge.errors.ModelError`
     here rather than on the first frame.
@@ -273,7 +225,7 @@ def warm_up(space: str = "lab", *, stem_ranker: str | None = None, stem_map: str
                       np.zeros((1, N_SCALARS), np.float32))
 
 
-def pick(frame: Frame, detections: Detections, config) -> list[PickResult]:
+def pick(frame: Frame, detections: Detections, picking: PickingConfig, geometry: GeometryConfig) -> list[PickResult]:
     """The picking path for every detection of a frame.
 
     Parameters
@@ -282,8 +234,10 @@ def pick(frame: Frame, detections: Detections, config) -> list[PickResult]:
         Colour and aligned depth.
     detections : Detections
         Boxes in full-image pixels.
-    config : AppConfig
-        The appliance config; ``config.picking`` and ``config.geometry`` are used.
+    picking : PickingConfig
+        The ``picking`` settings; the segmenter they ask for is built once per call.
+    geometry : GeometryConfig
+        Hand-eye transform and work envelope.
 
     Returns
     -------
@@ -294,18 +248,21 @@ def pick(frame: Frame, detections: Detections, config) -> list[PickResult]:
     ------
     PickingError
         If the inputs are of the wrong type or ``T_base_cam`` is not rigid.
+    ModelError
+        The stem map or ranker the settings name cannot be loaded.
     """
     if not isinstance(frame, Frame):
         raise PickingError(f"frame must be an edge.types.Frame, got {type(frame).__name__}")
     if not isinstance(detections, Detections):
         raise PickingError(f"detections must be edge.types.Detections, got {type(detections).__name__}")
-    T = geometry.check_rigid(config.geometry.T_base_cam)
-    debug_dir = config.picking.debug_dir
+    T = check_rigid(geometry.T_base_cam)
+    segmenter = segmenter_for(picking)
+    debug_dir = picking.debug_dir
     results = []
     for i in range(len(detections)):
         t0 = time.perf_counter()
-        res = pick_one(frame, detections.xyxy_px[i], float(detections.score[i]), config, T,
-                       keep_images=debug_dir is not None)
+        res = pick_one(frame, detections.xyxy_px[i], float(detections.score[i]), picking, geometry, T,
+                       segmenter=segmenter, keep_images=debug_dir is not None)
         res.debug["t_ms"] = round((time.perf_counter() - t0) * 1e3, 3)
         if debug_dir is not None:
             debug_io.write_figures(debug_dir, frame, i, res)

@@ -3,12 +3,11 @@
 It runs on the K-means path, with ``picking.stem_map: null``; by default the stem's
 mask comes from the stem map of :mod:`edge.picking.stem_map` instead.
 
-The shape score S of :mod:`edge.picking.stem` puts the stem's piece first for about
-nine stems in ten; for nearly all the rest it is among the six best pieces, behind a
-vine or a leaf edge of the same colour and a similar shape. Hand-made features did
-not tell these apart (see the notes in :mod:`edge.picking.stem`), so a small CNN
-looks at each of the ``top_n`` best pieces and scores it. Its input, per piece, is
-the box resampled to ``PATCH_PX`` square:
+The shape score S of :mod:`edge.picking.stem` puts the stem's piece first for most
+stems; for nearly all the rest it is among the few best pieces, behind a vine or a
+leaf edge of the same colour and a similar shape, which hand-made features do not
+tell apart. So a small CNN looks at each of the ``top_n`` best pieces and scores
+it. Its input, per piece, is the box resampled to ``PATCH_PX`` square:
 
 * channels 0-2: the box's CIE L*a*b*, less the box's mean, divided by ``LAB_SCALE``
   (so the model sees colour differences within the box, not absolute colour);
@@ -17,39 +16,18 @@ the box resampled to ``PATCH_PX`` square:
   is retrained when the window changes; area-averaged);
 * channel 5: the valid depth less the box's median valid depth, divided by
   ``DEPTH_SCALE_MM`` and clipped to +-``DEPTH_CLIP`` (0 where invalid; area-averaged),
-  so the model sees what is in front of what, not how far the plant is;
+  so the model sees what is in front of what, not how far the plant is: the stem is
+  in front of the background, its neighbours of the same colour often are not, and
+  even a stem whose own depth is lost shows as a gap in it;
 * and three numbers: S, the piece's rank by S divided by ``RANK_SCALE``, and its k
   less ``k_min`` divided by ``LAYER_SCALE``.
 
 The highest-scoring piece is the stem.
 
-Depth was added in features version 2. On the same training and validation stems
-(8000 from seed 40000, 1200 from seed 60000) and the same 16-channel network, the
-model's piece was right for 0.905 of the validation stems with the two depth
-channels, against 0.875 with colour and mask alone (and 0.864 for S alone): the
-stem is in front of the background and its neighbours of the same colour often are
-not, and even a stem whose own depth is lost shows as a gap in it. Twice the
-training stems (16000) gave 0.907, a network 32 channels wide 0.899.
-
-The shipped model (features version 2, 16000 training stems) on 600 synthetic
-stems each from seeds 10000 and 30000 (``tomato-edge eval picking``): pick_success
-0.892 and 0.888, against 0.840 and 0.847 with the ranker off; the point on the stem
-for 0.923 and 0.932 (0.877, 0.892 off); depth_within_2_5mm 0.852 and 0.817 (0.824,
-0.812 off). The version-1 model (colour and mask alone, 8000 stems, before the
-depth support check of :func:`edge.picking.depth.secondary_extraction`) gave 0.848
-and 0.860. The ranker costs 0.6 to 0.8 ms per ROI: the choice of the piece took 1.05 to
-1.35 ms against 0.44 to 0.54 ms without it (``bench picking --lean-only``,
-alternating runs). Trained to find the piece whose point is on the stem (rather
-than the piece whose result counts in pick_success), a version-1 model gave the
-same pick_success and less depth agreement; one 24 channels wide was as accurate
-and 0.2 ms slower.
-
-The model is trained on synthetic scenes by
-``tomato-edge model train-ranker`` and ships as ``models/stem_ranker.onnx`` with a
-card; it runs in ONNX Runtime (a core dependency, the detector's runtime) on one
-thread. It is the one step of the path that is not NumPy and OpenCV, and the one
-that is learned: ``picking.stem_ranker: null`` turns it off and restores the S rule
-with its search over k.
+The model is trained on synthetic scenes by ``tomato-edge model train-ranker`` and
+ships as ``models/stem_ranker.onnx`` with a card; it runs in ONNX Runtime (a core
+dependency, the detector's runtime) on one thread. ``picking.stem_ranker: null``
+turns it off and restores the S rule with its search over k.
 """
 
 from __future__ import annotations
@@ -84,6 +62,7 @@ IN_CHANNELS = 6           # Lab (3), mask, depth valid, relative depth
 N_SCALARS = 3
 SHIPPED_RANKER = "stem_ranker.onnx"
 FEATURES_VERSION = 2      # bump when piece_inputs changes: older models are refused
+MAKE_HINT = "make one with `tomato-edge model train-ranker`, or set picking.stem_ranker: null"
 
 
 class RankerCard(LearnedCard):
@@ -154,7 +133,7 @@ class StemRanker:
         self.card, self.session = open_checked(
             self.path, RankerCard, what="stem ranker", features_version=FEATURES_VERSION,
             input_names=["patches", "scalars"],
-            make_hint="make one with `tomato-edge model train-ranker`, or set picking.stem_ranker: null")
+            make_hint=MAKE_HINT)
         self.top_n = self.card.top_n
 
     def scores(self, patches: np.ndarray, scalars: np.ndarray) -> np.ndarray:
@@ -173,7 +152,7 @@ class StemRanker:
 
 def ranker_path(setting: str | None) -> Path | None:
     """The model file a ``picking.stem_ranker`` setting names: "shipped", a path, or None (off)."""
-    return model_path(setting, SHIPPED_RANKER)
+    return model_path(setting, SHIPPED_RANKER, make_hint=MAKE_HINT)
 
 
 @functools.lru_cache(maxsize=8)
@@ -181,7 +160,7 @@ def load_ranker(setting: str | None) -> StemRanker | None:
     """The ranker a ``picking.stem_ranker`` setting names, loaded once per process (None: off).
 
     Called once per ROI, so the setting's answer is kept too: resolving "shipped"
-    through the installed package alone cost 0.04 ms.
+    goes through the installed package's resources.
     """
     path = ranker_path(setting)
     return None if path is None else StemRanker(path.resolve())

@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import logging
 import math
+from dataclasses import dataclass
+
+import numpy as np
 
 logger = logging.getLogger(__name__)
 
@@ -92,3 +95,69 @@ def box_in_roi(box_xyxy_px, roi_bounds: tuple[int, int, int, int]) -> tuple[tupl
     box = (max(math.floor(x1) - c0, 0), max(math.floor(y1) - r0, 0),
            min(math.ceil(x2) - c0, c1 - c0), min(math.ceil(y2) - r0, r1 - r0))
     return box, centre_row(box_xyxy_px) - r0, (x1 + x2 - 1.0) / 2.0 - c0
+
+
+@dataclass(frozen=True)
+class Roi:
+    """One detection's region of interest, as every later step sees it.
+
+    Attributes
+    ----------
+    bgr : (H, W, 3) uint8
+        The ROI of the colour image (a view of the frame).
+    depth_mm : (H, W) uint16
+        The ROI of the aligned depth (a view), 0 = invalid.
+    bounds : (c0, r0, c1, r1)
+        Where the ROI lies in the full image, ``c1`` and ``r1`` exclusive.
+    box : (c0, r0, c1, r1)
+        The detection box in ROI pixels (:func:`box_in_roi`).
+    centre_row, centre_col : float
+        The box's horizontal and vertical centre lines in ROI pixel coordinates.
+    """
+
+    bgr: np.ndarray
+    depth_mm: np.ndarray
+    bounds: tuple[int, int, int, int]
+    box: tuple[int, int, int, int]
+    centre_row: float
+    centre_col: float
+
+    @property
+    def width(self) -> int:
+        return self.bounds[2] - self.bounds[0]
+
+    @property
+    def height(self) -> int:
+        return self.bounds[3] - self.bounds[1]
+
+
+def crop_roi(bgr: np.ndarray, depth_mm: np.ndarray, box_xyxy_px, *, margin_px: int = 0) -> Roi:
+    """The ROI around a finite box (:func:`crop_bounds`), with the box in its pixels.
+
+    Parameters
+    ----------
+    bgr : (H, W, 3) uint8
+    depth_mm : (H, W) uint16
+        Depth aligned to ``bgr``.
+    box_xyxy_px : sequence of 4 float
+        Full-image pixels, ``x2``/``y2`` exclusive.
+    margin_px : int
+        Pixels added on every side before clipping.
+
+    Returns
+    -------
+    Roi
+        Possibly empty (:attr:`Roi.width` or :attr:`Roi.height` 0) when the box lies
+        outside the image.
+
+    Examples
+    --------
+    >>> r = crop_roi(np.zeros((40, 64, 3), np.uint8), np.zeros((40, 64), np.uint16), (10.2, 5.0, 20.0, 30.5),
+    ...              margin_px=4)
+    >>> r.bounds, r.box, r.bgr.shape
+    ((6, 1, 24, 35), (4, 4, 14, 30), (34, 18, 3))
+    """
+    bounds = crop_bounds(box_xyxy_px, bgr.shape[:2], margin_px=margin_px)
+    c0, r0, c1, r1 = bounds
+    box, v_c, u_c = box_in_roi(box_xyxy_px, bounds)
+    return Roi(bgr[r0:r1, c0:c1], depth_mm[r0:r1, c0:c1], bounds, box, v_c, u_c)

@@ -1,10 +1,34 @@
-"""Settings of the picking path (paper sections 2.3.4 to 2.3.7)."""
+"""Settings of the picking path (paper sections 2.3.4 to 2.3.7).
+
+The defaults go beyond the paper where ``tomato-edge eval picking`` shows it pays
+(the stem map, the ranker, D1 from the whole piece fitted as a surface, the point
+on the stem's axis, ...); each such field's description says so. The paper's own
+settings are :data:`PAPER_LITERAL`, in one place, and
+:meth:`PickingConfig.paper_literal` builds them.
+"""
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+#: The paper's settings where the defaults depart from it: K-means on the raw colour
+#: values with the cluster chosen by shape alone in the silhouette's clustering
+#: (section 2.3.5), the eroded mask thinned (2.3.5), D1 the mean depth under the
+#: eroded mask with the k rule alone (2.3.7), and the point left on the surface.
+PAPER_LITERAL: dict[str, Any] = {
+    "stem_map": None,
+    "stem_ranker": None,
+    "feature_space": "bgr",
+    "stem_search_k": False,
+    "thin_eroded": True,
+    "d1_source": "eroded",
+    "d1_statistic": "mean",
+    "d_behind_mm": None,
+    "d1_support_px": None,
+    "surface_to_axis": False,
+}
 
 
 class PickingConfig(BaseModel):
@@ -12,7 +36,7 @@ class PickingConfig(BaseModel):
 
     roi_margin_px: int = Field(4, ge=0, le=64, description="Margin added around each detection box before cropping the ROI, in pixels.")
     min_roi_px: int = Field(6, ge=2, le=64, description="A box narrower or shorter than this (after the margin) gives no target.")
-    feature_space: Literal["bgr", "lab", "hsv"] = Field("lab", description="Colour space the K-means clusters pixels in: bgr (the paper's raw values), lab (CIE L*a*b*), hsv (the HSV cone, so that red hue does not wrap). Equal within noise on 1200 synthetic stems (pick_success bgr 0.828, lab 0.825, hsv 0.823; see edge.picking.segment).")
+    feature_space: Literal["bgr", "lab", "hsv"] = Field("lab", description="Colour space the K-means clusters pixels in: bgr (the paper's raw values), lab (CIE L*a*b*), hsv (the HSV cone, so that red hue does not wrap). See edge.picking.segment.")
     k_min: int = Field(2, ge=2, le=10, description="Smallest number of clusters tried.")
     k_max: int = Field(6, ge=2, le=10, description="Largest number of clusters tried; k is chosen by the largest mean silhouette.")
     n_init: int = Field(10, ge=1, le=50, description="K-means++ restarts per k; the run with the lowest SSE is kept (paper: 10).")
@@ -32,7 +56,7 @@ class PickingConfig(BaseModel):
     secondary_k_mm: float = Field(215.68, gt=0, description="Reference value k of the secondary extraction: if |D1 - D| > k use D1 (paper Table 5: 215.68 mm).")
     secondary_k_rule: Literal["mean", "max"] = Field("mean", description="How calibrate-k summarises |D1 - D| into k: mean (paper section 3.3) or max (section 2.3.7).")
     d1_statistic: Literal["mean", "median", "surface"] = Field("surface", description="How D1 summarises the valid depths under the eroded mask: mean (the paper), median, or surface (a line along the stem fitted with the depths seen through it trimmed away; edge.picking.depth.surface_depth).")
-    d1_source: Literal["eroded", "centre_line", "stem_mask"] = Field("stem_mask", description="Pixels whose depths make D1: the eroded stem mask (the paper), the skeleton's main branch (the stem's centre line), or the stem's whole piece un-eroded. Thin stems lose most of their depth to holes and see-through, so the whole piece keeps the most surviving stem depths; what it adds at the edges lies behind the surface, and the 'surface' fit trims it (depth_within_2_5mm on 400 stems, seeds from 30000: centre_line 0.761, stem_mask 0.810). The centre line is used where the choice is empty.")
+    d1_source: Literal["eroded", "centre_line", "stem_mask"] = Field("stem_mask", description="Pixels whose depths make D1: the eroded stem mask (the paper), the skeleton's main branch (the stem's centre line), or the stem's whole piece un-eroded. Thin stems lose most of their depth to holes and see-through, so the whole piece keeps the most surviving stem depths; what it adds at the edges lies behind the surface, and the 'surface' fit trims it. The centre line is used where the choice is empty.")
     d1_half_rows_px: int | None = Field(None, ge=0, le=200, description="Take D1 only from mask pixels within this many rows of the picking point; unset uses the whole eroded mask (the paper).")
     d1_trim_mm: float = Field(2.0, gt=0, le=100, description="For d1_statistic 'surface': a depth more than this behind the fitted line is dropped as seen through the stem.")
     d_behind_mm: float | None = Field(3.0, gt=0, le=1000, description="Beyond the paper: a D more than this behind D1 is taken as seen through the stem and D1 is used. Unset applies the paper's k rule alone.")
@@ -40,6 +64,11 @@ class PickingConfig(BaseModel):
     surface_to_axis: bool = Field(True, description="Move the point from the stem's visible surface to its axis by the radius estimated from the mask width, the depth and fx.")
     stem_radius_mm: tuple[float, float] | None = Field((1.0, 2.5), description="Range the estimated stem radius is clipped to before the surface-to-axis shift (peduncles are 2-5 mm thick); unset uses the estimate as it is.")
     debug_dir: str | None = Field(None, description="When set, debug images of every step (like the paper's Fig. 8 and Fig. 9) are written here (slow; never on the appliance).")
+
+    @classmethod
+    def paper_literal(cls, **overrides: Any) -> PickingConfig:
+        """The settings as the paper has them (:data:`PAPER_LITERAL`), with ``overrides`` on top."""
+        return cls(**{**PAPER_LITERAL, **overrides})
 
     @model_validator(mode="after")
     def _ranges(self) -> PickingConfig:

@@ -5,65 +5,27 @@ and a rule for which cluster is the stem (:mod:`edge.picking.stem`, with the lea
 ranker of :mod:`edge.picking.ranker` choosing among the candidates). Colour cannot
 separate the stem from the vine, rachis and leaves of its own green, so on the
 hardest stems no cluster has a piece that is the stem alone, and no choice among
-the pieces can be right.
+the pieces can be right: the pieces themselves are the limit.
 
 A stem map looks at the box as a whole. A small fully convolutional network sees
 the box's colour and depth (:mod:`edge.picking.learned`: five channels, resampled to
-24 x 24) and gives, for every patch pixel, the probability that it is stem. It is
-trained on the true stem masks of synthetic scenes by ``tomato-edge model
-train-stem-map`` and ships as ``models/stem_map.onnx`` with a card. Its dilated
-convolutions see the whole patch, so it learns the same cues the shape score S
-encodes (the stem spans its own box, is thin, crosses the centre line near the
-middle) together with the colour and depth ones no hand-made feature caught.
+``PATCH_PX`` square) and gives, for every patch pixel, the probability that it is
+stem. It is trained on the true stem masks of synthetic scenes, on boxes moved at
+random as a detector's would be, by ``tomato-edge model train-stem-map``, and ships
+as ``models/stem_map.onnx`` with a card. Its dilated convolutions see the whole
+patch, so it learns the cues the shape score S encodes (the stem spans its own box,
+is thin, crosses the centre line near the middle) together with colour and depth.
 
 The map is resized to the box (bilinear), thresholded at ``picking.stem_map_threshold``,
 and the stem's mask is the 8-connected piece holding the most probable pixel of the
 box's centre row; where that pixel is below the threshold, the piece with the most
 probability mass. The rest of the path (thinning, picking point, secondary
-extraction of depth, 3-D point) is unchanged.
+extraction of depth, 3-D point) is the same as on the K-means path.
 
-A box whose pixels are all one colour gives no target ("the ROI has a single
-colour"), as on the K-means path: the map would give its prior alone there.
-
-Why a map rather than a better choice among the K-means pieces: on 1200 validation
-stems (seeds from 60000) the best of the six pieces the ranker sees gave the right
-result for 0.966 of them and the ranker's choice for 0.898 to 0.906 (two
-architectures, two seeds each, with and without flipped copies or a second model
-averaged in); the pieces themselves are the limit. The most probable pixel of a
-prototype map's centre row lay on the true stem for 0.984 of the same stems.
-
-Measured with ``tomato-edge eval picking --count 600`` on the true boxes, shipped
-model / the K-means path with the shipped ranker (``picking.stem_map: null``):
-
-====================== ============= ============= ================
-                       seed 10000    seed 30000    seed 20000, 1200
-====================== ============= ============= ================
-pick_success           0.963 / 0.892 0.953 / 0.888 0.965 / 0.892
-point on the stem      0.983 / 0.923 0.980 / 0.932 0.988
-depth_within_2_5mm     0.928 / 0.852 0.924 / 0.817 0.917 / 0.838
-depth error p95 (mm)   3.6 / 9.1     3.4 / 12.1    3.9
-====================== ============= ============= ================
-
-With every box edge moved at random by up to 15 % of the box's size
-(``--box-jitter 0.15``), pick_success is 0.937 and 0.940 on seeds 10000 and 30000,
-against 0.865 and 0.843 for the K-means path. The shipped model was trained on
-boxes jittered so (``train-stem-map --box-jitter``, default 0.15): against a model
-trained on the true boxes alone it gave the same on the true boxes (0.963 and 0.953
-against 0.962 and 0.953) and more on jittered ones (0.937 and 0.940 against 0.933
-and 0.928). ``tomato-edge bench picking --rois 100``: 1.85 to 1.92 ms per ROI p50
-against 4.7 to 4.9 ms for the K-means path (0.39 times it, ROI by ROI), of which the
-map's step (inputs, ONNX Runtime, mask) is 0.88 to 0.92 ms.
-
-A narrower map (12 channels instead of 16, trained the same way) was both less
-accurate (pick_success 0.958 and 0.945 on seeds 10000 and 30000) and slower in ONNX
-Runtime (1.13 times the time per patch, median of 500 alternating runs: its channel
-counts are not multiples of 16).
-
-Why ONNX Runtime (the detector's runtime, a core dependency) and not OpenCV's DNN
-module, which reads the same file: on one 24 x 24 patch, one thread, median of 300
-runs, 0.38 ms against 0.89 ms, with outputs equal to 6e-7.
-
-``picking.stem_map: null`` turns it off, and the K-means path runs as before.
+It runs in ONNX Runtime, the detector's runtime and a core dependency, on one
+thread. ``picking.stem_map: null`` turns it off and the K-means path runs;
+``tomato-edge eval picking`` and ``bench picking`` measure both (see
+``docs/results.md``).
 """
 
 from __future__ import annotations
@@ -84,6 +46,7 @@ logger = logging.getLogger(__name__)
 IN_CHANNELS = 5           # Lab (3), depth valid, relative depth
 SHIPPED_STEM_MAP = "stem_map.onnx"
 FEATURES_VERSION = 1      # bump when map_inputs changes: older models are refused
+MAKE_HINT = "make one with `tomato-edge model train-stem-map`, or set picking.stem_map: null"
 
 
 class StemMapCard(LearnedCard):
@@ -127,7 +90,7 @@ class StemMap:
         self.path = Path(path)
         self.card, self.session = open_checked(
             self.path, StemMapCard, what="stem map", features_version=FEATURES_VERSION, input_names=["patches"],
-            make_hint="make one with `tomato-edge model train-stem-map`, or set picking.stem_map: null")
+            make_hint=MAKE_HINT)
 
     def probabilities(self, patches: np.ndarray) -> np.ndarray:
         """(n, PATCH_PX, PATCH_PX) float32 in [0, 1]: the stem probability of every patch pixel.
@@ -148,7 +111,7 @@ class StemMap:
 
 def stem_map_path(setting: str | None) -> Path | None:
     """The model file a ``picking.stem_map`` setting names: "shipped", a path, or None (off)."""
-    return model_path(setting, SHIPPED_STEM_MAP)
+    return model_path(setting, SHIPPED_STEM_MAP, make_hint=MAKE_HINT)
 
 
 @functools.lru_cache(maxsize=8)

@@ -89,7 +89,7 @@ def test_bench_picking_json(capsys):
     assert d["speedup_kmeans_p50"] == pytest.approx(d["reference_ms_p50"] / d["kmeans_ms_p50"], rel=0.05)
     assert d["lean_over_kmeans_p50"] > 0
     steps = d["lean_steps_ms_p50"]
-    assert set(steps) == {"segment", "select", "thin_point", "depth_geometry"}
+    assert set(steps) == {"mask", "thin_point", "depth_geometry"}
     assert all(v > 0 for v in steps.values())
     assert sum(steps.values()) <= d["lean_ms_p95"] * 1.5   # parts of the whole, from other runs
 

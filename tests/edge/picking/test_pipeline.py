@@ -12,6 +12,15 @@ from edge.config import AppConfig, parse_config
 from edge.errors import PickingError
 from edge.picking import pick, pick_one
 from edge.picking.geometry import check_rigid
+from edge.picking.segmenter import (
+    RankedPieces,
+    Segmented,
+    ShapeScoredPieces,
+    StemMapSegmenter,
+    segmenter_for,
+)
+from edge.picking.settings import PAPER_LITERAL, PickingConfig
+from edge.picking.stem import StemChoice
 from edge.types import Detections, Frame, Intrinsics, PickStatus
 
 INTR = Intrinsics(160, 120, 100.0, 100.0, 80.0, 60.0, model="none")
@@ -37,8 +46,35 @@ def config(**picking) -> AppConfig:
     return parse_config({"picking": picking})
 
 
+def run(frame, dets, cfg: AppConfig):
+    """pick() with the config's picking and geometry sections, as the service calls it."""
+    return pick(frame, dets, cfg.picking, cfg.geometry)
+
+
+def run_one(frame, box, cfg: AppConfig, **kw):
+    return pick_one(frame, box, 0.5, cfg.picking, cfg.geometry, check_rigid(cfg.geometry.T_base_cam), **kw)
+
+
+class GivenMask:
+    """A segmenter that returns one fixed mask: the protocol is all the path needs of one."""
+
+    thin_fn = None
+
+    def __init__(self, make_mask, thin_fn=None):
+        self.make_mask, self.seen = make_mask, []
+        if thin_fn is not None:
+            self.thin_fn = thin_fn
+
+    def choose(self, roi, *, keep_images=False):
+        self.seen.append(roi)
+        mask = self.make_mask(roi)
+        if mask is None:
+            return Segmented(None, "given: no mask", {"segmenter": "given"})
+        return Segmented(StemChoice(mask, 0, -1, 1.0, False), "", {"segmenter": "given"})
+
+
 def test_a_clean_stem_is_picked_on_its_centre_line_with_its_depth():
-    res = pick(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))
+    res = run(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))
     assert len(res) == 1
     r = res[0]
     assert r.status is PickStatus.OK and r.reason.startswith(r.rule)
@@ -56,7 +92,7 @@ def test_surface_to_axis_adds_the_radius_and_the_hand_eye_transform_applies():
     T = np.eye(4)
     T[:3, 3] = (100.0, -50.0, 10.0)
     cfg = parse_config({"geometry": {"T_base_cam": T.tolist()}})
-    r = pick(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
+    r = run(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
     assert r.status is PickStatus.OK
     rng_surface = math.sqrt(sum(c * c for c in geo_surface(r)))
     assert np.linalg.norm(r.xyz_cam_mm) - rng_surface == pytest.approx(r.debug["radius_mm"], abs=1e-6)
@@ -73,20 +109,20 @@ def test_a_hole_in_the_depth_is_filled_by_secondary_extraction():
     f = make_frame()
     u, v = 67, 60
     f.depth_mm[v - 3:v + 4, u - 5:u + 6] = 0                  # the point itself reads nothing
-    r = pick(f, Detections.from_boxes([STEM_BOX]), config())[0]
+    r = run(f, Detections.from_boxes([STEM_BOX]), config())[0]
     assert r.status is PickStatus.OK and r.depth_source == "D1"
     assert r.depth_mm == pytest.approx(600.0, abs=1.0)
 
 
 def test_no_depth_anywhere_gives_no_target():
     f = make_frame(stem_depth=0, bg_depth=0)
-    r = pick(f, Detections.from_boxes([STEM_BOX]), config())[0]
+    r = run(f, Detections.from_boxes([STEM_BOX]), config())[0]
     assert r.status is PickStatus.NO_VALID_DEPTH and "no valid depth" in r.reason
     assert r.xyz_cam_mm is None and r.xyz_base_mm is None and r.uv_px is not None
 
 
 def test_depth_outside_the_window_gives_no_target():
-    r = pick(make_frame(stem_depth=1500, bg_depth=2000), Detections.from_boxes([STEM_BOX]), config())[0]
+    r = run(make_frame(stem_depth=1500, bg_depth=2000), Detections.from_boxes([STEM_BOX]), config())[0]
     assert r.status is PickStatus.NO_VALID_DEPTH
 
 
@@ -95,30 +131,38 @@ def test_depth_outside_the_window_gives_no_target():
     ((300.0, 10.0, 320.0, 40.0), "min_roi_px"),             # outside the image
 ])
 def test_too_small_or_outside_boxes(box, match):
-    r = pick(make_frame(), Detections.from_boxes([box]), config(roi_margin_px=0))[0]
+    r = run(make_frame(), Detections.from_boxes([box]), config(roi_margin_px=0))[0]
     assert r.status is PickStatus.ROI_TOO_SMALL and match in r.reason
 
 
-def test_a_non_finite_box_is_refused_with_a_reason():
-    cfg = config()
-    r = pick_one(make_frame(), (math.nan, 0.0, 10.0, 10.0), 0.5, cfg, check_rigid(np.eye(4)))
-    assert r.status is PickStatus.ROI_TOO_SMALL and "finite" in r.reason
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_a_non_finite_box_is_bad_input_not_a_small_roi(bad):
+    r = run_one(make_frame(), (bad, 0.0, 10.0, 10.0), config())
+    assert r.status is PickStatus.BAD_INPUT and r.status.value == "bad_input" and "finite" in r.reason
+    assert r.uv_px is None and r.xyz_base_mm is None
 
 
 def test_a_single_colour_roi_has_no_stem_pixels():
-    r = pick(make_frame(uniform=True), Detections.from_boxes([STEM_BOX]), config())[0]
+    r = run(make_frame(uniform=True), Detections.from_boxes([STEM_BOX]), config())[0]
     assert r.status is PickStatus.NO_STEM_PIXELS and "single colour" in r.reason
 
 
 def test_an_empty_skeleton_gives_no_target():
-    r = pick_one(make_frame(), STEM_BOX, 0.5, config(), check_rigid(np.eye(4)),
-                 thin_fn=lambda m: np.zeros_like(m, bool))
-    assert r.status is PickStatus.NO_SKELETON and "thinning" in r.reason and r.xyz_base_mm is None
+    """A segmenter's thinning is the path's: one that leaves nothing gives no target."""
+    def column(roi):
+        mask = np.zeros(roi.bgr.shape[:2], bool)
+        mask[:, roi.box[0] + 2] = True
+        return mask
+
+    kept = run_one(make_frame(), STEM_BOX, config(), segmenter=GivenMask(column))
+    assert kept.status is PickStatus.OK
+    gone = run_one(make_frame(), STEM_BOX, config(), segmenter=GivenMask(column, lambda m: np.zeros_like(m, bool)))
+    assert gone.status is PickStatus.NO_SKELETON and "thinning" in gone.reason and gone.xyz_base_mm is None
 
 
 def test_outside_the_work_envelope():
     cfg = parse_config({"geometry": {"envelope_min_mm": [-10, -10, 0], "envelope_max_mm": [10, 10, 100]}})
-    r = pick(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
+    r = run(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
     assert r.status is PickStatus.OUTSIDE_ENVELOPE and "envelope" in r.reason
     assert r.xyz_base_mm is None and r.depth_mm is not None
 
@@ -126,24 +170,36 @@ def test_outside_the_work_envelope():
 def test_one_result_per_detection_in_order_and_none_for_none():
     f = make_frame()
     boxes = [STEM_BOX, (0.0, 0.0, 3.0, 3.0), STEM_BOX]
-    res = pick(f, Detections.from_boxes(boxes, score=[0.9, 0.5, 0.7]), config(roi_margin_px=0))
+    res = run(f, Detections.from_boxes(boxes, score=[0.9, 0.5, 0.7]), config(roi_margin_px=0))
     assert [r.status for r in res] == [PickStatus.OK, PickStatus.ROI_TOO_SMALL, PickStatus.OK]
     assert [r.score for r in res] == pytest.approx([0.9, 0.5, 0.7])
-    assert pick(f, Detections.empty(), config()) == []
+    assert run(f, Detections.empty(), config()) == []
 
 
 def test_same_frame_same_answer():
     f = make_frame()
-    a = pick(f, Detections.from_boxes([STEM_BOX]), config())[0]
-    b = pick(f, Detections.from_boxes([STEM_BOX]), config())[0]
+    a = run(f, Detections.from_boxes([STEM_BOX]), config())[0]
+    b = run(f, Detections.from_boxes([STEM_BOX]), config())[0]
     assert a.uv_px == b.uv_px and a.xyz_base_mm == b.xyz_base_mm
 
 
-def test_paper_literal_settings_still_pick_a_clean_stem():
-    cfg = config(thin_eroded=True, d1_statistic="mean", d1_source="eroded", d_behind_mm=None,
-                 surface_to_axis=False, stem_radius_mm=None)
-    r = pick(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
-    assert r.status is PickStatus.OK and r.depth_mm == 600.0
+def test_paper_literal_settings_come_from_one_place_and_run_the_paper_s_path():
+    paper = PickingConfig.paper_literal()
+    assert {k: getattr(paper, k) for k in PAPER_LITERAL} == PAPER_LITERAL
+    defaults = PickingConfig()
+    assert all(getattr(defaults, k) != v for k, v in PAPER_LITERAL.items()), "each entry departs from a default"
+    assert isinstance(segmenter_for(paper), ShapeScoredPieces)
+    cfg = AppConfig(picking=paper)
+    r = run(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
+    assert r.status is PickStatus.OK and r.depth_mm == 600.0 and r.depth_source == "D"
+    assert r.debug["segmenter"] == "kmeans" and "radius_mm" not in r.debug     # K-means, the point on the surface
+    # Thinning the eroded mask: a stem 4 px wide survives the 3x3 erosion.
+    assert r.debug["erosion_skipped"] is False
+    hole = make_frame()
+    hole.depth_mm[57:64, 62:73] = 0                                     # the point reads nothing
+    r = run(hole, Detections.from_boxes([STEM_BOX]), cfg)[0]
+    # D1 is the eroded mask's plain mean: the hole around the point adds no depth to it.
+    assert r.status is PickStatus.OK and r.depth_source == "D1" and r.depth_mm == pytest.approx(600.0)
 
 
 def test_non_rigid_hand_eye_is_refused():
@@ -151,7 +207,7 @@ def test_non_rigid_hand_eye_is_refused():
     bad = cfg.model_copy(update={"geometry": cfg.geometry.model_copy(
         update={"T_base_cam": ((2.0, 0, 0, 0), (0, 1.0, 0, 0), (0, 0, 1.0, 0), (0, 0, 0, 1.0))})})
     with pytest.raises(PickingError, match="rigid"):
-        pick(make_frame(), Detections.from_boxes([STEM_BOX]), bad)
+        run(make_frame(), Detections.from_boxes([STEM_BOX]), bad)
 
 
 @pytest.mark.parametrize("frame, dets", [
@@ -160,17 +216,17 @@ def test_non_rigid_hand_eye_is_refused():
 ])
 def test_wrong_input_types_are_refused(frame, dets):
     with pytest.raises(PickingError, match="Frame"):
-        pick(frame, dets, AppConfig())
+        run(frame, dets, AppConfig())
 
 
 def test_wrong_detections_type_is_refused():
     with pytest.raises(PickingError, match="Detections"):
-        pick(make_frame(), [STEM_BOX], AppConfig())
+        run(make_frame(), [STEM_BOX], AppConfig())
 
 
 def test_debug_figures_are_written(tmp_path):
     cfg = config(debug_dir=str(tmp_path))
-    res = pick(make_frame(seq=42), Detections.from_boxes([STEM_BOX, (300.0, 10.0, 320.0, 40.0)]), cfg)
+    res = run(make_frame(seq=42), Detections.from_boxes([STEM_BOX, (300.0, 10.0, 320.0, 40.0)]), cfg)
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == ["000042_00_fig8.png", "000042_00_fig9.png"]
     fig8 = cv2.imread(str(tmp_path / "000042_00_fig8.png"))
@@ -186,7 +242,7 @@ def test_scene_stems_all_get_a_status(sim_scenes):
     cfg = AppConfig()
     for sc in sim_scenes[:6]:
         stems = sc.labelled
-        res = pick(sc.frame, Detections.from_boxes([s.box_xyxy_px for s in stems]), cfg)
+        res = run(sc.frame, Detections.from_boxes([s.box_xyxy_px for s in stems]), cfg)
         assert len(res) == len(stems)
         for r in res:
             n += 1
@@ -197,27 +253,38 @@ def test_scene_stems_all_get_a_status(sim_scenes):
     assert n >= 6 and ok >= n // 2
 
 
-def test_a_given_choice_of_piece_replaces_the_path_s_own():
-    """choose_fn (the ranker's training uses it) decides the piece; the rest of the path runs on it."""
-    from edge.picking.stem import StemChoice
-
+def test_a_segmenter_s_mask_is_what_the_rest_of_the_path_runs_on():
+    """Any class with the protocol's two members plugs in; the path picks on its mask."""
     f, cfg = make_frame(), config(surface_to_axis=False)
-    T = check_rigid(cfg.geometry.T_base_cam)
-    seen = {}
 
-    def left_edge_only(seg, roi, depth_roi, box_roi, v_c, u_c):
-        seen.update(shape=roi.shape, depth_shape=depth_roi.shape, box=box_roi, centre=(v_c, u_c))
-        mask = np.zeros(seg.shape, bool)
-        mask[:, box_roi[0]] = True                        # the box's left column, a vertical line
-        return StemChoice(mask, seg.clustering.k, 0, 0.0, False)
+    def left_edge_only(roi):
+        mask = np.zeros(roi.bgr.shape[:2], bool)
+        mask[:, roi.box[0]] = True                        # the box's left column, a vertical line
+        return mask
 
-    r = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=left_edge_only)
+    given = GivenMask(left_edge_only)
+    r = run_one(f, STEM_BOX, cfg, segmenter=given)
+    (roi,) = given.seen
     c0 = math.floor(STEM_BOX[0]) - cfg.picking.roi_margin_px
-    assert r.status is PickStatus.OK and r.uv_px[0] == c0 + seen["box"][0]
-    assert seen["depth_shape"] == seen["shape"][:2]           # the ROI's own depth goes with it
-    assert seen["centre"][0] + (math.floor(STEM_BOX[1]) - cfg.picking.roi_margin_px) == pytest.approx(60.0)
-    none = pick_one(f, STEM_BOX, 1.0, cfg, T, choose_fn=lambda *_: None)
-    assert none.status is PickStatus.NO_STEM_PIXELS
+    assert r.status is PickStatus.OK and r.uv_px[0] == c0 + roi.box[0] and r.debug["segmenter"] == "given"
+    assert roi.depth_mm.shape == roi.bgr.shape[:2]              # the ROI's own depth goes with it
+    assert roi.centre_row + roi.bounds[1] == pytest.approx(60.0)
+    none = run_one(f, STEM_BOX, cfg, segmenter=GivenMask(lambda roi: None))
+    assert none.status is PickStatus.NO_STEM_PIXELS and none.reason == "given: no mask"
+
+
+@pytest.mark.parametrize("picking, expected", [
+    ({}, StemMapSegmenter),                                               # the default
+    ({"stem_map": None}, RankedPieces),                                   # K-means, the ranker
+    ({"stem_map": None, "stem_ranker": None}, ShapeScoredPieces),         # K-means, the shape score
+])
+def test_the_segmenter_is_chosen_from_the_settings(picking, expected):
+    cfg = config(**picking)
+    seg = segmenter_for(cfg.picking)
+    assert type(seg) is expected
+    r = run(make_frame(), Detections.from_boxes([STEM_BOX]), cfg)[0]
+    assert r.status is PickStatus.OK
+    assert r.debug["segmenter"] == ("stem_map" if expected is StemMapSegmenter else "kmeans")
 
 
 def test_d_is_kept_against_a_d1_pulled_forward_by_a_nearer_part_of_the_piece():
@@ -226,8 +293,8 @@ def test_d_is_kept_against_a_d1_pulled_forward_by_a_nearer_part_of_the_piece():
     far_from_point = np.zeros_like(stem)
     far_from_point[:48] = True                                # the stem's upper part, 12+ rows from the point
     f.depth_mm[stem & far_from_point] = 560                   # reads nearer (a leaf of its colour, say)
-    kept = pick(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))[0]
+    kept = run(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))[0]
     assert kept.status is PickStatus.OK and kept.depth_source == "D" and kept.depth_mm == 600.0
     assert kept.debug["D1_mm"] < 597.0                         # D is more than d_behind_mm behind D1
-    paper = pick(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, d1_support_px=None))[0]
+    paper = run(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, d1_support_px=None))[0]
     assert paper.depth_source == "D1" and paper.depth_mm == pytest.approx(kept.debug["D1_mm"])

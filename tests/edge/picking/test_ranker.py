@@ -204,7 +204,7 @@ def test_the_ranker_finds_more_stems_than_the_shape_score_on_synthetic_scenes(si
         hits = n = 0
         for sc in sim_scenes:
             for t in sc.labelled:
-                r = pick_one(sc.frame, t.box_xyxy_px, 1.0, cfg, T)
+                r = pick_one(sc.frame, t.box_xyxy_px, 1.0, cfg.picking, cfg.geometry, T)
                 n += 1
                 if r.status is PickStatus.OK:
                     rows, cols = np.nonzero(t.mask)

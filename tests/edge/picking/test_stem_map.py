@@ -172,7 +172,7 @@ def test_the_map_finds_more_stems_than_the_kmeans_path_on_synthetic_scenes(sim_s
         hits = n = 0
         for sc in sim_scenes:
             for t in sc.labelled:
-                r = pick_one(sc.frame, t.box_xyxy_px, 1.0, cfg, T)
+                r = pick_one(sc.frame, t.box_xyxy_px, 1.0, cfg.picking, cfg.geometry, T)
                 n += 1
                 if r.status is PickStatus.OK:
                     rows, cols = np.nonzero(t.mask)
@@ -224,6 +224,7 @@ def test_a_map_with_no_stem_pixel_gives_no_target_and_says_why(tmp_path, sim_sce
 
     cfg = parse_config({"picking": {"stem_map": str(_constant_map(tmp_path, 0.2))}})
     sc = sim_scenes[0]
-    r = pick_one(sc.frame, sc.labelled[0].box_xyxy_px, 1.0, cfg, check_rigid(cfg.geometry.T_base_cam))
+    r = pick_one(sc.frame, sc.labelled[0].box_xyxy_px, 1.0, cfg.picking, cfg.geometry,
+                 check_rigid(cfg.geometry.T_base_cam))
     assert r.status is PickStatus.NO_STEM_PIXELS and "stem_map_threshold=0.5" in r.reason
     assert r.xyz_base_mm is None and r.debug["segmenter"] == "stem_map"

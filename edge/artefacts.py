@@ -1,0 +1,132 @@
+"""What every model artefact shares, below the stages that load one.
+
+A model reaches the runtime as a file (ONNX, or OpenVINO IR as an ``.xml`` with its
+``.bin``) and a JSON card beside it, ``<artefact>.card.json``, that records the
+file's sha256. The detector (:mod:`edge.detect`) and the picking path's learned
+models (:mod:`edge.picking.learned`) both find, hash and open artefacts, so those
+pieces live here, below both, and neither stage imports the other.
+
+The shipped artefacts are in the repository's ``models/`` folder, installed as the
+package ``tomato_edge_models`` (a generic name such as ``models`` must not land in
+site-packages as it is).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.resources
+import logging
+from pathlib import Path
+
+from edge.errors import ModelError
+
+logger = logging.getLogger(__name__)
+
+CARD_SUFFIX = ".card.json"
+SHIPPED_PACKAGE = "tomato_edge_models"
+
+
+def artefact_files(path: str | Path) -> list[Path]:
+    """The files whose bytes an artefact's hash covers: the ``.xml`` and ``.bin`` of IR, else the file.
+
+    Examples
+    --------
+    >>> [p.name for p in artefact_files("m.xml")]
+    ['m.xml', 'm.bin']
+    """
+    path = Path(path)
+    if path.suffix == ".xml":
+        return [path, path.with_suffix(".bin")]
+    return [path]
+
+
+def sha256_of(path: str | Path) -> str:
+    """Hex sha256 of an artefact's bytes (:func:`artefact_files`, in order).
+
+    Raises
+    ------
+    ModelError
+        A file cannot be read.
+    """
+    h = hashlib.sha256()
+    for f in artefact_files(path):
+        try:
+            with open(f, "rb") as fh:
+                for chunk in iter(lambda: fh.read(1 << 20), b""):
+                    h.update(chunk)
+        except OSError as e:
+            raise ModelError(f"cannot read model file {f}: {e.strerror}") from None
+    return h.hexdigest()
+
+
+def card_path(artefact: str | Path) -> Path:
+    """The card beside an artefact: its name with the suffix replaced by ``.card.json``.
+
+    Examples
+    --------
+    >>> card_path("models/stem_map.onnx").as_posix()
+    'models/stem_map.card.json'
+    """
+    artefact = Path(artefact)
+    return artefact.with_name(artefact.stem + CARD_SUFFIX)
+
+
+def shipped_models_dir() -> Path:
+    """The folder of the installed ``tomato_edge_models`` package.
+
+    Raises
+    ------
+    ModelError
+        The package is not installed.
+    """
+    try:
+        root = importlib.resources.files(SHIPPED_PACKAGE)
+    except ModuleNotFoundError:
+        raise ModelError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
+                         f"(install tomato-edge from a checkout, or name a model file)") from None
+    return Path(str(root))
+
+
+def shipped_artefact(filename: str, *, how_to_make: str) -> Path:
+    """Path of the shipped artefact ``filename``, which must exist.
+
+    Parameters
+    ----------
+    filename : str
+        File name inside the shipped models folder.
+    how_to_make : str
+        What the error tells a user to do when the file is not there.
+
+    Raises
+    ------
+    ModelError
+        The file is not there.
+    """
+    path = shipped_models_dir() / filename
+    if not path.is_file():
+        raise ModelError(f"no shipped model {filename} in {path.parent}: {how_to_make}")
+    return path
+
+
+def open_onnx_session(path: str | Path, *, what: str):
+    """An ONNX Runtime session on one thread, sequential, CPU provider.
+
+    The picking path's models are small and run once per box inside the main loop,
+    which shares the cores with the detector: one thread each keeps them from
+    competing.
+
+    Raises
+    ------
+    ModelError
+        ONNX Runtime cannot load the file.
+    """
+    import onnxruntime as ort
+
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    opts.inter_op_num_threads = 1
+    opts.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+    try:
+        return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+    except Exception as e:   # ORT raises its own exception types for bad graphs
+        raise ModelError(f"{what} {path} cannot be loaded by ONNX Runtime: {e}") from None
