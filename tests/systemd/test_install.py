@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from ._helpers import INSTALL, REPO, RULES, UNIT, unit_settings, verify, with_exec_start
+from ._udev_syntax import rule_errors
 
 OFFLINE_PIP = ["--pip-arg=--no-deps", "--pip-arg=--no-build-isolation", "--pip-arg=--no-index"]
 
@@ -126,6 +127,7 @@ def test_install_twice_keep_config_then_uninstall_and_purge(tmp_path, systemd_an
     assert arm == ['SUBSYSTEM=="tty", ATTRS{idVendor}=="0403", ATTRS{idProduct}=="6001", '
                    'ATTRS{serial}=="A10K5Z2X", SYMLINK+="tomato-arm", MODE="0660", GROUP="dialout", '
                    'TAG+="systemd"']
+    assert rule_errors(rules.read_text()) == []
     after_arm = _tree(root)
     fourth = _install(root, src=src)
     assert fourth.returncode == 0 and _tree(root) == after_arm, "the adapter's ids are kept on upgrade"
