@@ -18,6 +18,8 @@
 # (useradd, chown, systemctl, udevadm are printed, not run). The venv's scripts then
 # name DIR in their first line: a --root tree is for inspection, not for copying.
 set -euo pipefail
+# The venv and the config must be readable by the service user whatever root's umask is.
+umask 022
 
 usage() {
     cat <<'EOF'
