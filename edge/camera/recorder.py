@@ -144,3 +144,49 @@ class SoftwareRecording:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def depth_seen_from(z_colour_mm: np.ndarray, colour: Intrinsics, depth: Intrinsics,
+                    t_depth_to_colour_m: tuple[float, float, float], depth_units_m: float = 0.001) -> np.ndarray:
+    """The depth image a second camera (no rotation, offset ``t``) sees of the colour camera's surfaces.
+
+    Parameters
+    ----------
+    z_colour_mm : (H, W) array
+        Depth registered to colour, mm, 0 = nothing.
+    colour, depth : Intrinsics
+        The two cameras; colour may be "none" or "brown_conrady", depth must be "none".
+    t_depth_to_colour_m : (3,) float
+        ``p_colour = p_depth + t``, metres (librealsense's depth-to-colour extrinsic).
+    depth_units_m : float
+        Metres per output unit.
+
+    Returns
+    -------
+    (depth.height_px, depth.width_px) uint16
+        Z in depth units, nearest surface per pixel (a z-buffer), 0 where nothing lands.
+
+    Notes
+    -----
+    Lets the synthetic camera be recorded as a D455 streams: depth at its own size
+    from its own viewpoint, for ``rs.align`` to register to colour on playback.
+    """
+    import cv2
+
+    if depth.model != "none" or colour.model not in ("none", "brown_conrady"):
+        raise CameraError(f"depth_seen_from needs a pinhole depth camera and a none/brown_conrady colour one, "
+                          f"got {depth.model} and {colour.model}")
+    v, u = np.nonzero(z_colour_mm > 0)
+    z = z_colour_mm[v, u].astype(np.float64)
+    pts = np.stack([u, v], 1).astype(np.float64).reshape(-1, 1, 2)
+    dist = np.asarray(colour.coeffs if colour.model == "brown_conrady" else (0.0,) * 5, np.float64)
+    xy = cv2.undistortPoints(pts, colour.K, dist).reshape(-1, 2)
+    t_mm = np.asarray(t_depth_to_colour_m, np.float64) * 1000.0
+    xd, yd, zd = xy[:, 0] * z - t_mm[0], xy[:, 1] * z - t_mm[1], z - t_mm[2]
+    ud = np.rint(xd / zd * depth.fx_px + depth.cx_px).astype(np.int64)
+    vd = np.rint(yd / zd * depth.fy_px + depth.cy_px).astype(np.int64)
+    keep = (zd > 0) & (ud >= 0) & (ud < depth.width_px) & (vd >= 0) & (vd < depth.height_px)
+    out = np.full((depth.height_px, depth.width_px), np.inf)
+    np.minimum.at(out, (vd[keep], ud[keep]), zd[keep])
+    out[~np.isfinite(out)] = 0.0
+    return np.clip(np.rint(out * (0.001 / depth_units_m)), 0, 65535).astype(np.uint16)
