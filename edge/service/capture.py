@@ -27,13 +27,14 @@ class CaptureThread:
     """Runs ``camera.read`` in its own thread and puts each frame in ``slot``."""
 
     def __init__(self, camera: Camera, slot: LatestSlot[Frame], health: Health, *,
-                 timeout_s: float, backoff_s: tuple[float, float],
+                 timeout_s: float, backoff_s: tuple[float, float], open_timeout_s: float,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.camera = camera
         self.slot = slot
         self.health = health
         self.timeout_s = timeout_s
         self.backoff_s = backoff_s
+        self.open_timeout_s = open_timeout_s
         self.clock = clock
         self.ended = threading.Event()        # the source has no more frames
         self.reopens = 0
@@ -60,6 +61,7 @@ class CaptureThread:
             self.health.beat("capture", self.clock())
             try:
                 if not self._is_open:
+                    self.health.beat("capture", self.clock(), allow_s=self.open_timeout_s)
                     self.camera.open()
                     self._is_open = True
                     self.reopens += 1
@@ -75,6 +77,7 @@ class CaptureThread:
                     failing = True
                 self.health.camera_failed(str(exc))
                 self._close_quietly()
+                self.health.beat("capture", self.clock(), allow_s=wait_s)
                 self._stop.wait(wait_s)
                 wait_s = min(2 * wait_s, self.backoff_s[1])
                 continue

@@ -49,9 +49,12 @@ class Health:
         self.reason = "starting"
 
     # -- what the stages report ------------------------------------------------------
-    def beat(self, stage: str, now_s: float) -> None:
+    def beat(self, stage: str, now_s: float, allow_s: float | None = None) -> None:
+        """``stage`` made progress at ``now_s``; its next beat is due within ``allow_s``
+        (default ``stage_deadline_s``), for a step known to take long (a back-off wait,
+        opening a camera)."""
         with self._lock:
-            self._beats[stage] = now_s
+            self._beats[stage] = now_s + (allow_s or 0.0)
 
     def frame_arrived(self, now_s: float) -> None:
         with self._lock:
@@ -72,7 +75,7 @@ class Health:
 
     # -- what the loop asks ------------------------------------------------------------
     def hung_stages(self, now_s: float) -> list[str]:
-        """Stages that have not beaten within ``stage_deadline_s``."""
+        """Stages that have not beaten within ``stage_deadline_s`` (plus what they announced)."""
         with self._lock:
             return [s for s, t in self._beats.items() if now_s - t > self.config.stage_deadline_s]
 

@@ -116,7 +116,8 @@ class Appliance:
         self.commands = CommandState()
         self.current_frame: Frame | None = None
         self.capture = CaptureThread(camera, self.slot, self.health, timeout_s=self.svc.camera_timeout_s,
-                                     backoff_s=self.svc.reconnect_backoff_s, clock=clock)
+                                     backoff_s=(config.camera.reconnect_backoff_s, config.camera.reconnect_backoff_max_s),
+                                     open_timeout_s=config.camera.open_timeout_s, clock=clock)
         self._stop = threading.Event()
         self._fault_since_s: float | None = None
         self._not_before_s = 0.0          # frames captured before this are never published

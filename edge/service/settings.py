@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field
 
 
 class _Section(BaseModel):
@@ -22,16 +22,8 @@ class ServiceConfig(_Section):
     detect_misses_to_fault: int = Field(10, ge=1, le=10000, description="This many detector deadline misses in a row put the appliance in fault (detector bit).")
     link_down_degrades: bool = Field(True, description="While the controller is not heard, report degraded (link bit) instead of running.")
     camera_timeout_s: float = Field(1.0, gt=0, le=30, description="Seconds one camera read may wait for a frame before it counts as a timeout.")
-    reconnect_backoff_s: tuple[float, float] = Field((0.2, 5.0), description="First and longest wait between camera reopen attempts; the wait doubles after each failure.")
     summary_period_s: float = Field(60.0, gt=0, le=3600, description="How often the rolling summary (fps, per-stage p50/p99, dropped frames) is logged and sent as STATUS.")
     stats_window: int = Field(300, ge=10, le=100000, description="Frames the rolling per-stage statistics are taken over.")
     max_targets_per_frame: int = Field(8, ge=1, le=8, description="Best-scored targets sent per frame (the link carries at most 8).")
     max_frames: int | None = Field(None, ge=1, description="Stop after this many frames (demo and tests); unset runs until stopped.")
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = Field("INFO", description="Logging level.")
-
-    @model_validator(mode="after")
-    def _backoff_order(self) -> ServiceConfig:
-        first, longest = self.reconnect_backoff_s
-        if not 0 < first <= longest <= 600:
-            raise ValueError(f"reconnect_backoff_s must be 0 < first <= longest <= 600, got {self.reconnect_backoff_s}")
-        return self

@@ -35,15 +35,24 @@ class SimulatedController:
         the seq it just ACKed are not reported twice, as a real controller must do).
     heartbeat_s : float
         Period of the controller's HEARTBEAT.
+    port : str, optional
+        Sit on this existing serial device (one end of a socat pair, say) instead of
+        making an ``openpty`` pair; :attr:`port` is then None.
     """
 
-    def __init__(self, on_targets: TargetsCallback | None = None, *, heartbeat_s: float = 0.1) -> None:
+    def __init__(self, on_targets: TargetsCallback | None = None, *, heartbeat_s: float = 0.1,
+                 port: str | None = None) -> None:
         self.on_targets = on_targets
         self.heartbeat_s = heartbeat_s
-        self._master, self._slave = os.openpty()
-        tty.setraw(self._slave)
+        if port is None:
+            self._master, self._slave = os.openpty()
+            tty.setraw(self._slave)
+            self.port: str | None = os.ttyname(self._slave)
+        else:
+            self._master, self._slave = os.open(port, os.O_RDWR | os.O_NOCTTY), -1
+            self.port = None
         tty.setraw(self._master)
-        self.port = os.ttyname(self._slave)
+        self.port_error: OSError | None = None
         self.decoder = Decoder()
         self.last_status: Status | None = None
         self.targets_frames = 0
@@ -74,6 +83,8 @@ class SimulatedController:
         if self._thread.is_alive():
             self._thread.join(2.0)
         for fd in (self._master, self._slave):
+            if fd < 0:
+                continue
             try:
                 os.close(fd)
             except OSError:
@@ -92,15 +103,24 @@ class SimulatedController:
             if ready:
                 try:
                     data = os.read(self._master, 4096)
-                except OSError:
-                    data = b""   # the appliance closed its end; keep heartbeating
+                except OSError as exc:   # the other end is gone for good
+                    self.port_error = exc
+                    return
                 for ev in self.decoder.feed(data):
                     if isinstance(ev, Frame):
                         self._on_frame(ev)
             now = time.monotonic()
             if now >= next_hb:
-                self.send(Heartbeat(counter, int((now - t0) * 1000) & 0xFFFFFFFF))
+                self._send_or_stop(Heartbeat(counter, int((now - t0) * 1000) & 0xFFFFFFFF))
                 counter, next_hb = (counter + 1) & 0xFFFF, now + self.heartbeat_s
+            if self.port_error is not None:
+                return
+
+    def _send_or_stop(self, msg: Message) -> None:
+        try:
+            self.send(msg)
+        except OSError as exc:
+            self.port_error = exc
 
     def _on_frame(self, frame: Frame) -> None:
         msg = frame.message

@@ -1,39 +1,92 @@
-"""`tomato-edge run --demo`: the main job on its embedded defaults, end to end."""
+"""``tomato-edge run``: the demo end to end, its refusals, and a clean stop on SIGTERM."""
 
 from __future__ import annotations
 
 import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 
 from edge.cli import main
 
-pytest.importorskip("edge.sim.scene", reason="the synthetic camera (edge.sim) is not importable")
+MODELS = Path(__file__).resolve().parents[3] / "models"
 
 
 def _lines(out: str) -> list[dict]:
     return [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
 
 
-def test_demo_reports_every_frame_and_a_consistent_summary(capsys):
-    assert main(["run", "--demo", "--frames", "3"]) == 0
+def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(capsys):
+    assert main(["run", "--demo", "--frames", "4"]) == 0
     lines = _lines(capsys.readouterr().out)
-    frames, summary = lines[:-1], lines[-1]
-    assert [f["seq"] for f in frames] == [0, 1, 2]
-    assert summary["summary"]["frames"] == 3
+    frames = [x for x in lines if "seq" in x]
+    received = [x["controller_received"] for x in lines if "controller_received" in x]
+    summary = lines[-1]
+    assert summary["backend"] == "openvino", "the demo must run the shipped model, not a fallback"
+    assert [f["seq"] for f in frames] == [0, 1, 2, 3]
+    assert summary["summary"]["frames"] == 4
     assert summary["summary"]["detections"] == sum(f["detections"] for f in frames)
-    assert summary["summary"]["targets"] == sum(len(f["targets"]) for f in frames)
-    # One TARGETS message per frame reaches the (simulated) link, empty ones included.
-    assert summary["link"] == {"protocol": "none", "target_messages_published": 3}
     # No detection is lost: each one is a target or a counted reason.
     assert summary["summary"]["detections"] == summary["summary"]["targets"] + sum(
         summary["no_target_reasons"].values())
-    for f in frames:
-        assert len(f["targets"]) <= f["detections"]
-        for t in f["targets"]:
-            assert len(t["xyz_base_mm"]) == 3 and 0.0 <= t["score"] <= 1.0
+    # What the simulated controller decoded is what the loop published, to the wire's 0.1 mm.
+    by_seq = {f["seq"]: f["targets"] for f in frames}
+    non_empty = [r for r in received if r["targets_mm"]]
+    assert non_empty, "the simulated controller received no target"
+    for r in non_empty:
+        sent = sorted(t["xyz_base_mm"] for t in by_seq[r["frame_seq"]])
+        assert len(sent) == len(r["targets_mm"])
+        for a, b in zip(sorted(r["targets_mm"]), sent, strict=True):
+            assert max(abs(x - y) for x, y in zip(a, b, strict=True)) <= 0.11
+    assert summary["link"]["protocol"] == "framed" and summary["controller"]["last_status_state"] == "paused"
 
 
-def test_frames_must_be_positive():
-    with pytest.raises(SystemExit, match="at least 1"):
-        main(["run", "--demo", "--frames", "0"])
+def test_a_corrupt_model_is_an_error_even_in_the_demo(tmp_path, capsys):
+    for f in MODELS.glob("stem_fastmlca_n_int8_ov.*"):
+        shutil.copy(f, tmp_path / f.name)
+    binary = tmp_path / "stem_fastmlca_n_int8_ov.bin"
+    data = bytearray(binary.read_bytes())
+    data[len(data) // 2] ^= 0x01
+    binary.write_bytes(bytes(data))
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"detector: {{backend: openvino, model_path: {tmp_path / 'stem_fastmlca_n_int8_ov.xml'}}}\n")
+    rc = main(["run", "--demo", "--config", str(cfg), "--frames", "1"])
+    out, err = capsys.readouterr()
+    assert rc != 0
+    assert not [x for x in _lines(out) if "seq" in x], "no frame may run on a corrupt model"
+    assert "sha256" in err or "hash" in err
+
+
+def test_frames_must_be_positive(capsys):
+    assert main(["run", "--demo", "--frames", "0"]) == 64
+    assert "at least 1" in capsys.readouterr().err
+
+
+def test_sigterm_mid_run_stops_within_two_seconds_with_a_last_status():
+    proc = subprocess.Popen([sys.executable, "-m", "edge.cli", "run", "--demo", "--frames", "100000"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    try:
+        first = proc.stdout.readline()
+        while first and '"seq"' not in first:
+            first = proc.stdout.readline()
+        assert '"seq"' in first, proc.stderr.read()
+        t0 = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=10)
+        took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 0, err
+    assert took <= 2.0, f"stopping took {took:.2f} s"
+    summary = _lines(out)[-1]
+    assert summary["stop"] == "signal SIGTERM"
+    assert summary["controller"]["last_status_state"] == "paused"

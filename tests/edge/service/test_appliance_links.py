@@ -1,0 +1,201 @@
+"""End to end on real parts: synthetic camera -> shipped model -> picking path -> a
+serial link over a socat pty pair -> a controller at the far end.
+
+* framed: the C reference's example controller, compiled with gcc, prints the
+  targets it decodes;
+* Modbus RTU: a pymodbus client polls the register map, as a PLC does.
+
+What the controller gets is compared with what the loop published (exactly, to the
+wire's 0.1 mm) and with the scenes' ground truth (within 10 mm).
+"""
+
+from __future__ import annotations
+
+import os
+import select
+import shutil
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from firmware_link.messages import CommandCode, State
+from firmware_link.modbus_map import COMMAND_ADDRESS, MAP_SIZE, decode_block
+from firmware_link.ptypair import PtyPair
+
+from ._harness import FAST_LINK, Running, build, config, wait_until
+
+C_DIR = Path(__file__).resolve().parents[3] / "firmware_link" / "c"
+WITHIN_MM = 10.0
+
+
+@pytest.fixture
+def pty_pair():
+    if shutil.which("socat") is None:
+        pytest.skip("socat is not installed (apt-get install socat)")
+    with PtyPair() as pair:
+        yield pair
+
+
+@pytest.fixture(scope="module")
+def mcu_exe(tmp_path_factory):
+    if shutil.which("gcc") is None:
+        pytest.skip("gcc is not installed")
+    out = tmp_path_factory.mktemp("mcu") / "tl_example_mcu"
+    srcs = [str(C_DIR / s) for s in ("tl_example_main.c", "tl_host_bsp.c", "tl_frame.c")]
+    subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", "-O1", "-o", str(out), *srcs],
+                   check=True, capture_output=True, timeout=120)
+    return out
+
+
+class Published:
+    """The loop's published frames: seq -> (targets in mm, the scene's true picking points)."""
+
+    def __init__(self, camera) -> None:
+        self.camera = camera
+        self.by_seq: dict[int, tuple[list, list]] = {}
+        self.lock = threading.Lock()
+
+    def __call__(self, rec) -> None:
+        if not rec.published:
+            return
+        scene = self.camera.scene_of(rec.seq)
+        truth = [s.pick_xyz_cam_mm for s in scene.labelled] if scene else []
+        with self.lock:
+            self.by_seq[rec.seq] = ([t.xyz_base_mm for t in rec.targets], truth)
+
+
+def _nearest_truth_mm(point, truth) -> float:
+    # T_base_cam is the identity in these configs, so the truth in the camera frame is the base frame.
+    return min((float(np.linalg.norm(np.subtract(point, t))) for t in truth), default=float("inf"))
+
+
+def _check_against_published_and_truth(received: dict[int, list], published: Published) -> float:
+    """Every received target equals a published one to 0.1 mm; returns the share within 10 mm of truth."""
+    near, total = 0, 0
+    for seq, points in received.items():
+        sent, truth = published.by_seq[seq]
+        got, want = np.asarray(sorted(points)), np.asarray(sorted(sent))   # order-free comparison
+        assert got.shape == want.shape and np.allclose(got, want, atol=0.051), f"frame {seq}: {points} vs {sent}"
+        for p in points:
+            total += 1
+            near += _nearest_truth_mm(p, truth) <= WITHIN_MM
+    assert total > 0, "no target reached the controller"
+    return near / total
+
+
+class McuProcess:
+    def __init__(self, exe, uart: str) -> None:
+        self.proc = subprocess.Popen([str(exe)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, env={**os.environ, "TL_UART": uart})
+        self.lines: list[str] = []
+        self._buf = b""
+
+    def pump(self, seconds: float) -> None:
+        end = time.monotonic() + seconds
+        fd = self.proc.stdout.fileno()
+        while (left := end - time.monotonic()) > 0:
+            ready, _, _ = select.select([fd], [], [], left)
+            if ready:
+                chunk = os.read(fd, 65536)
+                if not chunk:
+                    return
+                *done, self._buf = (self._buf + chunk).split(b"\n")
+                self.lines += [d.decode() for d in done]
+
+    def targets(self) -> dict[int, list]:
+        out = {}
+        for line in self.lines:
+            if line.startswith("ARM frame_seq="):
+                _arm, head, _count, *pts = line.split()
+                seq = int(head.split("=")[1])
+                out[seq] = [tuple(int(v) / 10 for v in p.split(",")) for p in pts]
+        return {s: p for s, p in out.items() if p}
+
+    def stop(self) -> None:
+        try:
+            self.proc.stdin.write(b"quit\n")
+            self.proc.stdin.flush()
+        except BrokenPipeError:
+            pass
+        try:
+            self.proc.wait(5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        for f in (self.proc.stdin, self.proc.stdout, self.proc.stderr):
+            f.close()
+
+
+def test_shipped_model_to_the_c_controller_over_a_pty(pty_pair, mcu_exe):
+    cfg = config(backend="openvino", link={"protocol": "framed", "port": pty_pair.a, **FAST_LINK},
+                 service={"detect_deadline_s": 5.0, "frame_age_deadline_s": 5.0})
+    holder = []
+    app = build(cfg, on_frame=lambda rec: holder[0](rec))
+    holder.append(Published(app.camera))
+    mcu = McuProcess(mcu_exe, pty_pair.b)
+    try:
+        with Running(app):
+            deadline = time.monotonic() + 120
+            while app.totals.frames < 12 and time.monotonic() < deadline:
+                mcu.pump(0.1)      # keep the MCU's stdout pipe drained
+        mcu.pump(0.5)
+    finally:
+        mcu.stop()
+    assert app.config.detector.backend == "openvino"
+    received = mcu.targets()
+    share = _check_against_published_and_truth(received, holder[0])
+    assert share >= 0.6, f"only {share:.2f} of the shipped model's targets lie within 10 mm of a true stem"
+    assert "CLEAR" in mcu.lines[-5:] or any(line.startswith("ARM") and "count=0" in line
+                                          for line in mcu.lines[-5:]), "no final clear"
+
+
+def _plc(port: str):
+    from pymodbus.client import ModbusSerialClient
+
+    client = ModbusSerialClient(port, baudrate=19200, parity="N", timeout=0.3, retries=0)
+    assert client.connect()
+    return client
+
+
+def _read_block(client, unit: int) -> dict[str, int] | None:
+    rr = client.read_holding_registers(0, count=MAP_SIZE, device_id=unit)
+    return None if rr.isError() else decode_block(rr.registers)
+
+
+def _targets_of(block: dict[str, int]) -> list[tuple[float, float, float]]:
+    return [tuple(block[f"target{i}_{a}"] / 10 for a in "xyz") for i in range(block["target_count"])]
+
+
+def test_modbus_plc_polls_measured_targets_and_commands(pty_pair):
+    pytest.importorskip("pymodbus")
+    unit = 3
+    cfg = config(link={"protocol": "modbus", "port": pty_pair.a, "unit_id": unit, "baud": 19200,
+                       "parity": "N", **FAST_LINK})
+    holder = []
+    app = build(cfg, on_frame=lambda rec: holder[0](rec))
+    holder.append(Published(app.camera))
+    client = _plc(pty_pair.b)
+    received: dict[int, list] = {}
+    try:
+        with Running(app):
+            deadline = time.monotonic() + 20
+            while len(received) < 5 and time.monotonic() < deadline:
+                block = _read_block(client, unit)
+                if block and block["target_count"]:
+                    received[block["frame_seq"]] = _targets_of(block)
+                time.sleep(0.03)
+            assert client.write_register(COMMAND_ADDRESS, int(CommandCode.PAUSE), device_id=unit).isError() is False
+            wait_until(lambda: app.health.state is State.PAUSED, 2.0, "paused by the PLC")
+            time.sleep(0.3)
+            block = _read_block(client, unit)
+            assert block["state"] == State.PAUSED and block["target_count"] == 0
+            client.write_register(COMMAND_ADDRESS, int(CommandCode.RESUME), device_id=unit)
+            wait_until(lambda: app.health.state is State.RUNNING, 2.0, "resumed by the PLC")
+    finally:
+        client.close()
+    share = _check_against_published_and_truth(received, holder[0])
+    assert share >= 0.8, f"only {share:.2f} of the targets lie within 10 mm of a true stem"
