@@ -3,7 +3,9 @@
 A runtime handed a damaged file may fail with an unhelpful message, or read past
 the end of a truncated weights file. These checks refuse such files up front with
 a :class:`ModelError` that names the file; the runtime's own load errors are
-wrapped by each backend as well.
+wrapped by each backend as well. They run after the card's hash matched, so a
+damaged file here is a model that passed its card (exit status 65), while a file
+of a kind no backend reads is a config error.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import logging
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError
 
 logger = logging.getLogger(__name__)
 
@@ -88,8 +90,10 @@ def check_model_file(path: str | Path) -> None:
 
     Raises
     ------
+    ModelConfigError
+        Unknown suffix: the config names a file no backend reads.
     ModelError
-        Unknown suffix, or the file fails its check.
+        The file fails its check.
     """
     path = Path(path)
     if path.suffix == ".xml":
@@ -97,7 +101,7 @@ def check_model_file(path: str | Path) -> None:
     elif path.suffix == ".onnx":
         check_onnx_file(path)
     else:
-        raise ModelError(f"model file {path} is neither .onnx nor OpenVINO .xml")
+        raise ModelConfigError(f"model file {path} is neither .onnx nor OpenVINO .xml")
 
 
 def runtime_message(error: BaseException, limit: int = 300) -> str:

@@ -3,6 +3,12 @@
 The runtime trusts nothing about a model but its card, and the card only as far as
 the artefact's sha256 agrees with it. Cards live beside the artefact as
 ``<artefact>.card.json`` (for OpenVINO IR the hash covers the .xml and the .bin).
+
+Every field the runtime reads (input size, classes, padding, strides, ...) is
+covered by a second hash, ``fields_sha256``, that :func:`write_card` stamps and
+:func:`load_card` checks, so a card edited by hand is refused instead of changing
+what the detector does. The descriptive fields (:data:`DESCRIPTIVE_FIELDS`) stay
+free to edit.
 """
 
 from __future__ import annotations
@@ -16,7 +22,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError, short_repr
 
 logger = logging.getLogger(__name__)
 
@@ -45,6 +51,41 @@ class ModelCard(BaseModel):
     training_command: str = Field("", description="The command that trained the weights.")
     metrics: dict[str, float] = Field(default_factory=dict, description="Validation metrics of this artefact.")
     notes: str = Field("", description="Anything a user of the model must know.")
+    fields_sha256: str = Field("", description="sha256 of the sealed fields (every field the runtime reads, "
+                                               "sha256 included) as canonical JSON; stamped by write_card.")
+
+
+#: Fields the runtime never reads; editing them by hand is allowed.
+DESCRIPTIVE_FIELDS = frozenset({"name", "arch", "training_data", "training_command", "metrics", "notes"})
+#: Fields under ``fields_sha256``: all the others.
+SEALED_FIELDS = tuple(f for f in ModelCard.model_fields if f not in DESCRIPTIVE_FIELDS | {"fields_sha256"})
+
+
+def fields_sha256(card: ModelCard) -> str:
+    """sha256 of the card's :data:`SEALED_FIELDS` as canonical JSON (sorted keys, no spaces)."""
+    sealed = card.model_dump(include=set(SEALED_FIELDS))
+    text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
+
+
+def validation_summary(error: ValidationError) -> str:
+    """A pydantic error as one line: the first problem's field, message and input.
+
+    Examples
+    --------
+    >>> try:
+    ...     ModelCard.model_validate({"name": "m"})
+    ... except ValidationError as e:
+    ...     print(validation_summary(e))
+    arch: Field required (given {'name': 'm'}) (and 6 more problems)
+    """
+    problems = error.errors()
+    first = problems[0]
+    where = ".".join(map(str, first["loc"])) or "(top level)"
+    text = f"{short_repr(where, 80).strip(chr(39))}: {first['msg']} (given {short_repr(first.get('input'))})"
+    if len(problems) > 1:
+        text += f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
+    return text
 
 
 def artefact_files(path: Path) -> list[Path]:
@@ -63,7 +104,7 @@ def sha256_of(path: str | Path) -> str:
                 for chunk in iter(lambda: fh.read(1 << 20), b""):
                     h.update(chunk)
         except OSError as e:
-            raise ModelError(f"cannot read model file {f}: {e.strerror}") from None
+            raise ModelConfigError(f"cannot read model file {f}: {e.strerror}") from None
     return h.hexdigest()
 
 
@@ -73,43 +114,62 @@ def card_path(artefact: str | Path) -> Path:
 
 
 def write_card(artefact: str | Path, card: ModelCard) -> Path:
+    """Write ``card`` beside ``artefact``, stamped with its :func:`fields_sha256`."""
     path = card_path(artefact)
-    path.write_text(json.dumps(card.model_dump(), indent=2) + "\n", encoding="utf-8")
+    sealed = card.model_copy(update={"fields_sha256": fields_sha256(card)})
+    path.write_text(json.dumps(sealed.model_dump(), indent=2) + "\n", encoding="utf-8")
     return path
 
 
 def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:
-    """Read the card beside ``artefact`` and check the artefact against it.
+    """Read the card beside ``artefact`` and check the artefact and the card against it.
+
+    Parameters
+    ----------
+    artefact : path
+    verify_hash : bool
+        Check the artefact's sha256 and the card's ``fields_sha256``; only a tool
+        that rewrites the card skips them.
 
     Raises
     ------
-    ModelError
-        The card is missing, unreadable or invalid, or the artefact's sha256 differs.
+    ModelConfigError
+        The artefact or card is missing, unreadable or invalid, the artefact's
+        sha256 differs, or a sealed field was edited after the card was written.
     """
     artefact = Path(artefact)
     if not artefact.is_file():
-        raise ModelError(f"model file not found: {artefact}")
+        raise ModelConfigError(f"model file not found: {artefact}")
     cpath = card_path(artefact)
-    try:
-        raw = json.loads(cpath.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ModelError(f"model card not found: {cpath} (every artefact ships with its card)") from None
-    except (OSError, ValueError) as e:
-        raise ModelError(f"model card {cpath} is unreadable: {e}") from None
-    try:
-        card = ModelCard.model_validate(raw)
-    except ValidationError as e:
-        first = e.errors()[0]
-        raise ModelError(f"model card {cpath} is invalid: {'.'.join(map(str, first['loc']))}: {first['msg']}") from None
+    card = _read_card(cpath)
     expected_format = "openvino" if artefact.suffix == ".xml" else "onnx"
     if card.format != expected_format:
-        raise ModelError(f"model card {cpath} says format {card.format!r} but the artefact is {expected_format}")
+        raise ModelConfigError(f"model card {cpath} says format {card.format!r} but the artefact is "
+                               f"{expected_format}")
     if verify_hash:
         actual = sha256_of(artefact)
         if actual != card.sha256:
-            raise ModelError(f"model file {artefact} does not match its card: sha256 {actual[:12]}... "
-                             f"!= card {card.sha256[:12]}... (corrupt, truncated or replaced)")
+            raise ModelConfigError(f"model file {artefact} does not match its card: sha256 {actual[:12]}... "
+                                   f"!= card {card.sha256[:12]}... (corrupt, truncated or replaced)")
+        if card.fields_sha256 != fields_sha256(card):
+            raise ModelConfigError(
+                f"model card {cpath} was edited after it was written: its fields_sha256 does not cover "
+                f"the values of {', '.join(SEALED_FIELDS)} as they are now; write it again with the "
+                f"command that made the artefact (tomato-edge model export / quantise)")
     return card
+
+
+def _read_card(cpath: Path) -> ModelCard:
+    try:
+        raw = json.loads(cpath.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ModelConfigError(f"model card not found: {cpath} (every artefact ships with its card)") from None
+    except (OSError, ValueError) as e:
+        raise ModelConfigError(f"model card {cpath} is unreadable: {short_repr(str(e), 200)}") from None
+    try:
+        return ModelCard.model_validate(raw)
+    except ValidationError as e:
+        raise ModelConfigError(f"model card {cpath} is invalid: {validation_summary(e)}") from None
 
 
 def make_card(artefact: str | Path, *, name: str, arch: str, precision: str, imgsz: int,
@@ -137,9 +197,7 @@ def make_card(artefact: str | Path, *, name: str, arch: str, precision: str, img
                          class_names=list(class_names), strides=list(strides),
                          sha256=sha256_of(artefact), **fields)
     except ValidationError as e:
-        first = e.errors()[0]
-        raise ModelError(f"cannot make a card for {artefact}: {'.'.join(map(str, first['loc']))}: "
-                         f"{first['msg']}") from None
+        raise ModelError(f"cannot make a card for {artefact}: {validation_summary(e)}") from None
 
 
 def expected_anchors(imgsz: int, strides: list[int]) -> int:
@@ -169,13 +227,14 @@ def check_card_against_config(card: ModelCard, config, *, source: str | Path) ->
 
     Raises
     ------
-    ModelError
+    ModelConfigError
+        The config's detector.imgsz or detector.class_names is not the card's.
     """
     if config.imgsz is not None and config.imgsz != card.imgsz:
-        raise ModelError(f"model {source} has input size {card.imgsz} (card) but the config "
+        raise ModelConfigError(f"model {source} has input size {card.imgsz} (card) but the config "
                          f"asks for detector.imgsz={config.imgsz}")
     if config.class_names is not None and list(config.class_names) != card.class_names:
-        raise ModelError(f"model {source} has classes {card.class_names} (card) but the config "
+        raise ModelConfigError(f"model {source} has classes {card.class_names} (card) but the config "
                          f"asks for detector.class_names={list(config.class_names)}")
 
 

@@ -13,7 +13,7 @@ from edge.detect import DetectorConfig, build_detector
 from edge.detect import shipped as shipped_mod
 from edge.detect.card import card_path, load_card, make_card, write_card
 from edge.detect.yolo import YoloDetector
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError
 
 # --- helpers -----------------------------------------------------------------------------
 
@@ -257,3 +257,146 @@ def test_config_rejects_unknown_keys():
 
     with pytest.raises(ValidationError):
         DetectorConfig(backend="openvino", thread=2)
+
+
+# --- every field the runtime reads is under the card's fields_sha256 ---------------------
+
+SHIPPED = ["stem_fastmlca_n_fp32.onnx", "stem_fastmlca_n_int8.onnx", "stem_fastmlca_n_int8_ov.xml"]
+
+
+@pytest.fixture
+def shipped_copy(tmp_path):
+    """The shipped FP32 ONNX detector and its card, copied where a test may edit them."""
+    return _copy_model(shipped_mod.shipped_models_dir() / SHIPPED[0], tmp_path / "shipped")
+
+
+def _edit_card_by_hand(path, **changes):
+    raw = json.loads(card_path(path).read_text())
+    raw.update(changes)
+    card_path(path).write_text(json.dumps(raw, indent=2))
+
+
+# (field, value written by hand): each would change what the detector does
+EDITS = [
+    ("class_names", ["stem", "leaf"]),        # class count and names of every box
+    ("letterbox_pad_value", 0),               # grey of the padding the network sees
+    ("imgsz", 320),                           # input size
+    ("strides", [8, 16]),                     # head layout
+    ("normalisation", "(x-mean)/std"),        # preprocessing
+    ("precision", "int8"),                    # which shipped file a precision picks
+    ("output_layout", "(1, anchors, 4+nc)"),  # how the output is read
+]
+
+
+@pytest.mark.parametrize("field,value", EDITS, ids=[f for f, _ in EDITS])
+def test_card_edited_by_hand_is_refused_naming_the_field(shipped_copy, field, value):
+    _edit_card_by_hand(shipped_copy, **{field: value})
+    with pytest.raises(ModelConfigError, match=f"was edited after it was written.*{field}"):
+        load_card(shipped_copy)
+    with pytest.raises(ModelConfigError, match="was edited"):
+        _build("onnxruntime", shipped_copy)
+
+
+@pytest.mark.parametrize("field,value", [("notes", "re-checked by hand"), ("metrics", {"mAP50": 0.5}),
+                                         ("training_data", "elsewhere"), ("name", "renamed")])
+def test_descriptive_fields_may_be_edited(shipped_copy, field, value):
+    _edit_card_by_hand(shipped_copy, **{field: value})
+    assert getattr(load_card(shipped_copy), field) == value
+
+
+def test_every_card_field_is_sealed_or_descriptive():
+    from edge.detect.card import DESCRIPTIVE_FIELDS, SEALED_FIELDS, ModelCard
+
+    assert set(SEALED_FIELDS) | DESCRIPTIVE_FIELDS | {"fields_sha256"} == set(ModelCard.model_fields)
+    read_by_runtime = {"format", "precision", "imgsz", "input_layout", "input_dtype", "colour_order",
+                       "normalisation", "letterbox_pad_value", "class_names", "strides", "sha256"}
+    assert read_by_runtime <= set(SEALED_FIELDS)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_shipped_cards_are_sealed(name):
+    card = load_card(shipped_mod.shipped_models_dir() / name)
+    assert len(card.fields_sha256) == 64
+
+
+def test_write_card_seals_what_it_writes(shipped_copy):
+    card = load_card(shipped_copy)
+    write_card(shipped_copy, card.model_copy(update={"letterbox_pad_value": 0, "fields_sha256": ""}))
+    assert load_card(shipped_copy).letterbox_pad_value == 0
+
+
+def test_shipped_openvino_detector_loads():
+    pytest.importorskip("openvino")
+    det = build_detector(DetectorConfig(backend="openvino", threads=1, warmup_runs=1))
+    assert det.source.endswith(SHIPPED[2]) and det.engine.name.startswith("openvino")
+
+
+# --- model errors that the config causes exit 78, in one line ----------------------------
+
+def _card_damage(path, damage):
+    if damage == "missing model":
+        path.unlink()
+    elif damage == "missing card":
+        card_path(path).unlink()
+    elif damage == "hash":
+        _edit_card_by_hand(path, sha256="0" * 64)
+    elif damage == "edited":
+        _edit_card_by_hand(path, class_names=["stem", "leaf"])
+    elif damage == "invalid":
+        _edit_card_by_hand(path, imgsz="big", strides="no", extra_field=1)
+    elif damage == "not json":
+        card_path(path).write_text("{not json")
+    elif damage == "stem map card":
+        card_path(path).write_text(card_path(shipped_mod.shipped_models_dir() / "stem_map.onnx").read_text())
+
+
+@pytest.mark.parametrize("damage,message", [
+    ("missing model", "model file not found"),
+    ("missing card", "model card not found"),
+    ("hash", "does not match its card"),
+    ("edited", "was edited after it was written"),
+    ("invalid", "is invalid: "),
+    ("not json", "is unreadable"),
+    ("stem map card", "is invalid: "),        # a card of another kind of model
+])
+def test_model_named_by_the_config_exits_78_in_one_line(shipped_copy, tmp_path, monkeypatch, capsys,
+                                                         damage, message):
+    import types
+
+    from edge import cli
+    from edge.config import load_config
+
+    module = types.ModuleType("detector_probe_cmd")
+    module.add_arguments = lambda p: p.add_argument("--config")
+    module.main = lambda args: build_detector(load_config(args.config).detector) and 0
+    monkeypatch.setitem(sys.modules, module.__name__, module)
+    monkeypatch.setitem(cli.COMMANDS, (None, "probe"), (module.__name__, "build the configured detector"))
+    _card_damage(shipped_copy, damage)
+    config = tmp_path / "config.yaml"
+    config.write_text(f"detector: {{backend: onnxruntime, model_path: {str(shipped_copy)!r}, threads: 1}}\n")
+    assert cli.main(["probe", "--config", str(config)]) == 78
+    said = [line for line in capsys.readouterr().err.splitlines() if line.startswith("tomato-edge")]
+    assert len(said) == 1 and message in said[0], said
+
+
+def test_validation_summary_of_a_card_of_another_model_is_one_line():
+    from pydantic import ValidationError
+
+    from edge.detect.card import validation_summary
+    from edge.picking.stem_map import StemMapCard
+
+    detector_card = json.loads(card_path(shipped_mod.shipped_models_dir() / SHIPPED[0]).read_text())
+    with pytest.raises(ValidationError) as err:
+        StemMapCard.model_validate(detector_card)
+    assert len(str(err.value).splitlines()) > 10       # what the message used to carry
+    summary = validation_summary(err.value)
+    assert "\n" not in summary and "more problems" in summary and len(summary) < 300
+
+
+def test_model_path_of_a_kind_no_backend_reads_is_a_config_error(shipped_copy, tmp_path):
+    pytest.importorskip("openvino")
+    other = tmp_path / "stem.pt"
+    shutil.copy(shipped_copy, other)
+    shutil.copy(card_path(shipped_copy), card_path(other))
+    with pytest.raises(ModelConfigError, match="neither .onnx nor OpenVINO .xml"):
+        _build("openvino", other)
