@@ -61,7 +61,7 @@ class GeometryConfig(_Section):
     envelope_min_mm: tuple[float, float, float] = Field(
         (-2000.0, -2000.0, -2000.0), description="Lower corner of the work envelope in the base frame; points outside give no target.")
     envelope_max_mm: tuple[float, float, float] = Field(
-        (2000.0, 2000.0, 2000.0), description="Upper corner of the work envelope in the base frame; above envelope_min_mm on every axis.")
+        (2000.0, 2000.0, 2000.0), description="Upper corner of the work envelope in the base frame.")
 
     @field_validator("T_base_cam")
     @classmethod
