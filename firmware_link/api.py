@@ -48,7 +48,13 @@ class CommandEvent:
 
 @dataclass(frozen=True, slots=True)
 class LinkCounters:
-    """A snapshot of a link's counters; every backend fills the ones it has."""
+    """A snapshot of a link's counters; every backend fills the ones it has.
+
+    The last three fields are the port's state rather than counts: whether the
+    serial port is open now, and the text of the last error that opening or
+    using it gave ("" if none yet). A missing or non-tty port is retried for
+    ever, so these are what tells an operator why nothing is happening.
+    """
 
     frames_sent: int = 0
     frames_received: int = 0
@@ -67,10 +73,15 @@ class LinkCounters:
     targets_dropped_fault: int = 0
     clears_sent: int = 0
     commands_received: int = 0
-    commands_dropped: int = 0
+    commands_refused: int = 0
     hello_mismatches: int = 0
+    loopback_hellos: int = 0
+    wrong_direction_frames: int = 0
     foreign_requests_ignored: int = 0
-    replies_suppressed: int = 0
+    exceptions_sent: int = 0
+    port_open_failures: int = 0
+    port_open: bool = False
+    last_port_error: str = ""
 
 
 CommandCallback = Callable[[CommandEvent], None]

@@ -18,6 +18,7 @@ from typing import NamedTuple
 
 from .api import CommandCallback, CommandEvent, LinkCounters
 from .errors import LinkClosedError
+from .lograte import LogLimiter
 from .messages import CommandCode, State, Targets
 from .settings import LinkConfig
 from .targets import StatusValues, status_values, targets_message
@@ -25,6 +26,12 @@ from .targets import StatusValues, status_values, targets_message
 logger = logging.getLogger(__name__)
 
 __all__ = ["LinkCore", "QueuedTargets"]
+
+# The counters proper; LinkCounters' other fields describe the port's state.
+_COUNT_FIELDS = tuple(
+    f.name for f in dataclasses.fields(LinkCounters)
+    if isinstance(f.default, int) and not isinstance(f.default, bool)
+)
 
 
 class QueuedTargets(NamedTuple):
@@ -69,7 +76,10 @@ class LinkCore:
         self._clear_pending = False
         self._last_frame_seq = 0
         self._closed = False
-        self._n = dict.fromkeys((f.name for f in dataclasses.fields(LinkCounters)), 0)
+        self._n = dict.fromkeys(_COUNT_FIELDS, 0)
+        self._port_open = False
+        self._last_port_error = ""
+        self._log_limit = LogLimiter(logger, clock=clock)
 
     # -- main-loop side ---------------------------------------------------------
     def publish(
@@ -160,12 +170,23 @@ class LinkCore:
     def counters(self) -> LinkCounters:
         """Return a snapshot of the counters."""
         with self._lock:
-            return LinkCounters(**self._n)
+            return LinkCounters(**self._n, port_open=self._port_open,
+                                last_port_error=self._last_port_error)
 
     @property
     def is_up(self) -> bool:
         """True while the controller is known to be there (backends override)."""
         return False
+
+    @property
+    def port_is_open(self) -> bool:
+        """True while the serial port is open (always False for ``none``)."""
+        return self._port_open
+
+    @property
+    def last_port_error(self) -> str:
+        """Why the port last failed to open or was lost; "" if it never did."""
+        return self._last_port_error
 
     def __enter__(self):
         self.start()
@@ -242,20 +263,67 @@ class LinkCore:
         with self._lock:
             self._clear_pending = True
 
-    def _deliver_command(self, command: CommandCode, seq: int | None) -> None:
-        """Hand one controller command to the callback, or queue it."""
+    # -- port state: counted, and logged once per change ------------------------
+    def _port_opened(self) -> None:
+        """Record that the port opened; logs the change."""
+        with self._lock:
+            failures = self._n["port_open_failures"]
+            self._port_open = True
+        logger.info("link: opened %s at %d baud (%d failed attempts so far)",
+                    self.config.port, self.config.baud, failures)
+
+    def _port_open_failed(self, exc: BaseException) -> None:
+        """Count one failed open; log it when the state or the reason changes."""
+        text = str(exc) or type(exc).__name__
+        with self._lock:
+            self._n["port_open_failures"] += 1
+            changed = self._port_open or text != self._last_port_error
+            self._port_open = False
+            self._last_port_error = text
+        if changed:
+            logger.warning("link: cannot open %s (%s); retrying every %.2f..%.2f s, "
+                           "logged again only when this changes", self.config.port, text,
+                           self.config.reconnect_backoff_min_s,
+                           self.config.reconnect_backoff_max_s)
+
+    def _port_lost(self, exc: BaseException) -> None:
+        """Record that an open port failed (the caller logs it with the ring)."""
+        with self._lock:
+            self._port_open = False
+            self._last_port_error = str(exc) or type(exc).__name__
+
+    # -- commands -----------------------------------------------------------------
+    def _accept_command(self, command: CommandCode, seq: int | None) -> bool:
+        """Hand one controller command to the callback or the queue.
+
+        Returns False, and queues nothing, when the queue is full: the caller
+        must then refuse the command (NACK busy, Modbus exception 06), never
+        confirm it. A confirmed command that is later dropped is a PAUSE that
+        the arm's operator believes was taken.
+        """
         event = CommandEvent(CommandCode(command), self._clock(), self.backend_name, seq)
-        self._count("commands_received")
-        logger.info("link: command %s from the controller", event.command.name)
         if self._on_command is not None:
+            self._count("commands_received")
+            logger.info("link: command %s from the controller", event.command.name)
             try:
                 self._on_command(event)
             except Exception:  # a bug in the callback must not kill the link thread
                 logger.exception("link: on_command callback failed for %s", event)
-            return
+            return True
         with self._commands_cv:
-            while len(self._commands) >= self.config.command_queue_depth:
-                self._commands.popleft()
-                self._n["commands_dropped"] += 1
-            self._commands.append(event)
-            self._commands_cv.notify()
+            if len(self._commands) >= self.config.command_queue_depth:
+                self._n["commands_refused"] += 1
+                refused = self._n["commands_refused"]
+            else:
+                refused = 0
+                self._n["commands_received"] += 1
+                self._commands.append(event)
+                self._commands_cv.notify()
+        if refused:
+            self._log_limit.event(
+                "command_refused", logging.WARNING,
+                "link: command %s refused, %d commands wait for get_command()",
+                event.command.name, self.config.command_queue_depth)
+            return False
+        logger.info("link: command %s from the controller", event.command.name)
+        return True

@@ -26,7 +26,6 @@ from __future__ import annotations
 import logging
 import os
 import select
-import termios
 import threading
 import time
 from collections.abc import Callable
@@ -37,6 +36,7 @@ import serial
 from .api import CommandCallback
 from .codec import SPEC, BadFrame, Decoder, Frame, encode, type_id_of
 from .core import LinkCore, QueuedTargets
+from .lograte import LogLimiter
 from .messages import (
     Ack,
     Command,
@@ -50,13 +50,13 @@ from .messages import (
     Targets,
 )
 from .ring import FrameRing
+from .serial_port import OPEN_ERRORS, PORT_ERRORS, open_serial
 from .settings import LinkConfig
 
 logger = logging.getLogger(__name__)
 
 __all__ = ["FramedLink", "open_serial"]
 
-_PARITY = {"N": serial.PARITY_NONE, "E": serial.PARITY_EVEN, "O": serial.PARITY_ODD}
 _TARGETS_ID = type_id_of(Targets)
 _HELLO_ID = type_id_of(Hello)
 _NACK_FOR_REASON = {
@@ -64,27 +64,6 @@ _NACK_FOR_REASON = {
     "length": NackReason.BAD_LENGTH,
     "value": NackReason.BAD_VALUE,
 }
-# Bad frames are logged at most this often; each one is still counted and kept
-# in the ring, so a burst of line noise cannot flood the journal.
-_BAD_LOG_INTERVAL_S = 1.0
-
-
-def open_serial(config: LinkConfig) -> serial.Serial:
-    """Open the configured port, non-blocking for reads, exclusive.
-
-    ``exclusive`` takes an advisory lock, so a second appliance process on the
-    same port fails at once instead of interleaving frames.
-    """
-    return serial.Serial(
-        port=config.port,
-        baudrate=config.baud,
-        bytesize=serial.EIGHTBITS,
-        parity=_PARITY[config.parity],
-        stopbits=config.stopbits,
-        timeout=0,
-        write_timeout=config.write_timeout_s,
-        exclusive=True,
-    )
 
 
 @dataclass
@@ -144,8 +123,9 @@ class FramedLink(LinkCore):
         self._next_heartbeat_s = 0.0
         self._heartbeat = 0
         self._inflight: _InFlight | None = None
-        self._last_bad_log_s = float("-inf")
-        self._bad_since_log = 0
+        # Every bad, misdirected or mismatched frame is counted and kept in the
+        # ring; the log gets each kind at most once per interval.
+        self._limit = LogLimiter(logger, clock=clock)
 
     # -- public -------------------------------------------------------------------
     @property
@@ -209,40 +189,29 @@ class FramedLink(LinkCore):
         cfg = self.config
         backoff = cfg.reconnect_backoff_min_s
         opened_before = False
-        failures = 0
         while not self._stop.is_set():
             if self._ser is None:
                 try:
                     self._ser = self._serial_factory(cfg)
-                except (serial.SerialException, OSError, ValueError, termios.error) as exc:
-                    # termios.error is not an OSError: a tty that refuses the line
-                    # settings (a pty asked for parity) must be retried, not crash us.
-                    failures += 1
-                    if failures == 1 or backoff >= cfg.reconnect_backoff_max_s:
-                        logger.warning(
-                            "link: cannot open %s (%s); retrying every %.2f..%.2f s",
-                            cfg.port, str(exc), cfg.reconnect_backoff_min_s,
-                            cfg.reconnect_backoff_max_s,
-                        )
+                except OPEN_ERRORS as exc:
+                    # Retried for ever, counted, and logged once per change of reason.
+                    self._port_open_failed(exc)
                     self._stop.wait(backoff)
                     backoff = min(backoff * 2, cfg.reconnect_backoff_max_s)
                     continue
                 if opened_before:
                     self._count("reconnects")
-                    logger.info("link: reopened %s after %d failed attempts", cfg.port, failures)
-                else:
-                    logger.info("link: opened %s at %d baud", cfg.port, cfg.baud)
+                self._port_opened()
                 opened_before = True
-                failures = 0
                 backoff = cfg.reconnect_backoff_min_s
                 try:
                     self._on_port_open()
-                except (serial.SerialException, OSError) as exc:
+                except PORT_ERRORS as exc:
                     self._port_failed(exc)
                     continue
             try:
                 self._service_once()
-            except (serial.SerialException, OSError) as exc:
+            except PORT_ERRORS as exc:
                 self._port_failed(exc)
             except Exception:  # a bug here must cost one reconnect, not the link
                 self._log_link_error("link: internal error, reopening the port", exc_info=True)
@@ -251,6 +220,7 @@ class FramedLink(LinkCore):
         self._set_down()
 
     def _port_failed(self, exc: BaseException) -> None:
+        self._port_lost(exc)
         self._log_link_error(f"link: port {self.config.port} failed: {exc}")
         self._close_port()
         self._set_down()
@@ -261,8 +231,11 @@ class FramedLink(LinkCore):
         if ser is not None:
             try:
                 ser.close()
-            except (serial.SerialException, OSError) as exc:
+            except PORT_ERRORS as exc:
                 logger.debug("link: closing %s: %s", self.config.port, exc)
+
+    def _ring_text(self) -> str:
+        return f"last {len(self._ring)} frames:\n{self._ring.dump()}"
 
     def _log_link_error(self, text: str, *, exc_info: bool = False) -> None:
         logger.error("%s; last %d frames:\n%s", text, len(self._ring), self._ring.dump(),
@@ -329,13 +302,8 @@ class FramedLink(LinkCore):
     def _on_bad(self, bad: BadFrame) -> None:
         self._ring.record("rx-bad", bad.block, bad.reason)
         self._count("bad_frames")
-        now = self._clock()
-        self._bad_since_log += 1
-        if now - self._last_bad_log_s >= _BAD_LOG_INTERVAL_S:
-            logger.warning("link: %d bad frame(s) from the controller, last: %s (%s)",
-                           self._bad_since_log, bad.reason, bad.block.hex(" "))
-            self._last_bad_log_s = now
-            self._bad_since_log = 0
+        self._limit.event("bad", logging.WARNING, "link: bad frame from the controller: %s (%s)",
+                          bad.reason, bad.block[:48].hex(" "))
         reason = _NACK_FOR_REASON.get(bad.reason)
         if reason is not None and bad.msg_type is not None and bad.seq is not None:
             self._send(Nack(bad.msg_type, bad.seq, reason))
@@ -350,8 +318,12 @@ class FramedLink(LinkCore):
             if self._mismatch_hash is not None:
                 self._send(Nack(frame.msg_type, frame.seq, NackReason.SCHEMA_MISMATCH))
                 return
-            self._send(Ack(frame.msg_type, frame.seq))
-            self._deliver_command(msg.command, frame.seq)
+            # Queue first, confirm after: a command that will not be executed
+            # is refused (BUSY, the controller may resend), never ACKed.
+            if self._accept_command(msg.command, frame.seq):
+                self._send(Ack(frame.msg_type, frame.seq))
+            else:
+                self._send(Nack(frame.msg_type, frame.seq, NackReason.BUSY))
         elif isinstance(msg, Ack):
             self._on_ack(msg)
         elif isinstance(msg, Nack):
@@ -359,23 +331,30 @@ class FramedLink(LinkCore):
         else:
             # STATUS or TARGETS coming back: wrong direction (a loopback, or a
             # second appliance on the line).
-            logger.warning("link: unexpected %s from the controller", type(msg).__name__)
+            self._count("wrong_direction_frames")
+            self._limit.event("wrong_direction", logging.WARNING,
+                              "link: %s from the controller, which only the appliance sends; "
+                              "is the line looped back or shared?", type(msg).__name__.upper())
             self._send(Nack(frame.msg_type, frame.seq, NackReason.UNSUPPORTED))
 
     def _on_hello(self, seq: int, hello: Hello) -> None:
         now = self._clock()
         if hello.role != Role.CONTROLLER:
-            logger.warning("link: HELLO with role %s; is the line looped back?", hello.role)
+            self._count("loopback_hellos")
+            self._limit.event("loopback_hello", logging.WARNING,
+                              "link: HELLO with role %s; is the line looped back?", hello.role)
             return
         if hello.protocol_version != SPEC.protocol_version or hello.schema_hash != SPEC.schema_hash:
             self._count("hello_mismatches")
             if self._mismatch_hash != hello.schema_hash:
-                self._log_link_error(
-                    f"link: controller {hello.device_id} speaks protocol "
-                    f"{hello.protocol_version} schema {hello.schema_hash:#010x}, we speak "
-                    f"{SPEC.protocol_version} schema {SPEC.schema_hash:#010x}; no targets "
-                    "will be sent until its firmware matches"
-                )
+                # A new hash is news, but a controller flapping between two must
+                # not write a ring dump per HELLO.
+                self._limit.event(
+                    "schema_mismatch", logging.ERROR,
+                    "link: controller %d speaks protocol %d schema %#010x, we speak %d "
+                    "schema %#010x; no targets will be sent until its firmware matches",
+                    hello.device_id, hello.protocol_version, hello.schema_hash,
+                    SPEC.protocol_version, SPEC.schema_hash, detail=self._ring_text)
             self._mismatch_hash = hello.schema_hash
             self._set_down()
             self._drop_queued("schema mismatch")

@@ -106,8 +106,9 @@ class LinkConfig(BaseModel):
         default=16,
         ge=1,
         le=1024,
-        description="Controller commands kept for Link.get_command(); when full the "
-        "oldest is dropped.",
+        description="Controller commands kept for Link.get_command(); when full, further "
+        "commands are refused (framed NACK busy, Modbus exception 06), never confirmed "
+        "and dropped.",
     )
     targets_max_age_s: float = Field(
         default=0.5,

@@ -124,6 +124,18 @@ def _framed_config(port: str, **overrides: object) -> LinkConfig:
     return LinkConfig(**values)  # type: ignore[arg-type]
 
 
+def _modbus_config(port: str, **overrides: object) -> LinkConfig:
+    """A Modbus config with test timings, unit 5 at 19200 8N1."""
+    values: dict[str, object] = dict(
+        # parity N: the pymodbus client sets the line twice, and a Linux pty
+        # refuses the second tcsetattr with parity set.
+        protocol="modbus", port=port, unit_id=5, baud=19200, parity="N",
+        heartbeat_period_s=0.05, link_down_timeout_s=0.3, targets_max_age_s=1.0,
+        reconnect_backoff_min_s=0.05, reconnect_backoff_max_s=0.2)
+    values.update(overrides)
+    return LinkConfig(**values)  # type: ignore[arg-type]
+
+
 # -- the C reference ----------------------------------------------------------------
 class CTools:
     """Paths of the C programs built for this test session."""
@@ -290,6 +302,12 @@ def _wait_until(pred: Callable[[], bool], timeout: float = 3.0, what: str = "con
 def framed_config() -> Callable[..., LinkConfig]:
     """``framed_config(port, **overrides)``: a framed config with test timings."""
     return _framed_config
+
+
+@pytest.fixture
+def modbus_config() -> Callable[..., LinkConfig]:
+    """``modbus_config(port, **overrides)``: a Modbus config (unit 5) with test timings."""
+    return _modbus_config
 
 
 @pytest.fixture

@@ -28,8 +28,8 @@ UNIT = 5
 
 def modbus_config(port: str, **overrides: object) -> LinkConfig:
     values: dict[str, object] = dict(
-        # parity N: a Linux pty refuses a second tcsetattr with parity set, and
-        # pymodbus reconfigures right after opening (see the parity test below).
+        # parity N: the pymodbus client sets the line twice, and a Linux pty
+        # refuses the second tcsetattr with parity set.
         protocol="modbus", port=port, unit_id=UNIT, baud=19200, parity="N",
         heartbeat_period_s=0.05, link_down_timeout_s=0.3, targets_max_age_s=1.0,
         reconnect_backoff_min_s=0.05, reconnect_backoff_max_s=0.2)
@@ -140,22 +140,21 @@ def _raw_request(dev: int, pdu: bytes) -> bytes:
 
 
 @pytest.mark.parametrize(
-    ("request_bytes", "decodable"),
+    "request_bytes",
     [
-        (_raw_request(UNIT + 1, b"\x03\x00\x00\x00\x02"), True),  # read for the next slave
-        (_raw_request(247, b"\x03\x00\x00\x00\x02"), True),  # the highest unit id
-        (_raw_request(0, b"\x03\x00\x00\x00\x02"), True),  # a broadcast read (illegal anyway)
-        (_raw_request(0, b"\x06\x00\x0b\x00\x01"), True),  # a broadcast write of PAUSE
-        (_raw_request(UNIT + 1, b"\x06\x00\x0b\x00\x01"), True),  # another slave's command
-        # another slave's vendor function code: pymodbus cannot even frame it, and
-        # it must not cost our next request (modbus_rtu.GapRtuFramer)
-        (_raw_request(UNIT + 1, b"\x41\x00\x00"), False),
+        _raw_request(UNIT + 1, b"\x03\x00\x00\x00\x02"),  # read for the next slave
+        _raw_request(247, b"\x03\x00\x00\x00\x02"),  # the highest unit id
+        _raw_request(0, b"\x03\x00\x00\x00\x02"),  # a broadcast read (illegal anyway)
+        _raw_request(0, b"\x06\x00\x0b\x00\x01"),  # a broadcast write of PAUSE
+        _raw_request(UNIT + 1, b"\x06\x00\x0b\x00\x01"),  # another slave's command
+        # another slave's vendor function code: found by its CRC, and it must not
+        # cost our next request
+        _raw_request(UNIT + 1, b"\x41\x00\x00"),
     ],
     ids=["next-slave-read", "unit-247-read", "broadcast-read", "broadcast-write",
          "foreign-command-write", "foreign-vendor-fc"],
 )
-def test_silent_for_any_other_unit_id(server, pty_pair, request_bytes: bytes,
-                                      decodable: bool) -> None:
+def test_silent_for_any_other_unit_id(server, pty_pair, request_bytes: bytes) -> None:
     with serial.Serial(pty_pair.b, timeout=0.3) as line:
         line.write(request_bytes)
         assert line.read(64) == b"", "answered a request addressed to someone else"
@@ -164,17 +163,7 @@ def test_silent_for_any_other_unit_id(server, pty_pair, request_bytes: bytes,
         reply = line.read(7)
     assert reply[:3] == bytes([UNIT, 3, 2]) and reply[3:5] == struct.pack(">H", MAP_VERSION)
     assert server.get_command(timeout=0.1) is None  # a foreign write changed nothing
-    assert server.counters().foreign_requests_ignored == (1 if decodable else 0)
-
-
-def test_own_unit_unknown_function_is_dropped_and_next_request_served(server, pty_pair) -> None:
-    # pymodbus cannot frame a function code it does not know, so it cannot answer
-    # exception 01 for it; what matters is that the next poll is not lost.
-    with serial.Serial(pty_pair.b, timeout=0.3) as line:
-        line.write(_raw_request(UNIT, b"\x41\x00\x00"))
-        assert line.read(5) == b""
-        line.write(_raw_request(UNIT, b"\x03\x00\x0d\x00\x01"))
-        assert line.read(7)[:3] == bytes([UNIT, 3, 2])
+    assert server.counters().foreign_requests_ignored == 1
 
 
 def test_real_client_times_out_on_another_unit(server, plc) -> None:
@@ -252,25 +241,35 @@ def test_register_table_is_consistent() -> None:
     assert sum(1 for r in REGISTER_MAP if r.access == "RW") == 1
 
 
-def test_line_settings_come_from_the_config() -> None:
+def test_line_settings_come_from_the_config(wait_until) -> None:
+    seen: list[LinkConfig] = []
+
+    def factory(config: LinkConfig) -> serial.Serial:
+        seen.append(config)
+        raise serial.SerialException(f"[Errno 2] could not open port {config.port}")
+
     link = ModbusLink(modbus_config("/dev/ttyS9", unit_id=42, baud=38400, parity="E",
-                                    stopbits=2))
-    kwargs = link.server_kwargs()
-    assert (kwargs["port"], kwargs["baudrate"], kwargs["parity"], kwargs["stopbits"]) == (
-        "/dev/ttyS9", 38400, "E", 2)
-    assert link._device.id == 42  # the one SimDevice the server holds
+                                    stopbits=2), serial_factory=factory)
+    link.start()
+    wait_until(lambda: len(seen) >= 2, what="a retry")
     link.close()
+    assert {(c.port, c.baud, c.parity, c.stopbits, c.unit_id) for c in seen} == {
+        ("/dev/ttyS9", 38400, "E", 2, 42)}
 
 
-def test_a_port_that_refuses_parity_is_retried_not_fatal(pty_pair, caplog) -> None:
-    # On a pty, parity E fails inside pymodbus with termios.error (not an OSError).
-    link = ModbusLink(modbus_config(pty_pair.a, parity="E", reconnect_backoff_min_s=0.02,
-                                    reconnect_backoff_max_s=0.05))
-    with caplog.at_level("WARNING", logger="firmware_link"):
-        link.start()
-        time.sleep(0.3)
-    assert not link.wait_serving(0)
-    assert link._thread.is_alive(), "the server thread died"
-    assert "cannot serve Modbus" in caplog.text
-    assert "Could not exclusively lock" not in caplog.text  # each retry really reopened
-    link.close()
+def test_even_parity_is_served(pty_pair) -> None:
+    # pymodbus's server set the line twice and a pty refused the second setting
+    # with parity on; the link opens the port once, as configured.
+    link = ModbusLink(modbus_config(pty_pair.a, parity="E"))
+    link.start()
+    try:
+        assert link.wait_serving(5.0)
+        client = ModbusSerialClient(pty_pair.b, baudrate=19200, timeout=0.3, retries=0)
+        try:
+            assert client.connect()
+            rr = client.read_holding_registers(13, count=1, device_id=UNIT)
+        finally:
+            client.close()
+        assert not rr.isError() and rr.registers == [MAP_VERSION]
+    finally:
+        link.close()
