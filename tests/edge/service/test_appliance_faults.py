@@ -65,10 +65,11 @@ def test_camera_stall_faults_at_the_deadline_clears_and_recovers(controller):
         wait_until(lambda: any(n for _, _, _, n in controller.received.since(t_back)), 5.0, "targets again")
     # A frame published just before the fault may still arrive; once the clear is
     # on the wire, nothing captured before the fault follows it.
-    after_fault = controller.received.since(t_fault)
-    clears = [i for i in after_fault if i[3] == 0]
-    assert clears and clears[0][0] - t_fault < 0.5, f"no clear soon after the fault: {after_fault}"
-    stale = [i for i in after_fault if i[3] and i[0] > clears[0][0] and i[2] < t_fault]
+    # (t_fault is when this test saw the fault, a poll after the loop entered it.)
+    after_stall = controller.received.since(t_stall)
+    clears = [i for i in after_stall if i[3] == 0]
+    assert clears and abs(clears[0][0] - t_fault) < 0.5, f"no clear at the fault: {after_stall}"
+    stale = [i for i in after_stall if i[3] and i[0] > clears[0][0] and i[2] < t_fault]
     assert not stale, f"targets captured before the fault were sent after the clear: {stale}"
     assert app.capture.reopens >= 1 and app.totals.faults == 1
 
