@@ -199,3 +199,38 @@ def test_modbus_plc_polls_measured_targets_and_commands(pty_pair):
         client.close()
     share = _check_against_published_and_truth(received, holder[0])
     assert share >= 0.8, f"only {share:.2f} of the targets lie within 10 mm of a true stem"
+
+
+def test_serial_port_removed_and_recreated_reconnects_and_sends_nothing_stale(tmp_path):
+    if shutil.which("socat") is None:
+        pytest.skip("socat is not installed (apt-get install socat)")
+    from edge.service.sim_controller import SimulatedController
+
+    links = (tmp_path / "arm", tmp_path / "controller")
+    got: list[tuple[float, int, float, int]] = []
+
+    def on_targets(seq, t_capture_us, points, t_received_s):
+        got.append((t_received_s, seq, t_capture_us / 1e6, len(points)))
+
+    cfg = config(link={"protocol": "framed", "port": str(links[0]), **FAST_LINK})
+    app = build(cfg)
+    pair = PtyPair(links=links).start()
+    ctl = SimulatedController(on_targets, heartbeat_s=0.05, port=str(links[1])).start()
+    try:
+        with Running(app):
+            wait_until(lambda: any(n for *_, n in got), 10, "targets before the loss")
+            ctl.close()
+            pair.close()                       # the USB adapter is pulled
+            t_loss = time.monotonic()
+            wait_until(lambda: not app.link.is_up, 3, "the link noticing the loss")
+            time.sleep(0.5)
+            pair = PtyPair(links=links).start()   # and plugged back in
+            ctl = SimulatedController(on_targets, heartbeat_s=0.05, port=str(links[1])).start()
+            t_back = wait_until(lambda: app.link.is_up, 10, "the link back up")
+            wait_until(lambda: any(n for t, *_, n in got if t > t_back), 10, "targets after the re-plug")
+    finally:
+        ctl.close()
+        pair.close()
+    stale = [g for g in got if g[0] > t_loss and g[3] and g[2] < t_loss]
+    assert not stale, f"targets captured before the loss were sent after it: {stale}"
+    assert app.link.counters().reconnects >= 1
