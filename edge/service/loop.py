@@ -31,6 +31,7 @@ from edge.service.slot import LatestSlot
 from edge.service.stats import RollingStats
 from edge.types import Frame, PickResult, PickStatus, Target
 from firmware_link.api import Link
+from firmware_link.errors import TargetValueError
 from firmware_link.messages import State
 
 logger = logging.getLogger(__name__)
@@ -212,8 +213,12 @@ class Appliance:
         if self.commands.paused and not requested:
             return "paused"
         best = sorted(targets, key=lambda t: -t.score)[: self.svc.max_targets_per_frame]
-        self.link.publish(frame.seq, int(frame.t_capture_s * 1e6),
-                          [(*t.xyz_base_mm, t.score, t.flags) for t in best])
+        try:
+            self.link.publish(frame.seq, int(frame.t_capture_s * 1e6),
+                              [(*t.xyz_base_mm, t.score, t.flags) for t in best])
+        except TargetValueError as exc:   # a value the wire cannot carry: never wrap it, refuse the frame
+            logger.error("link refused frame %d's targets: %s", frame.seq, exc)
+            return "refused_by_link"
         return None
 
     def _count(self, dets, results, targets, published: str | None) -> None:
