@@ -109,21 +109,11 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     range of the depths kept.
 
     Where D1 goes wrong on a stem whose point is right, it is mostly in front of the
-    stem (the piece reaches onto a nearer leaf or vine of its colour). Yet on the
-    stems of seeds from 30000 whose point was on the stem, starting from the median
-    and trimming both sides (the front at 3 to 15 mm) put fewer within 2.5 mm
-    (0.63 to 0.82, against 0.849 with this one-sided trim); so did keeping D, against
-    a D1 in front of it, wherever the point's neighbours within 2 to 5 px agreed with D
-    (0.82 to 0.84): the background read through a stem agrees with itself too. What
-    does tell them apart is whether any neighbour agrees with D1 (the support check
-    of :func:`secondary_extraction`). Choosing the better of D and D1 by oracle would
-    give 0.882.
-    Nor does narrowing D1's pixels help, on 600 stems from seed 10000 (0.824 within 2.5
-    mm with the whole piece): those within 1 to 3 px of the skeleton's main branch
-    gave 0.825, those within 5, 10 or 20 rows of the point 0.800, 0.799 and 0.817.
-    Where D1 is used on a stem whose point is right, it is within 2.5 mm for 0.757;
-    from the same piece's pixels that are truly stem it would be 0.869, and from the
-    whole true stem mask 0.892: the rest is the camera's loss of the stem's depth.
+    stem: the piece reaches onto a nearer leaf or vine of its colour. Trimming the
+    front too would also drop the stem where the background dominates the piece, and
+    the background read through a stem agrees with itself, so the front is left to
+    the support check of :func:`secondary_extraction`, which looks at whether any
+    depth near the point agrees with D1.
 
     Examples
     --------
@@ -231,17 +221,11 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     -----
     The support check. D1 is fitted over the whole piece, so a leaf or vine of the
     stem's colour that the piece reaches onto, nearer than the stem, pulls it forward;
-    D, right on the stem, then lies "behind" D1 and was taken as seen through. A D1
-    that no depth near the point agrees with describes no surface there. On 1188
-    stems of seeds from 60000 whose piece put the point on the stem, 153 had D more
-    than 3 mm behind D1: D was within 2.5 mm for 47, D1 for 89. Of the 49 where no
-    depth within 4 px agreed with D1 (to 2 mm), D was within 2.5 mm for 32 and D1
-    for 4; requiring three depths to agree with D kept 32 and lost 3 (on 7967 stems of
-    seeds from 40000: kept 218, lost 44). With it, ``eval picking`` on 1200 stems from
-    seed 20000 went from 0.856 to 0.873 pick_success. Where D is a
-    hole there is nothing to fall back on: a D1 without support was right for 41 of
-    99 stems, and the median, the densest depth or a line fitted near the point
-    for 17 to 33.
+    D, right on the stem, then lies "behind" D1 and would be taken as seen through. A
+    D1 that no depth near the point agrees with describes no surface there, so D is
+    kept when none of ``near_mm`` lies within ``trim_mm`` of D1 and at least
+    ``MIN_SUPPORT_PX`` lie within it of D (one agreeing depth could be a flying
+    pixel). Where D is a hole there is nothing to fall back on, and D1 is used.
 
     Examples
     --------

@@ -18,18 +18,12 @@ silhouette (O(n^2) in the pixels). Here it is done the lean way:
   are frozen from then on;
 * the silhouettes of all k come from one pairwise-distance matrix of the sample.
 
-Why not OpenCV's ``cv2.kmeans`` (K-means++ seeding, C++)? On the 96-pixel samples of
-100 synthetic ROIs, its 50 fits (k 2..6, 10 attempts each, 6 iterations at most)
-plus the same silhouettes took as long as :func:`cluster`, timed interleaved ROI by
-ROI (median ratio 1.04, both about 1.8 ms), and its seeding draws from OpenCV's
-global generator instead of a table fixed per seed.
-
-Why not compiled loops (numba)? A direct numba port of :func:`cluster` (the same
-seeding, Lloyd and silhouette, as plain loops) was only 1.9x faster on the samples
-of 60 synthetic ROIs (median 0.62 against 1.24 ms, same k on all 60): the 50 fits'
-arithmetic, not NumPy's per-call cost, is most of this step. That 0.6 ms did not
-justify a JIT compiler and its cache on the appliance, against this path's NumPy
-and OpenCV rule.
+Why not OpenCV's ``cv2.kmeans`` (K-means++ seeding, C++)? On these small samples
+the batched NumPy fits are as fast, and its seeding draws from OpenCV's global
+generator instead of a table fixed per seed. Why not compiled loops (numba)? The
+fits' arithmetic, not NumPy's per-call cost, is most of this step, so a JIT
+compiler and its cache on the appliance would buy little against this path's
+NumPy and OpenCV rule.
 
 The random numbers (sample offsets, K-means++ draws) come from a table made once
 per seed, so the same ROI always gives the same clusters and no generator is made
@@ -246,8 +240,7 @@ def lloyd(x: np.ndarray, centres: np.ndarray, valid: np.ndarray, *, max_iter: in
     slots marks each point's cluster, and ``membership @ [x, 1]`` gives the sums and the
     counts of the new means at once. A converged run keeps its centres while the others
     go on: the whole batch is still computed, which on these small batches costs less
-    than gathering the active runs every iteration (0.86x the time of doing that, on
-    the samples of 60 synthetic ROIs, with the same results). An empty cluster keeps
+    than gathering the active runs every iteration, for the same results. An empty cluster keeps
     its centre.
     Ties go to every nearest centre in the update (only duplicate centres can tie on
     real data; they then stay duplicates).
@@ -345,8 +338,8 @@ def predict_by_k(x: np.ndarray, centres_by_k, *, x_aug: np.ndarray | None = None
     rows = _centre_rows(padded.reshape(m * k_top, d), pad.reshape(-1))
     xa = augment(x) if x_aug is None else x_aug
     # Distances laid out (point, set, slot) so that each argmin runs over one contiguous
-    # row of k_top values; OpenCV's row argmin (first minimum, as NumPy's) is about
-    # 1.6x faster here than NumPy's strided argmin over the slot axis.
+    # row of k_top values; OpenCV's row argmin (first minimum, as NumPy's) is faster
+    # than NumPy's strided argmin over the slot axis.
     dist = (xa.T @ rows.T).reshape(n * m, k_top)
     return np.ascontiguousarray(cv2.reduceArgMin(dist, 1).reshape(n, m).T)
 

@@ -57,14 +57,14 @@ def box_colour(roi_bgr: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarra
     """(3, PATCH_PX, PATCH_PX) float32: the box's Lab less its mean, over ``LAB_SCALE``."""
     c0, r0, c1, r1 = box
     lab = cv2.cvtColor(np.ascontiguousarray(roi_bgr[r0:r1, c0:c1]), cv2.COLOR_BGR2Lab).astype(np.float32)
-    lab -= np.asarray(cv2.mean(lab)[:3], np.float32)       # cv2.mean: 1.6 us against NumPy's 31 us here
+    lab -= np.asarray(cv2.mean(lab)[:3], np.float32)       # cv2.mean: far cheaper than NumPy's mean here
     lab /= LAB_SCALE
     return cv2.resize(lab, (PATCH_PX, PATCH_PX), interpolation=cv2.INTER_AREA).transpose(2, 0, 1)
 
 
 def box_depth(depth_box_mm: np.ndarray, window_mm: tuple[float, float]) -> np.ndarray:
     """(2, PATCH_PX, PATCH_PX) float32: where the box's depth is valid, and its depth against the median."""
-    # On the integer depths, and masked after: 39 us against 61 us for float depths indexed twice.
+    # On the integer depths, and masked after: cheaper than float depths indexed twice.
     valid = (depth_box_mm >= window_mm[0]) & (depth_box_mm <= window_mm[1])
     if valid.any():
         rel = depth_box_mm.astype(np.float32)

@@ -126,8 +126,8 @@ def principal_axis(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
     """Unit vector ``(tx, ty)`` along the largest spread of the points (x, y); sign arbitrary.
 
     The major eigenvector of their 2x2 scatter matrix, in closed form: the angle
-    ``0.5 atan2(2 Sxy, Sxx - Syy)``. (A third of the time of ``np.linalg.eigh`` on
-    these few points, which runs twice per stem.) Points with no preferred direction
+    ``0.5 atan2(2 Sxy, Sxx - Syy)``, cheaper than ``np.linalg.eigh`` on these few
+    points (it runs twice per stem). Points with no preferred direction
     give ``(1, 0)``.
 
     Examples
@@ -155,10 +155,9 @@ def stem_width_px(mask: np.ndarray, skeleton: np.ndarray, u: int, v: int, *, hal
     the strip), and reaches ``half_window_px`` pixels across it, so a neighbour merged
     into the mask further away is not counted.
 
-    This replaced a chord estimate (a run of the row or column through the point,
-    times the sine of its angle to the stem): one ragged mask edge or a direction a
-    few degrees off halves a chord, and on 300 synthetic stems (seeds from 10000) the
-    radius was then off by more than 0.75 mm for 35 % of the stems, against 27 % here.
+    Why not a chord (the run of the row or column through the point, times the sine
+    of its angle to the stem): one ragged mask edge or a direction a few degrees off
+    halves a chord, while the strip's area averages over its length.
 
     Returns 0.0 when the point is not on the mask.
 

@@ -5,49 +5,20 @@ of its pixels is clustered by :func:`edge.picking.kmeans.cluster` (K-means++,
 ``n_init`` restarts, k by the largest mean silhouette), and every pixel is labelled
 by its nearest centre.
 
-Feature spaces, measured with ``tomato-edge eval picking --feature-space`` on two
-sets of 600 synthetic stems (seeds 10000 and 20000), pick_success / share of picked
-stems within 2.5 mm in depth:
-
-===== =============== ===============
-space seeds 10000     seeds 20000
-===== =============== ===============
-bgr   0.838 / 0.762   0.817 / 0.758
-lab   0.817 / 0.792   0.833 / 0.764
-hsv   0.820 / 0.780   0.827 / 0.767
-===== =============== ===============
-
-The three are equal within the noise of 600 stems (about 1.5 points): the stem has
-the colour of what surrounds it, so no colour space separates it much better, and
-its shape does the rest (:mod:`edge.picking.stem`). ``lab`` is the default, for its
-slightly better depth agreement over the 1200 stems and because its distances follow
-perceived colour differences:
+The feature spaces:
 
 * ``bgr``: the raw pixel values, as the paper clusters them.
 * ``lab``: CIE L*a*b* as OpenCV stores it in 8 bits; distances follow perceived
-  colour differences more closely than in BGR.
+  colour differences more closely than in BGR. The default.
 * ``hsv``: the HSV cone ``(S cos H, S sin H, V)``. Hue is an angle, and the red of
   ripe tomatoes sits where OpenCV's 0..179 hue wraps round, so plain (H, S, V) would
   put two reds at opposite ends of the axis.
 
-Depth is not a feature. Added to Lab as a fourth one (mm from the ROI's median,
-holes set to it, times 1 or 3), it lowered pick_success on the 600 stems of seeds
-10000 to 0.778 and 0.708 (Lab alone: 0.823): a thin stem's depth is largely holes
-and the background seen through it, so the depth splits the stem from itself.
-Nor does a larger sample help: with 384 pixels instead of 96, 300 stems from seed
-30000 gave the same pick_success (0.847) and 1.3 points less depth agreement; 64
-or 80 pixels cost 1.3 to 2 points of depth agreement on seeds 10000 and 30000.
-Nor a sample biased towards thin lines (24 or 48 of the 96 pixels taken where L
-departs most from its 5x5 median, or from its top- and black-hat): pick_success
-moved by 0 to +1.2 points on those seeds and depth agreement fell by 0.5 to 3.
-Nor local contrast as a fourth feature (L less its Gaussian blur, sigma 1.5 to 3,
-weight 0.5 to 2: pick_success 0.823 to 0.857 on 300 stems each from seeds 10000 and
-30000, against 0.830 and 0.847 for Lab alone); nor smoothing the ROI before the
-clustering (on 600 stems from seed 10000, against 0.823: 3x3 median 0.825, Gaussian
-sigma 0.7 and 1.0 0.812 and 0.798, bilateral 0.837); nor a 3x3 majority filter on
-the labels (0.845 on seed 10000 but 0.817 on seed 30000, against 0.823 and 0.833);
-nor k_max 8 or 10 (0.830 and 0.832 on seed 10000, for 0.6 and 1.5 ms more per ROI).
-(All with the shape-score rule, ``stem_ranker: null``.)
+The three do about equally well (``tomato-edge eval picking --feature-space``): the
+stem has the colour of what surrounds it, so no colour space separates it much
+better, and its shape does the rest (:mod:`edge.picking.stem`). Depth is not a
+feature: a thin stem's depth is largely holes and the background seen through it,
+so depth would split the stem from itself.
 """
 
 from __future__ import annotations
@@ -147,8 +118,8 @@ def warm_up(space: str = "lab") -> None:
     """Do the one-off work of the first ROI before the first frame.
 
     OpenCV builds its 8-bit colour-conversion tables on the first BGR to Lab (or
-    HSV) call: 67 ms here, against 0.05 ms for every later call. The service calls
-    this at start-up so that the first stem does not pay it inside the loop.
+    HSV) call, which costs many times any later call. The service calls this at
+    start-up so that the first stem does not pay it inside the loop.
     """
     roi_features(np.zeros((2, 2, 3), np.uint8), space=space)
 

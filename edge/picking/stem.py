@@ -18,26 +18,13 @@ Every 8-connected piece of every cluster, clipped to the box, is scored
 
 with (w, h, A) its extent and area, (W, H) the box's, (u_c, v_c) the box centre and
 (u_x, v_x) the piece's pixel nearest the centre on (or nearest to) the centre row.
-The weights were set on synthetic scenes (seeds 200-349 and 1000-1099, not those of the
-evaluation); a logistic-regression score over fourteen such features did no better.
-Neither did, on 400 held-out stems (seeds from 30000, all pieces of all k, trained
-on 800 stems from seed 200): logistic regression or gradient boosting over 18
-features that add the distance to the box's diagonals, colour contrast with the
-box and the piece's depth against the box's (the chosen piece's point lay on the
-stem for 0.905 to 0.918 of the stems, against 0.910 with S); nor re-ranking the six
-best pieces by their skeletons (span between the end points, ends at the box's top
-and bottom, straightness; 0.908, though one of the six was right for 0.985); nor
-a penalty on the distance to the diagonals in S, pieces made of two clusters'
-union, or pieces with their blobs opened away (each within +-1.5 points of
-pick_success, the noise of 300 stems). Nor, on 600 stems each from seeds 10000 and
-30000 (the point on the stem for 0.883 and 0.900 of them with this rule): adding
-the colour gradient along a piece's boundary, its share of pixels on the box's
-edge or its colour contrast with the ring around it, by hand-set weights or by
-logistic regression or gradient boosting trained on one set and tested on the
-other (0.882 to 0.905); nor a vote among the near-best pieces for the point most of
-them agree on (up to +1.5 points, for a skeleton per voting piece, about 0.5 ms).
-Among the twelve best pieces one was right for 0.992 and 0.995 of the stems: what
-tells it from the rest is not in these features.
+The weights were set on synthetic scenes apart from those of the evaluation.
+Richer hand-made features (distance to the box's diagonals, colour contrast and
+gradients at the piece's boundary, depth against the box's, the skeleton's span
+and straightness), whether weighted by hand or learned by logistic regression or
+gradient boosting, did no better than S: the stem's piece is nearly always among
+the few best by S, and what tells it from the rest is not in such features. That
+is the ranker's job (below).
 
 The clustering of the k with the best silhouette is searched first, as the paper
 keeps it. When its best piece scores below ``min_score`` (typically because at
@@ -85,7 +72,7 @@ def _piece_scores(layers: np.ndarray, n_labels: int, box: tuple[int, int, int, i
     pass: the box's one-hot masks, one per (layer, label), are laid side by side
     with a background column between them, so that no two masks touch. One OpenCV
     call instead of one per label and k: on these small boxes the calls, not the
-    pixels, were the cost (the choice of the stem's piece went from 1.3 to about 0.4 ms).
+    pixels, are the cost.
 
     Returns ``(score, layer, label, comp, columns_of)`` or None: per piece its score,
     layer and label; ``comp`` is the tiled component image, in which piece ``i`` has

@@ -9,8 +9,9 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from edge.detect import Detector, DetectorConfig, build_detector
+from edge.detect import DetectorConfig, build_detector
 from edge.detect.postprocess import box_iou
+from edge.types import Detections
 
 CONF, IOU, MAX_DET = 0.25, 0.45, 100
 
@@ -57,9 +58,20 @@ def test_backends_match_ultralytics_predict(tiny_model, detectors, frames):
     assert total >= 10, "the tiny model must give boxes, or this test proves nothing"
 
 
-def test_detectors_are_detectors(detectors):
-    for det in detectors.values():
-        assert isinstance(det, Detector)
+def test_detect_is_its_three_stages_and_gives_boxes_in_the_frame_s_pixels(detectors, frames):
+    """What the service relies on of any Detector: Detections in the frame's own pixels."""
+    n = 0
+    for name, det in detectors.items():
+        for (h, w), bgr in frames.items():
+            ours = det.detect(bgr)
+            assert type(ours) is Detections, name
+            staged = det.postprocess(det.infer(), det.preprocess(bgr))
+            np.testing.assert_array_equal(ours.xyxy_px, staged.xyxy_px)
+            np.testing.assert_array_equal(ours.score, staged.score)
+            assert len(ours) <= MAX_DET and np.all(ours.score >= CONF) and np.all(ours.class_id == 0), name
+            assert np.all(ours.xyxy_px[:, [0, 2]] <= w) and np.all(ours.xyxy_px[:, [1, 3]] <= h), (name, h, w)
+            n += len(ours)
+    assert n > 0, "no detector gave a box, so nothing above was checked"
 
 
 def test_buffers_are_reused_and_results_repeat(detectors, frames):
