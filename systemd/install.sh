@@ -10,7 +10,8 @@
 # this source tree in /opt/tomato-edge/venv; /etc/tomato-edge/config.yaml from
 # `tomato-edge config --defaults` if there is none (an existing one is kept); the
 # OpenVINO telemetry opt-out in the service's home; the unit and the udev rules; then
-# daemon-reload, udev reload and `systemctl enable --now`. Running it again changes
+# daemon-reload, udev reload and `systemctl enable --now` (only `enable` where systemd
+# is not running, as when an image is built). Running it again changes
 # nothing: each file is written only when its content differs, and pip runs only when
 # the source tree, the extras or the constraints changed.
 #
@@ -117,6 +118,18 @@ sys() {
 }
 
 systemd_running() { [ -z "$root" ] && [ -d /run/systemd/system ]; }
+
+# udev re-reads its rules; a machine without udev (a container) is told, not failed.
+reload_udev() {
+    if [ -z "$root" ] && [ "$dry_run" = 0 ] && ! command -v udevadm >/dev/null; then
+        say "udevadm not found: udev was not told to re-read its rules (no udev here?)"
+        return
+    fi
+    sys udevadm control --reload
+    if [ "${1:-}" = --trigger ]; then
+        sys udevadm trigger --subsystem-match=usb --subsystem-match=video4linux --subsystem-match=tty
+    fi
+}
 
 # Write stdin to $1 with mode $2, only when the content differs; wrote=1 when it did.
 # (Steps report through globals, never through their exit status: a function called
@@ -275,12 +288,12 @@ do_install() {
     rules_text="$(render_rules)"
     put "$rules" 0644 <<<"$rules_text"
     if [ "$wrote" = 1 ]; then
-        sys udevadm control --reload
-        sys udevadm trigger --subsystem-match=usb --subsystem-match=video4linux --subsystem-match=tty
+        reload_udev --trigger
     fi
     if ! systemd_running; then
-        say "systemd is not running here (or --root): not enabling or starting $NAME"
-        sys systemctl daemon-reload
+        # enable only links files, which works without a running systemd (an image
+        # being built); reload and start need the manager.
+        say "systemd is not running here (or --root): enabling $NAME for the next boot, not starting it"
         sys systemctl enable "$NAME"
         return
     fi
@@ -311,14 +324,16 @@ do_uninstall() {
     fi
     if systemd_running; then
         sys systemctl disable --now "$NAME" || true
-    else
+    elif [ -n "$root" ] || [ -f "$unit" ]; then
         sys systemctl disable "$NAME"
     fi
     remove "$unit"
     remove "$rules"
     remove "$opt_dir"
-    sys systemctl daemon-reload
-    sys udevadm control --reload
+    if [ -n "$root" ] || systemd_running; then
+        sys systemctl daemon-reload
+    fi
+    reload_udev
     if [ "$purge" = 1 ]; then
         remove "$etc_dir"
         remove "$state_dir"

@@ -44,11 +44,18 @@ def _tree(root: Path) -> dict[str, str]:
     return out
 
 
+SKIPPED_IN_COPY = shutil.ignore_patterns(".git", ".venv", "build", "dist", "*.egg-info", "__pycache__",
+                                         ".pytest_cache", ".ruff_cache", ".hypothesis", "runs", "data")
+
+
 def _source_copy(dest: Path) -> Path:
     """The files git tracks or would track: what a checkout on the harvester holds."""
-    files = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
-                           cwd=REPO, capture_output=True, check=True).stdout.split(b"\0")
-    for name in filter(None, files):
+    listed = subprocess.run(["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                            cwd=REPO, capture_output=True)
+    if listed.returncode != 0:   # not a git checkout (a source archive): copy the tree
+        shutil.copytree(REPO, dest, ignore=SKIPPED_IN_COPY)
+        return dest
+    for name in filter(None, listed.stdout.split(b"\0")):
         path = REPO / os.fsdecode(name)
         if path.is_file():
             (dest / os.fsdecode(name)).parent.mkdir(parents=True, exist_ok=True)
@@ -145,3 +152,48 @@ def test_install_twice_keep_config_then_uninstall_and_purge(tmp_path, systemd_an
     assert _tree(root) == {}
     assert "would run: userdel tomato-edge" in purged.stdout
 
+
+
+# The script as root on "this" machine, inside a mount namespace whose /etc is a copy
+# and whose /opt and /var/lib are empty: useradd, chown and systemctl enable act on the
+# copies only. Any failed mount stops it before install.sh runs.
+REAL_RUN = """set -euo pipefail
+mount --bind "$ETC_COPY" /etc
+mount -t tmpfs tmpfs /opt
+mount -t tmpfs tmpfs /var/lib
+"$@"
+echo "== user: $(id tomato-edge)"
+echo "== config: $(stat -c '%U:%G %a' /etc/tomato-edge/config.yaml)"
+echo "== state: $(stat -c '%U:%G' /var/lib/tomato-edge/intel/openvino_telemetry)"
+echo "== enabled: $(readlink /etc/systemd/system/multi-user.target.wants/tomato-edge.service)"
+"$@" --uninstall --purge
+id tomato-edge >/dev/null 2>&1 && echo "== user left" || echo "== user removed"
+ls /etc/systemd/system/multi-user.target.wants/tomato-edge.service /opt/tomato-edge 2>/dev/null || echo "== files removed"
+"""
+
+
+@pytest.mark.slow
+def test_as_root_it_adds_the_user_sets_ownership_enables_and_purges(tmp_path):
+    if os.geteuid() != 0 or shutil.which("unshare") is None:
+        pytest.skip("needs root and unshare to run install.sh against copies of /etc, /opt and /var/lib")
+    probe = subprocess.run(["unshare", "--mount", "true"], capture_output=True, text=True)
+    if probe.returncode != 0:
+        pytest.skip(f"no mount namespaces here: {probe.stderr.strip()}")
+    if Path("/run/systemd/system").is_dir():
+        pytest.skip("systemd is running here: install.sh would start the service on the host")
+    etc = tmp_path / "etc"
+    shutil.copytree("/etc", etc, symlinks=True, ignore_dangling_symlinks=True)
+    src = _source_copy(tmp_path / "src")
+    script = tmp_path / "real.sh"
+    script.write_text(REAL_RUN)
+    env = {**os.environ, "ETC_COPY": str(etc), "PYTHONPATH": sysconfig.get_paths()["purelib"]}
+    cmd = ["unshare", "--mount", "--propagation", "private", "bash", str(script),
+           "bash", str(INSTALL), "--python", sys.executable, *OFFLINE_PIP, "--src", str(src)]
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    out = r.stdout
+    assert "groups=" in out and "(dialout)" in out and "(plugdev)" in out
+    assert "== config: root:tomato-edge 640" in out
+    assert "== state: tomato-edge:tomato-edge" in out
+    assert "== enabled: /etc/systemd/system/tomato-edge.service" in out
+    assert "== user removed" in out and "== files removed" in out
