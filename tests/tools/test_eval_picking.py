@@ -125,3 +125,37 @@ def test_eval_picking_per_stem_lines_add_up_to_the_summary(capsys, tmp_path):
     assert success / 4 == pytest.approx(d["pick_success"], abs=1e-4)
     for r in lines:
         assert {"scene_seed", "box_xyxy_px", "truth_xyz_cam_mm", "status", "debug"} <= set(r)
+
+
+def test_results_doc_tables_the_figures_of_the_eval_and_bench_json(capsys, tmp_path):
+    from tomato_edge_tools import results_doc
+
+    assert main(["eval", "picking", "--count", "2", "--seed", "4000", "--json", "--no-progress",
+                 "--set", "stem_map=null", "--no-holes"]) == 0
+    evaluated = last_json(capsys.readouterr().out)
+    (tmp_path / "eval.json").write_text(json.dumps(evaluated))
+    bench = {"n_rois": 3, "repeat": 1, "segmenter": "stem_map", "lean_ms_p50": 1.234, "lean_ms_p95": 2.5,
+             "cpu": "x86_64", "load_avg_1m": 0.5}
+    (tmp_path / "bench.json").write_text(json.dumps(bench))
+    out = tmp_path / "docs" / "results.md"
+    assert results_doc.main([str(tmp_path), "--out", str(out)]) == 0
+    page = out.read_text()
+    row = next(line for line in page.splitlines() if line.startswith("| K-means, ranker"))
+    assert f"| {evaluated['pick_success']:.3f}".rstrip("0").rstrip(".") in row
+    # The row's command reproduces the run: the settings that differ from the defaults.
+    assert "`tomato-edge eval picking --count 2 --seed 4000 --set stem_map=null --no-holes --json`" in row
+    assert "| stem_map | 3 | 1.234 | 2.5 |" in page
+    (tmp_path / "other.json").write_text(json.dumps({"something": 1}))
+    assert results_doc.main([str(tmp_path), "--out", str(out)]) == 65
+    assert "other.json" in capsys.readouterr().err
+
+
+def test_docs_results_is_generated_from_the_results_folder():
+    from pathlib import Path
+
+    from tomato_edge_tools import results_doc
+
+    root = Path(__file__).resolve().parents[2]
+    page = results_doc.render(results_doc.load_results([root / "results"]))
+    assert (root / "docs" / "results.md").read_text(encoding="utf-8") == page, (
+        "docs/results.md is stale: run `python -m tomato_edge_tools.results_doc results/ --out docs/results.md`")
