@@ -386,8 +386,9 @@ class FramedLink(LinkCore):
         inflight = self._inflight
         if inflight is not None and nack.nacked_type == _TARGETS_ID and nack.nacked_seq == inflight.seq:
             self._count("targets_nacked")
-            logger.warning("link: controller refused TARGETS seq %d: %s", nack.nacked_seq,
-                           NackReason(nack.reason).name)
+            self._limit.event("targets_nacked", logging.WARNING,
+                              "link: controller refused TARGETS seq %d: %s", nack.nacked_seq,
+                              NackReason(nack.reason).name)
             if nack.reason != NackReason.BUSY:
                 self._inflight = None  # a refusal is final; BUSY retries on timeout
         else:

@@ -23,10 +23,16 @@ size_t tl_cobs_encode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
     size_t code_at = 0; /* where the current run's code byte goes */
     uint8_t code = 1;   /* current run length + 1 */
     size_t i;
-    if (cap < n + 1u + n / 254u) {
+    /* Bounds are checked as the output grows (at most n + 1 + n / 254 bytes),
+     * not by that formula: a division would pull a libgcc routine into a
+     * Cortex-M0+ build, which has no divide instruction. */
+    if (cap == 0u) {
         return 0;
     }
     for (i = 0; i < n; ++i) {
+        if (o >= cap) {
+            return 0;
+        }
         if (in[i] == 0) {
             out[code_at] = code;
             code_at = o++;
@@ -35,6 +41,9 @@ size_t tl_cobs_encode(const uint8_t *in, size_t n, uint8_t *out, size_t cap)
             out[o++] = in[i];
             ++code;
             if (code == 0xFFu) { /* a full 254-byte run implies no zero */
+                if (o >= cap) {
+                    return 0;
+                }
                 out[code_at] = code;
                 code_at = o++;
                 code = 1;

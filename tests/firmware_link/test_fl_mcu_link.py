@@ -117,3 +117,45 @@ def test_c_controller_counts_garbage_and_resyncs(mcu, pty_pair, framed_config) -
         mcu.expect("ARM frame_seq=90")
     finally:
         link.close()
+
+
+def test_the_c_controller_refuses_implausible_targets(mcu, pty_pair, framed_config,
+                                                      wait_until) -> None:
+    # What a corrupted frame that passed CRC-16 would look like: a point outside
+    # the work envelope (2 m by default), or a frame that goes back in time.
+    link = FramedLink(framed_config(pty_pair.a, link_down_timeout_s=1.0))
+    link.start()
+    try:
+        assert link.wait_up(3.0)
+        link.publish(100, 2_000_000, [(100.0, 200.0, 300.0, 0.9)])
+        assert mcu.expect("ARM") == "ARM frame_seq=100 count=1 1000,2000,3000"
+        steps = [  # (frame_seq, t_capture_us, targets, taken)
+            (101, 2_100_000, [(100.0, 2000.1, 300.0, 0.9)], False),  # y past the envelope
+            (102, 2_200_000, [(1.0, 2.0, 3.0, 0.5), (0.0, 0.0, -2000.1, 0.5)], False),  # z below
+            (99, 2_300_000, [(1.0, 2.0, 3.0, 0.5)], False),  # frame_seq went back
+            # the refusal forgot the baseline: no lockout if 100 was the bad one
+            (98, 2_350_000, [(1.0, 2.0, 3.0, 0.5)], True),
+            (103, 1_900_000, [(1.0, 2.0, 3.0, 0.5)], False),  # capture time went back
+            (104, 2_400_000, [(-100.0, 2000.0, -2000.0, 0.5)], True),  # on the edges
+            (104, 2_500_000, [(1.0, 2.0, 3.0, 0.5)], False),  # frame_seq repeated
+        ]
+        for seq, t_us, targets, taken in steps:
+            before = link.counters()
+            link.publish(seq, t_us, targets)
+            if taken:
+                assert mcu.expect("ARM").startswith(f"ARM frame_seq={seq} ")
+                wait_until(lambda b=before: link.counters().targets_acked == b.targets_acked + 1,
+                           what=f"the ACK of {seq}")
+            else:
+                wait_until(lambda b=before: link.counters().targets_nacked == b.targets_nacked + 1,
+                           what=f"the NACK of {seq}")
+        link.publish(105, 2_600_000, [(-100.0, 2000.0, -2000.0, 0.5)])
+        assert mcu.expect("ARM") == "ARM frame_seq=105 count=1 -1000,20000,-20000"  # nothing between
+        wait_until(lambda: link.counters().targets_acked == 4, what="the ACK of 105")
+        link.clear()
+        mcu.expect("CLEAR")  # a clear is taken whatever frame_seq it carries
+        time.sleep(0.5); print(link.counters())
+        wait_until(lambda: link.counters().targets_acked == 5, what="the clear's ACK")
+        assert link.counters().targets_nacked == sum(1 for *_, taken in steps if not taken)
+    finally:
+        link.close()
