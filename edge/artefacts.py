@@ -18,7 +18,7 @@ import importlib.resources
 import logging
 from pathlib import Path
 
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError
 
 logger = logging.getLogger(__name__)
 
@@ -45,7 +45,7 @@ def sha256_of(path: str | Path) -> str:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         A file cannot be read.
     """
     h = hashlib.sha256()
@@ -55,7 +55,7 @@ def sha256_of(path: str | Path) -> str:
                 for chunk in iter(lambda: fh.read(1 << 20), b""):
                     h.update(chunk)
         except OSError as e:
-            raise ModelError(f"cannot read model file {f}: {e.strerror}") from None
+            raise ModelConfigError(f"cannot read model file {f}: {e.strerror}") from None
     return h.hexdigest()
 
 
@@ -76,13 +76,13 @@ def shipped_models_dir() -> Path:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         The package is not installed.
     """
     try:
         root = importlib.resources.files(SHIPPED_PACKAGE)
     except ModuleNotFoundError:
-        raise ModelError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
+        raise ModelConfigError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
                          f"(install tomato-edge from a checkout, or name a model file)") from None
     return Path(str(root))
 
@@ -99,12 +99,12 @@ def shipped_artefact(filename: str, *, how_to_make: str) -> Path:
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         The file is not there.
     """
     path = shipped_models_dir() / filename
     if not path.is_file():
-        raise ModelError(f"no shipped model {filename} in {path.parent}: {how_to_make}")
+        raise ModelConfigError(f"no shipped model {filename} in {path.parent}: {how_to_make}")
     return path
 
 

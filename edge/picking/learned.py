@@ -29,7 +29,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from edge.artefacts import card_path, open_onnx_session, sha256_of, shipped_artefact
-from edge.errors import ModelError
+from edge.errors import ModelConfigError
 
 PATCH_PX = 24
 LAB_SCALE = 32.0
@@ -98,7 +98,7 @@ def model_path(setting: str | None, shipped_name: str, *, make_hint: str) -> Pat
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         "shipped" and the shipped file is not there; ``make_hint`` says what to do.
     """
     if setting is None:
@@ -126,27 +126,29 @@ def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, featur
 
     Raises
     ------
-    ModelError
+    ModelConfigError
         The file or its card is missing or unreadable, the hash disagrees with the
         card, the card's features are not this code's, or the graph's inputs are not
-        ``input_names``.
+        ``input_names``: the setting that names the model is to fix.
+    ModelError
+        ONNX Runtime cannot load the file.
     """
     if not path.is_file():
-        raise ModelError(f"{what} {path} does not exist ({make_hint})")
+        raise ModelConfigError(f"{what} {path} does not exist ({make_hint})")
     cpath = card_path(path)
     try:
         card = card_model.model_validate(json.loads(cpath.read_text(encoding="utf-8")))
     except FileNotFoundError:
-        raise ModelError(f"{what} {path} has no card {cpath.name}") from None
+        raise ModelConfigError(f"{what} {path} has no card {cpath.name}") from None
     except (OSError, ValueError, ValidationError) as e:
-        raise ModelError(f"{what} card {cpath} is invalid: {e}") from None
+        raise ModelConfigError(f"{what} card {cpath} is invalid: {e}") from None
     if sha256_of(path) != card.sha256:
-        raise ModelError(f"{what} {path} does not match its card's sha256 (file changed or corrupt)")
+        raise ModelConfigError(f"{what} {path} does not match its card's sha256 (file changed or corrupt)")
     if card.features_version != features_version or card.patch_px != PATCH_PX:
-        raise ModelError(f"{what} {path} was trained on features v{card.features_version} at {card.patch_px} px; "
+        raise ModelConfigError(f"{what} {path} was trained on features v{card.features_version} at {card.patch_px} px; "
                          f"this code makes v{features_version} at {PATCH_PX} px ({make_hint})")
     session = open_onnx_session(path, what=what)
     names = [i.name for i in session.get_inputs()]
     if names != input_names:
-        raise ModelError(f"{what} {path} has inputs {names}, expected {input_names}")
+        raise ModelConfigError(f"{what} {path} has inputs {names}, expected {input_names}")
     return card, session

@@ -64,16 +64,16 @@ def test_eval_picking_bad_override_is_a_config_error(capsys):
 def test_eval_picking_with_a_missing_stem_ranker_is_a_clear_error(capsys, tmp_path):
     missing = tmp_path / "ranker.onnx"
     assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", "stem_map=null",
-                 "--set", f"stem_ranker={missing}"]) == 70
+                 "--set", f"stem_ranker={missing}"]) == 78      # EX_CONFIG: the setting is to fix
     err = capsys.readouterr().err
-    assert "ModelError" in err and str(missing) in err and "train-ranker" in err
+    assert str(missing) in err and "train-ranker" in err
 
 
 def test_eval_picking_with_a_missing_stem_map_is_a_clear_error(capsys, tmp_path):
     missing = tmp_path / "map.onnx"
-    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", f"stem_map={missing}"]) == 70
+    assert main(["eval", "picking", "--count", "1", "--no-progress", "--set", f"stem_map={missing}"]) == 78
     err = capsys.readouterr().err
-    assert "ModelError" in err and str(missing) in err and "train-stem-map" in err
+    assert str(missing) in err and "train-stem-map" in err
 
 
 def test_bench_picking_json(capsys):
