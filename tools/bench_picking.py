@@ -18,9 +18,11 @@ limited to one thread before NumPy loads):
 Each ROI is timed ``--repeat`` times per path and its best time is kept (the
 machine's other load only ever adds time); p50 and p95 are over the ROIs. The JSON
 also says how often the two K-means paths chose the same k and the IoU of their
-stem masks, and where the lean path's time goes (``lean_steps_ms_p50``: segmentation,
-choice of the stem's piece, thinning and point, depth and geometry). The last line
-on stdout is one JSON object.
+stem masks, and where the lean path's time goes (``lean_steps_ms_p50``: the ROI and
+the stem's mask, thinning and point, depth and geometry). Each path is a segmenter
+(:mod:`edge.picking.segmenter`) handed to :func:`edge.picking.pick_one`; the
+reference is the K-means segmenter with scikit-learn's clustering and skimage's
+thinning plugged in. The last line on stdout is one JSON object.
 """
 
 from __future__ import annotations
