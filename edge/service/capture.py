@@ -24,9 +24,9 @@ logger = logging.getLogger(__name__)
 
 
 class CaptureThread:
-    """Runs ``camera.read`` in its own thread and puts each frame in ``slot``."""
+    """Runs ``camera.read`` in its own thread and puts (frame, arrival time) in ``slot``."""
 
-    def __init__(self, camera: Camera, slot: LatestSlot[Frame], health: Health, *,
+    def __init__(self, camera: Camera, slot: LatestSlot[tuple[Frame, float]], health: Health, *,
                  timeout_s: float, backoff_s: tuple[float, float], open_timeout_s: float,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.camera = camera
@@ -49,6 +49,7 @@ class CaptureThread:
     def stop(self, timeout_s: float = 2.0) -> None:
         """Stop reading and close the camera; waits for the thread up to ``timeout_s``."""
         self._stop.set()
+        self.slot.close()            # a lossless put waiting for the reader returns
         self._thread.join(timeout_s)
         if self._thread.is_alive():
             logger.error("capture: thread did not stop within %.1f s", timeout_s)
@@ -69,6 +70,7 @@ class CaptureThread:
             except CameraError as exc:
                 if isinstance(exc, EndOfRecording):
                     logger.info("capture: end of recording")
+                    self.health.source_ended()
                     self.ended.set()
                     return
                 self.read_errors += 1
@@ -84,8 +86,12 @@ class CaptureThread:
             if failing:
                 logger.info("capture: frames are back")
                 failing, wait_s = False, self.backoff_s[0]
-            self.health.frame_arrived(self.clock())
-            self.slot.put(frame)
+            t_arrived = self.clock()
+            self.health.frame_arrived(t_arrived)
+            self.slot.put((frame, t_arrived))
+            if self.slot.lossless:
+                # The put waited for the loop: the camera was ready, the loop was busy.
+                self.health.frame_arrived(self.clock())
 
     def _close_quietly(self) -> None:
         try:

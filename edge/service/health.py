@@ -42,6 +42,7 @@ class Health:
         self._detect_misses = 0
         self._camera_error = ""
         self._link_up = True
+        self._ended = False
         self.paused = False
         self.started = False
         self.state = State.STARTING
@@ -60,6 +61,11 @@ class Health:
         with self._lock:
             self._last_frame_s = now_s
             self._camera_error = ""
+
+    def source_ended(self) -> None:
+        """A recording ended: no more frames is expected, not a camera fault."""
+        with self._lock:
+            self._ended = True
 
     def camera_failed(self, message: str) -> None:
         with self._lock:
@@ -104,7 +110,7 @@ class Health:
         bits, reasons = 0, []
         with self._lock:
             age = now_s - self._last_frame_s
-            if age > cfg.frame_age_deadline_s:
+            if age > cfg.frame_age_deadline_s and not self._ended:
                 bits |= FaultBits.CAMERA
                 reasons.append(f"no frame for {age:.1f} s" + (f": {self._camera_error}" if self._camera_error else ""))
             if self._detect_misses >= cfg.detect_misses_to_fault:

@@ -111,7 +111,9 @@ class Appliance:
         self.on_frame = on_frame
         self.clock = clock
         self.health = Health(self.svc, clock())
-        self.slot: LatestSlot[Frame] = LatestSlot()
+        # A recording played for evaluation hands over every frame; anything live, the latest.
+        lossless = config.camera.source == "playback" and not config.camera.playback_real_time
+        self.slot: LatestSlot[tuple[Frame, float]] = LatestSlot(lossless=lossless)
         self.stats = RollingStats(self.svc.stats_window)
         self.totals = RunTotals()
         self.commands = CommandState()
@@ -121,7 +123,7 @@ class Appliance:
                                      open_timeout_s=config.camera.open_timeout_s, clock=clock)
         self._stop = threading.Event()
         self._fault_since_s: float | None = None
-        self._not_before_s = 0.0          # frames captured before this are never published
+        self._not_before_s = 0.0          # frames that arrived before this are never published
         self._next_summary_s = clock() + self.svc.summary_period_s
         self._next_status_s = 0.0
         self.stop_reason = ""
@@ -164,9 +166,9 @@ class Appliance:
         now = self.clock()
         self.health.beat("main", now)
         self._apply_commands()
-        frame = self.slot.take(timeout_s=0.05)
-        if frame is not None:
-            self._process(frame)
+        taken = self.slot.take(timeout_s=0.05)
+        if taken is not None:
+            self._process(*taken)
         elif self.capture.ended.is_set():
             self.stop_reason = self.stop_reason or "end of recording"
             self._stop.set()
@@ -180,7 +182,7 @@ class Appliance:
                 if self.commands.paused:
                     self.link.clear()
 
-    def _process(self, frame: Frame) -> None:
+    def _process(self, frame: Frame, t_arrived_s: float) -> None:
         t_take = self.clock()
         self.current_frame = frame
         t0 = time.perf_counter()
@@ -191,7 +193,7 @@ class Appliance:
         results = self.pick_fn(frame, dets)
         t2 = time.perf_counter()
         targets = targets_of(results, frame)
-        published = self._publish(frame, targets)
+        published = self._publish(frame, t_arrived_s, targets)
         t3 = time.perf_counter()
         stage_ms = {"capture": (t_take - frame.t_capture_s) * 1e3, "detect": (t1 - t0) * 1e3,
                     "pick": (t2 - t1) * 1e3, "publish": (t3 - t2) * 1e3}
@@ -203,12 +205,13 @@ class Appliance:
                                       published is None, stage_ms, latency_ms,
                                       self.health.state.name.lower()))
 
-    def _publish(self, frame: Frame, targets: list[Target]) -> str | None:
+    def _publish(self, frame: Frame, t_arrived_s: float, targets: list[Target]) -> str | None:
         """Hand the frame's targets to the link; return why not, or None when sent."""
         if self.health.state is State.FAULT:
             return "fault"
-        if frame.t_capture_s < self._not_before_s:
-            return "captured_before_fault"
+        # Arrival, not capture time: a recording's capture times are its own.
+        if t_arrived_s < self._not_before_s:
+            return "arrived_before_fault"
         requested = self.commands.take_one_shot()
         if self.commands.paused and not requested:
             return "paused"
@@ -236,7 +239,7 @@ class Appliance:
 
     # -- health, status, watchdog ----------------------------------------------------
     def _tick(self, now: float) -> None:
-        self.health.link_seen(self.link.is_up)
+        self.health.link_seen(self.link.is_up or self.config.link.protocol == "none")
         was_fault = self.health.state is State.FAULT
         changed = self.health.evaluate(now)
         if self.health.state is State.FAULT and not was_fault:

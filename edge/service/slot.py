@@ -25,7 +25,8 @@ class LatestSlot(Generic[T]):
     True
     """
 
-    def __init__(self) -> None:
+    def __init__(self, *, lossless: bool = False) -> None:
+        self.lossless = lossless    # put waits for the reader instead of overwriting
         self._cv = threading.Condition()
         self._item: T | None = None
         self._closed = False
@@ -33,8 +34,14 @@ class LatestSlot(Generic[T]):
         self.put_count = 0
 
     def put(self, item: T) -> None:
-        """Store ``item``, replacing (and counting) one that was never taken."""
+        """Store ``item``, replacing (and counting) one that was never taken.
+
+        In lossless mode (a recording played for evaluation: every frame counts) it
+        waits until the reader took the last one, or the slot is closed.
+        """
         with self._cv:
+            if self.lossless:
+                self._cv.wait_for(lambda: self._item is None or self._closed)
             if self._item is not None:
                 self.dropped += 1
             self._item = item
@@ -47,12 +54,14 @@ class LatestSlot(Generic[T]):
             if self._item is None and not self._closed:
                 self._cv.wait_for(lambda: self._item is not None or self._closed, timeout_s)
             item, self._item = self._item, None
+            self._cv.notify_all()
             return item
 
     def discard(self) -> None:
         """Forget an untaken item (after a fault nothing from before it is used)."""
         with self._cv:
             self._item = None
+            self._cv.notify_all()
 
     def close(self) -> None:
         """Wake a waiting ``take`` for good (shutdown)."""

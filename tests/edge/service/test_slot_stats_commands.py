@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import threading
+import time
 
 from edge.service.commands import CommandState
 from edge.service.slot import LatestSlot
@@ -61,3 +62,33 @@ def test_commands_pause_resume_and_one_request():
     assert not c.paused
     c.apply(99)
     assert c.received == {"pause": 1, "request_targets": 1, "resume": 1, "unknown": 1}
+
+
+def test_a_lossless_slot_makes_the_writer_wait_for_the_reader():
+    slot: LatestSlot[int] = LatestSlot(lossless=True)
+    got: list[int] = []
+
+    def reader():
+        while (item := slot.take(1.0)) is not None:
+            got.append(item)
+            if item == 49:
+                return
+
+    t = threading.Thread(target=reader)
+    t.start()
+    for i in range(50):
+        slot.put(i)
+    t.join(5)
+    assert got == list(range(50)) and slot.dropped == 0
+
+
+def test_closing_a_lossless_slot_releases_a_waiting_writer():
+    slot: LatestSlot[int] = LatestSlot(lossless=True)
+    slot.put(1)
+    t = threading.Thread(target=slot.put, args=(2,))
+    t.start()
+    time.sleep(0.05)
+    assert t.is_alive()
+    slot.close()
+    t.join(2)
+    assert not t.is_alive()
