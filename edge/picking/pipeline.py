@@ -101,6 +101,42 @@ def _thin_and_point(mask: np.ndarray, roi: Roi, picking: PickingConfig, thin_fn,
     return _Thinned(eroded, skeleton, main, point, skipped and picking.thin_eroded)
 
 
+def _depth(roi: Roi, th: _Thinned, stem_mask: np.ndarray, direction, picking: PickingConfig):
+    """Step 5: D at the point against D1 from the pixels ``picking.d1_source`` names.
+
+    D1 comes from the eroded mask (the paper), the centre line or the stem's whole
+    piece; from the centre line where the named pixels are empty.
+    """
+    d1_mask = {"eroded": th.eroded, "centre_line": th.main, "stem_mask": stem_mask}[picking.d1_source]
+    if not d1_mask.any():
+        d1_mask = th.main
+    return point_depth(roi.depth_mm, d1_mask, th.point.u, th.point.v, direction=direction,
+                       k_mm=picking.secondary_k_mm, window_mm=picking.depth_window_mm,
+                       d1_statistic=picking.d1_statistic, trim_mm=picking.d1_trim_mm,
+                       d_behind_mm=picking.d_behind_mm, support_px=picking.d1_support_px,
+                       half_rows_px=picking.d1_half_rows_px)
+
+
+def _camera_point(frame: Frame, uv_px, depth_mm: float, stem_mask: np.ndarray, th: _Thinned, direction,
+                  picking: PickingConfig, dbg: dict) -> np.ndarray:
+    """Step 6: deproject the point; with ``surface_to_axis``, move it to the stem's axis.
+
+    The radius comes from the mask's width at the point (``width_px`` and
+    ``radius_mm`` go into ``dbg``).
+    """
+    xyz_cam = deproject(frame.intrinsics, uv_px[0], uv_px[1], depth_mm)
+    if not picking.surface_to_axis:
+        return xyz_cam
+    width = stem_width_px(stem_mask, th.skeleton, th.point.u, th.point.v, direction=direction)
+    radius = radius_from_width(width, depth_mm, frame.intrinsics.fx_px)
+    if picking.stem_radius_mm is not None:
+        # The mask's edge is uncertain by about a pixel (blur, JPEG, clustering), a
+        # millimetre of width at working range: keep the estimate to what stems are.
+        radius = float(np.clip(radius, *picking.stem_radius_mm))
+    dbg.update(width_px=round(width, 3), radius_mm=round(radius, 3))
+    return surface_to_axis(xyz_cam, radius)
+
+
 def pick_one(frame: Frame, box_xyxy_px, score: float, picking: PickingConfig, geometry: GeometryConfig,
              T_base_cam: np.ndarray, *, segmenter: Segmenter | None = None, keep_images: bool = False) -> PickResult:
     """Run the picking path on one detection box.
@@ -164,32 +200,15 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, picking: PickingConfig, ge
     t_thin = time.perf_counter()
     dbg.update(rule=point.rule)
 
-    # Step 5 (section 2.3.7): depth by secondary extraction. D1 from the eroded mask
-    # (the paper), the centre line or the stem's whole piece; the centre line where
-    # the chosen pixels are empty.
-    d1_mask = {"eroded": th.eroded, "centre_line": th.main, "stem_mask": choice.mask}[picking.d1_source]
-    if not d1_mask.any():
-        d1_mask = th.main
+    # Step 5 (section 2.3.7): depth by secondary extraction.
     direction = stem_direction(th.skeleton, point.u, point.v)
-    dres = point_depth(roi.depth_mm, d1_mask, point.u, point.v, direction=direction, k_mm=picking.secondary_k_mm,
-                       window_mm=picking.depth_window_mm, d1_statistic=picking.d1_statistic,
-                       trim_mm=picking.d1_trim_mm, d_behind_mm=picking.d_behind_mm,
-                       support_px=picking.d1_support_px, half_rows_px=picking.d1_half_rows_px)
+    dres = _depth(roi, th, choice.mask, direction, picking)
     dbg.update(D_mm=dres.d_mm, D1_mm=dres.d1_mm, n_valid=dres.n_valid, d1_px=dres.n_mask_px)
     if dres.depth_mm is None:
         return _fail(PickStatus.NO_VALID_DEPTH, box, score, dres.reason, dbg, uv_px=uv_px, rule=point.rule)
 
     # Step 6: the 3-D point (colour intrinsics, distortion included), on the stem's axis.
-    xyz_cam = deproject(frame.intrinsics, uv_px[0], uv_px[1], dres.depth_mm)
-    if picking.surface_to_axis:
-        width = stem_width_px(choice.mask, th.skeleton, point.u, point.v, direction=direction)
-        radius = radius_from_width(width, dres.depth_mm, frame.intrinsics.fx_px)
-        if picking.stem_radius_mm is not None:
-            # The mask's edge is uncertain by about a pixel (blur, JPEG, clustering), a
-            # millimetre of width at working range: keep the estimate to what stems are.
-            radius = float(np.clip(radius, *picking.stem_radius_mm))
-        xyz_cam = surface_to_axis(xyz_cam, radius)
-        dbg.update(width_px=round(width, 3), radius_mm=round(radius, 3))
+    xyz_cam = _camera_point(frame, uv_px, dres.depth_mm, choice.mask, th, direction, picking, dbg)
 
     # Step 7: the robot base frame and the work envelope.
     base = tuple(float(x) for x in to_base(T_base_cam, xyz_cam))
