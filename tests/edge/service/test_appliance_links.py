@@ -236,3 +236,51 @@ def test_serial_port_removed_and_recreated_reconnects_and_sends_nothing_stale(tm
     stale = [g for g in got if g[0] > t_loss and g[3] and g[2] < t_loss]
     assert not stale, f"targets captured before the loss were sent after it: {stale}"
     assert app.link.counters().reconnects >= 1
+
+
+def test_a_recording_played_through_librealsense_reaches_the_c_controller(pty_pair, mcu_exe, tmp_path):
+    pytest.importorskip("pyrealsense2")
+    import hashlib
+
+    from edge.camera.recorder import SoftwareRecording
+    from edge.camera.synthetic import SyntheticCamera
+
+    rec_cfg = config(camera={"synthetic_bank": 4, "seed": 100}).camera
+    source = SyntheticCamera(rec_cfg, pace=False)
+    truth_by_image: dict[bytes, list] = {}
+    path = tmp_path / "field.db3"
+    with source, SoftwareRecording(path, source.intrinsics, rec_cfg.fps) as rec:
+        for i in range(16):
+            f = source.read()
+            truth_by_image[hashlib.sha1(f.bgr.tobytes()).digest()] = [
+                s.pick_xyz_cam_mm for s in source.scene_of(f.seq).labelled]
+            rec.write(i, 1000.0 + i * 1000.0 / rec_cfg.fps, f.bgr, f.depth_mm)
+
+    cfg = config(backend="openvino", camera={"source": "playback", "playback_path": str(path)},
+                 link={"protocol": "framed", "port": pty_pair.a, **FAST_LINK},
+                 service={"detect_deadline_s": 5.0, "frame_age_deadline_s": 5.0})
+    published = Published(camera=None)
+    app = build(cfg)
+
+    def on_frame(rec) -> None:            # the truth of a played frame is found by its pixels
+        truth = truth_by_image[hashlib.sha1(app.current_frame.bgr.tobytes()).digest()]
+        if rec.published:
+            with published.lock:
+                published.by_seq[rec.seq] = ([t.xyz_base_mm for t in rec.targets], truth)
+
+    app.on_frame = on_frame
+    mcu = McuProcess(mcu_exe, pty_pair.b)
+    try:
+        with Running(app):
+            deadline = time.monotonic() + 120
+            while not app.capture.ended.is_set() and time.monotonic() < deadline:
+                mcu.pump(0.1)
+            wait_until(lambda: app._stop.is_set(), 30, "the loop to finish the recording")
+            mcu.pump(0.5)
+        mcu.pump(0.3)
+    finally:
+        mcu.stop()
+    assert app.stop_reason == "end of recording"
+    assert app.totals.frames >= 10 and app.slot.dropped == 0, "a recording played for evaluation drops nothing"
+    share = _check_against_published_and_truth(mcu.targets(), published)
+    assert share >= 0.4, f"only {share:.2f} of the targets lie within 10 mm of a true stem"
