@@ -27,6 +27,9 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     (None, "record"): ("edge.camera.record_cmd", "Record the camera (a D455 or the synthetic one) to a librealsense .db3 file."),
     (None, "synth"): ("edge.sim.synth_cmd", "Write a synthetic YOLO data set with depth and ground truth."),
     (None, "calibrate-k"): ("tomato_edge_tools.calibrate_k", "Compute the secondary-extraction reference k from stems with complete depth."),
+    (None, "detect"): ("edge.operator.detect_cmd", "Run the detector and the picking path on photos (optionally with depth) or a recording; annotated images, CSV and JSON."),
+    (None, "doctor"): ("edge.operator.doctor", "Check this machine before the season: camera, USB, serial port, model, runtime, watchdog, disk, config."),
+    ("calibrate", "extrinsic"): ("edge.operator.calibrate_extrinsic", "Camera-to-base transform (T_base_cam) from point pairs measured in both frames."),
     (None, "config"): ("edge.config_cmd", "Check a config file, or print the defaults or the config reference."),
     ("model", "train"): ("tomato_edge_tools.train", "Train a FastMLCA-YOLOv8 or YOLOv8 stem detector (train extra)."),
     ("model", "export"): ("tomato_edge_tools.export", "Export a trained checkpoint to ONNX and OpenVINO IR with model cards (train extra)."),
@@ -35,6 +38,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     ("model", "train-stem-map"): ("tomato_edge_tools.train_stem_map", "Train the stem map of the picking path on synthetic scenes (train extra)."),
     ("model", "eval"): ("tomato_edge_tools.evaluate", "P, R, mAP50, mAP50-95 of an ONNX or OpenVINO artefact on a data split."),
     ("eval", "picking"): ("tomato_edge_tools.eval_picking", "Picking-point success and depth error on synthetic scenes (oracle boxes)."),
+    ("eval", "tracking"): ("tomato_edge_tools.eval_tracking", "Single-frame against fused depth and id stability of the stem tracker on synthetic sequences."),
     ("bench", "picking"): ("tomato_edge_tools.bench_picking", "Per-ROI time of the lean picking path against the reference path."),
     ("bench", "detector"): ("tomato_edge_tools.bench_detector", "Detector latency per backend and precision."),
     ("bench", "camera"): ("edge.camera.bench_cmd", "Frames per second of each camera source and the cost of alignment and each depth filter."),
@@ -46,6 +50,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
 GROUP_HELP = {
     "model": "Train, export, quantise and evaluate stem detectors.",
     "eval": "Accuracy evaluations.",
+    "calibrate": "Calibrations of the camera against the robot.",
     "bench": "Speed benchmarks; each prints one JSON object as its last line.",
 }
 
