@@ -11,7 +11,9 @@ would the camera's frames. Measured:
 * ``playback_fps``: PlaybackCamera with real time off (filters off, alignment on);
 * ``align_ms`` and ``filter_ms``: median cost per frame of ``rs.align`` and of each
   filter of the chain, in chain order, at that layout;
-* ``recording_bytes_10s``: the size of a 10 s recording at that layout.
+* ``recording_bytes``: the size of a 10 s recording at that layout, as the software
+  recorder writes it (uncompressed), and ``compressed_mb_per_frame`` with
+  librealsense's compression (what a live recording uses).
 
 Progress and logs go to stderr; the last line on stdout is one JSON object.
 """
@@ -58,7 +60,7 @@ def _fps(read, n: int) -> float:
     return n / (time.perf_counter() - t0)
 
 
-def make_d455_recording(path: Path, cfg: CameraConfig, n_frames: int, bank: int = 4) -> int:
+def make_d455_recording(path: Path, cfg: CameraConfig, n_frames: int, bank: int = 4, *, compress: bool = False) -> int:
     """A recording laid out as a D455 streams, from a bank of synthetic scenes; returns its size."""
     from edge.camera.recorder import SoftwareRecording, depth_seen_from
     from edge.camera.synthetic import SyntheticCamera
@@ -72,7 +74,7 @@ def make_d455_recording(path: Path, cfg: CameraConfig, n_frames: int, bank: int 
             pairs.append((f.bgr, depth_seen_from(f.depth_mm, cam.intrinsics, depth_intr, D455_DEPTH_T_M)))
     ext = ((1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), D455_DEPTH_T_M)
     with SoftwareRecording(path, cam.intrinsics, cfg.fps, depth=depth_intr, depth_to_colour=ext,
-                           serial="SYNTHETIC-BENCH") as rec:
+                           serial="SYNTHETIC-BENCH", compress=compress) as rec:
         for i in range(n_frames):
             bgr, depth = pairs[i % bank]
             rec.write(i, i * 1000.0 / cfg.fps, bgr, depth)
@@ -108,7 +110,8 @@ def processing_costs(cfg: CameraConfig, recording: Path, n: int) -> dict:
     times["align"] = []
     pipe, rcfg = rs.pipeline(), rs.config()
     rcfg.enable_device_from_file(str(recording), repeat_playback=False)
-    pipe.start(rcfg).get_device().as_playback().set_real_time(False)
+    rcfg.resolve(rs.pipeline_wrapper(pipe)).get_device().as_playback().set_real_time(False)
+    pipe.start(rcfg)
     try:
         for _ in range(n - 2):
             ok, fs = pipe.try_wait_for_frames(5000)
@@ -146,8 +149,12 @@ def main(args: argparse.Namespace) -> int:
         n10 = int(round(args.record_seconds * cfg.fps))
         ten = Path(tmp) / "ten.db3"
         size = make_d455_recording(ten, cfg, n10)
+        ten.unlink()
+        small = Path(tmp) / "compressed.db3"
+        packed = make_d455_recording(small, cfg, args.frames, compress=True)
         result.update({"recording_seconds": args.record_seconds, "recording_bytes": size,
-                       "recording_mb_per_s": round(size / 1e6 / args.record_seconds, 1)})
+                       "recording_mb_per_s": round(size / 1e6 / args.record_seconds, 1),
+                       "compressed_mb_per_frame": round(packed / 1e6 / args.frames, 2)})
     if not args.json:
         for k, v in result.items():
             logger.info("%s: %s", k, v)

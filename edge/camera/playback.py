@@ -12,7 +12,8 @@ host's clock.
 
 The pipeline's syncer hands out a frameset whenever either stream has a new frame,
 pairing it with the other stream's last one; only sets in which both colour and
-depth are new are passed on, so each recorded pair is served once. The end of the
+depth are newer than the last pair served are passed on, so each recorded pair is
+served once and in order. The end of the
 file raises :class:`~edge.camera.protocol.EndOfRecording`.
 """
 
@@ -70,6 +71,7 @@ class PlaybackCamera:
         self._playback = None
         self._asm: FrameAssembler | None = None
         self._last_pair: tuple[int, int] = (-1, -1)
+        self._paused = False
         self._seq = 0
         self._domain = "host_monotonic"
         self._n = {"frames": 0, "timeouts": 0, "dropped": 0, "hardware": 0, "host": 0}
@@ -106,13 +108,17 @@ class PlaybackCamera:
         rcfg.enable_device_from_file(str(path), repeat_playback=False)
         pipe = rs.pipeline()
         try:
+            # Real time is set, and the playback paused, on the resolved device before the
+            # pipeline starts it: frames played before the first read are otherwise lost.
+            playback = rcfg.resolve(rs.pipeline_wrapper(pipe)).get_device().as_playback()
+            playback.set_real_time(self._cfg.playback_real_time)
+            playback.pause()
             profile = pipe.start(rcfg)
         except RuntimeError as e:
             raise CameraError(f"librealsense cannot play {path} ({e}); it is truncated, damaged or not a "
                               "recording: record it again with `tomato-edge record`") from None
         try:
             playback = profile.get_device().as_playback()
-            playback.set_real_time(self._cfg.playback_real_time)
             self._asm = FrameAssembler(rs, self._cfg, profile, f"recording {path}")
         except (RuntimeError, CameraError) as e:
             pipe.stop()
@@ -121,8 +127,8 @@ class PlaybackCamera:
             raise CameraError(f"recording {path} opened but cannot be played ({e})") from None
         self._pipe, self._playback = pipe, playback
         self._last_pair = (-1, -1)
-        logger.info("playing %s (%.1f s, real time %s)", path, playback.get_duration().total_seconds(),
-                    "on" if self._cfg.playback_real_time else "off")
+        self._paused = True
+        logger.info("playing %s (real time %s)", path, "on" if self._cfg.playback_real_time else "off")
 
     def close(self) -> None:
         if self._pipe is not None:
@@ -145,6 +151,9 @@ class PlaybackCamera:
         """The next recorded colour+depth pair; EndOfRecording after the last one."""
         if self._pipe is None:
             raise CameraError("the recording is not open; call open() first")
+        if self._paused:
+            self._playback.resume()   # the recording starts with the first read
+            self._paused = False
         frameset = self._next_pair(time.monotonic() + timeout_s, timeout_s)
         frame, self._domain = self._asm.assemble(frameset, self._seq)
         self._seq += 1
@@ -169,7 +178,7 @@ class PlaybackCamera:
                 continue   # the syncer's first set may hold one stream only
             pair = (colour.get_frame_number(), depth.get_frame_number())
             last = self._last_pair
-            if pair[0] == last[0] or pair[1] == last[1]:
+            if pair[0] <= last[0] or pair[1] <= last[1]:
                 continue   # one stream's frame again, paired with the other's next one
             if last[0] >= 0 and pair[0] > last[0] + 1:
                 self._n["dropped"] += pair[0] - last[0] - 1

@@ -74,7 +74,8 @@ class RealSenseCamera:
         self._next_attempt_s = 0.0
         self._seq = 0
         self._domain = "host_monotonic"
-        self._n = {"frames": 0, "timeouts": 0, "reconnects": 0, "hardware": 0, "host": 0}
+        self._last_number: int | None = None
+        self._n = {"frames": 0, "timeouts": 0, "reconnects": 0, "dropped": 0, "hardware": 0, "host": 0}
 
     # -- protocol ---------------------------------------------------------------------------
     @property
@@ -113,7 +114,7 @@ class RealSenseCamera:
     def counters(self) -> CameraCounters:
         n = self._n
         return CameraCounters(frames=n["frames"], timeouts=n["timeouts"], reconnects=n["reconnects"],
-                              hardware_timestamps=n["hardware"], host_timestamps=n["host"])
+                              dropped=n["dropped"], hardware_timestamps=n["hardware"], host_timestamps=n["host"])
 
     def read(self, timeout_s: float = 1.0) -> Frame:
         if not self._want_open:
@@ -122,21 +123,36 @@ class RealSenseCamera:
         if self._lost and not self._reconnect(deadline):
             raise CameraError(f"the D455 {self._serial} is disconnected; reconnecting "
                               f"(next attempt in {max(self._next_attempt_s - time.monotonic(), 0):.1f} s)")
-        left_ms = max(int((deadline - time.monotonic()) * 1000), 1)
-        try:
-            frameset = self._pipe.wait_for_frames(left_ms)
-        except RuntimeError as e:
-            if self._present():
-                self._n["timeouts"] += 1
-                raise CameraError(f"no frame from the D455 {self._serial} within {timeout_s} s ({e}); "
-                                  "check the USB 3 cable and the frame rate") from None
-            self._lose()
-            raise CameraError(f"the D455 {self._serial} disconnected; reconnecting with back-off") from None
+        frameset = self._wait(deadline, timeout_s)
+        number = frameset.get_color_frame().get_frame_number()
+        if self._last_number is not None and number > self._last_number + 1:
+            self._n["dropped"] += number - self._last_number - 1   # the pipeline's queue overflowed
+        self._last_number = number
         frame, self._domain = self._asm.assemble(frameset, self._seq)
         self._seq += 1
         self._n["frames"] += 1
         self._n["host" if self._domain == "host_monotonic" else "hardware"] += 1
         return frame
+
+    def _wait(self, deadline: float, timeout_s: float):
+        """The next frameset holding both colour and depth (the first may hold one only)."""
+        while True:
+            left_ms = int((deadline - time.monotonic()) * 1000)
+            if left_ms <= 0:
+                self._n["timeouts"] += 1
+                raise CameraError(f"the D455 {self._serial} sent no colour+depth pair within {timeout_s} s; "
+                                  "check the USB 3 cable and the frame rate")
+            try:
+                frameset = self._pipe.wait_for_frames(left_ms)
+            except RuntimeError as e:
+                if self._present():
+                    self._n["timeouts"] += 1
+                    raise CameraError(f"no frame from the D455 {self._serial} within {timeout_s} s ({e}); "
+                                      "check the USB 3 cable and the frame rate") from None
+                self._lose()
+                raise CameraError(f"the D455 {self._serial} disconnected; reconnecting with back-off") from None
+            if frameset.get_color_frame() and frameset.get_depth_frame():
+                return frameset
 
     # -- device -----------------------------------------------------------------------------
     def _choose(self, ctx) -> str:
@@ -179,7 +195,7 @@ class RealSenseCamera:
             raise CameraError(f"the D455 {serial} started but sent no frame within {cfg.open_timeout_s} s "
                               f"({e}); check the USB 3 link") from None
         self._pipe, self._asm, self._serial = pipe, asm, serial
-        asm.clock.reset()
+        self._last_number = None
         logger.info("D455 %s streaming colour %dx%d and depth %dx%d at %d fps", serial, cfg.width_px,
                     cfg.height_px, cfg.depth_width_px, cfg.depth_height_px, cfg.fps)
 

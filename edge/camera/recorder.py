@@ -6,14 +6,21 @@ itself, so the file is what RealSense Viewer and :class:`~edge.camera.playback.P
 open, intrinsics, extrinsic, depth units and timestamps included. The synthetic
 camera records this way, and so the tests' recordings are real ones made here.
 
-Facts this is shaped by (pyrealsense2 2.59): a software device works with
-``rs.syncer`` and not with ``rs.pipeline``; the context keeps only a weak reference
-to it, so this object keeps its own; recording writes ROS2 .db3 files only.
+Facts this is shaped by (pyrealsense2 2.59): a software device cannot feed
+``rs.pipeline``, so its sensors are started with a callback of our own; the context
+keeps only a weak reference to it, so this object keeps its own; recording writes
+ROS2 .db3 files only. librealsense compresses in a writer thread of its own; frames
+pushed faster than it compresses queue up, and what is still queued when the
+recorder closes is dropped. So frames are written uncompressed by default (every
+frame kept, several times the size), and :meth:`SoftwareRecording.close` counts the
+frames in the finished file and raises if any is missing.
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
+import threading
 from collections import deque
 from pathlib import Path
 
@@ -47,11 +54,14 @@ class SoftwareRecording:
         Metres per depth unit; the default makes the raw Z16 values millimetres.
     name, serial : str
         What the recording says the device is.
+    compress : bool
+        librealsense's lossless compression: a smaller file, but only for frames pushed
+        no faster than it compresses (see the module notes).
     """
 
     def __init__(self, path: str | Path, colour: Intrinsics, fps: int, *, depth: Intrinsics | None = None,
                  depth_to_colour: tuple | None = None, depth_units_m: float = 0.001,
-                 name: str = "Synthetic D455", serial: str = "SYNTHETIC") -> None:
+                 name: str = "Synthetic D455", serial: str = "SYNTHETIC", compress: bool = False) -> None:
         self._rs = rs = import_rs()
         self.path = Path(path)
         if self.path.suffix.lower() != ".db3":
@@ -82,16 +92,17 @@ class SoftwareRecording:
         self._shape_c = (colour.height_px, colour.width_px, 3)
         self._shape_d = (depth.height_px, depth.width_px)
         try:
-            self._recorder = rs.recorder(str(self.path), dev)
+            self._recorder = rs.recorder(str(self.path), dev, compress)
         except RuntimeError as e:
             raise CameraError(f"librealsense cannot record to {self.path}: {e}") from None
-        self._sync = rs.syncer()
         self._dsensor.open(self._dprof)
         self._csensor.open(self._cprof)
-        self._dsensor.start(self._sync)
-        self._csensor.start(self._sync)
+        self._dsensor.start(self._on_frame)
+        self._csensor.start(self._on_frame)
         # librealsense holds the pushed buffers by pointer; keep the last few alive.
         self._held: deque[np.ndarray] = deque(maxlen=16)
+        self._seen = {"colour": -1, "depth": -1}
+        self._arrived = threading.Condition()
         self.frames = 0
         self._open = True
 
@@ -103,7 +114,10 @@ class SoftwareRecording:
         return s
 
     def write(self, frame_number: int, t_ms: float, bgr: np.ndarray, depth_raw: np.ndarray) -> None:
-        """Push one colour+depth pair, both stamped ``t_ms`` on the device clock."""
+        """Push one colour+depth pair, both stamped ``t_ms`` on the device clock.
+
+        Frame numbers must increase; the call returns once librealsense has the pair.
+        """
         if not self._open:
             raise CameraError("the recording is closed")
         if bgr.shape != self._shape_c or bgr.dtype != np.uint8:
@@ -122,10 +136,28 @@ class SoftwareRecording:
             if bpp == 2:
                 f.depth_units = self._depth_units
             sensor.on_video_frame(f)
-        # Drain the syncer so its queue never fills; the recorder has the frames already.
-        while self._sync.poll_for_frames():
-            pass
+        self._wait_written(int(frame_number))
         self.frames += 1
+
+    def _wait_written(self, frame_number: int, timeout_s: float = 10.0) -> None:
+        """Block until both frames came out of the sensors, the recorder having written them.
+
+        The sensors queue pushed frames and drop the oldest when the queue is full, and
+        the recorder writes (compresses) more slowly than frames can be pushed: without
+        this wait a recording silently loses frames.
+        """
+        with self._arrived:
+            ok = self._arrived.wait_for(lambda: min(self._seen.values()) >= frame_number, timeout_s)
+        if not ok:
+            raise CameraError(f"librealsense did not take frame {frame_number} within {timeout_s} s "
+                              f"while recording {self.path}; the disk may be full or too slow")
+
+    def _on_frame(self, frame) -> None:
+        # Called on librealsense's thread once the recorder has the frame.
+        with self._arrived:
+            kind = "depth" if frame.get_profile().stream_type() == self._rs.stream.depth else "colour"
+            self._seen[kind] = max(self._seen[kind], frame.get_frame_number())
+            self._arrived.notify_all()
 
     def close(self) -> None:
         """Stop the sensors and let librealsense finish the file; idempotent."""
@@ -137,6 +169,10 @@ class SoftwareRecording:
             s.close()
         del self._recorder   # the file is complete once the recorder is gone
         self._held.clear()
+        kept = frames_in(self.path)
+        if kept != {"colour": self.frames, "depth": self.frames}:
+            raise CameraError(f"librealsense wrote {kept} frames to {self.path} of the {self.frames} pairs "
+                              "pushed: its writer fell behind; record without compression or at a lower rate")
         logger.info("recorded %d frames to %s (%d bytes)", self.frames, self.path, self.path.stat().st_size)
 
     def __enter__(self) -> SoftwareRecording:
@@ -144,6 +180,20 @@ class SoftwareRecording:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+def frames_in(path: Path) -> dict[str, int]:
+    """Colour and depth frames in a finished .db3 recording (a rosbag2 SQLite file)."""
+    import sqlite3
+
+    counts = {"colour": 0, "depth": 0}
+    with contextlib.closing(sqlite3.connect(f"file:{path}?mode=ro", uri=True)) as con:
+        rows = con.execute("SELECT topics.name, COUNT(*) FROM messages JOIN topics ON topics.id = messages.topic_id "
+                           "GROUP BY topics.name").fetchall()
+    for topic, n in rows:
+        if "/image/data" in topic:
+            counts["depth" if "/Depth_" in topic else "colour"] += n
+    return counts
 
 
 def depth_seen_from(z_colour_mm: np.ndarray, colour: Intrinsics, depth: Intrinsics,

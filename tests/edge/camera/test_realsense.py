@@ -128,8 +128,8 @@ class _Pipeline:
         if cfg.serial not in self.fake.attached:
             raise RuntimeError("No device connected")
         cfg.real.enable_device_from_file(self.fake.recording, repeat_playback=True)
+        cfg.real.resolve(rs.pipeline_wrapper(self.real)).get_device().as_playback().set_real_time(False)
         profile = self.real.start(cfg.real)
-        profile.get_device().as_playback().set_real_time(False)
         self.serial = cfg.serial
         return _Profile(self.fake, profile)
 

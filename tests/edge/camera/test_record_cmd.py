@@ -21,8 +21,8 @@ def plain_playback(path) -> list[tuple[int, int]]:
     """(colour, depth) frame numbers of each aligned frameset, with nothing of ours in between."""
     pipe, cfg = rs.pipeline(), rs.config()
     cfg.enable_device_from_file(str(path), repeat_playback=False)
-    profile = pipe.start(cfg)
-    profile.get_device().as_playback().set_real_time(False)
+    cfg.resolve(rs.pipeline_wrapper(pipe)).get_device().as_playback().set_real_time(False)
+    pipe.start(cfg)
     align, out = rs.align(rs.stream.color), []
     try:
         while True:
