@@ -23,7 +23,9 @@ rest. :class:`RtuSplitter` instead cuts the stream into frames itself:
 * frames are released only when the bytes after them are accounted for: the read
   ended at their end, or a frame follows. A frame followed by bytes that never
   become a frame (one stray byte after the CRC) is malformed and dropped, as the
-  silence rule of RTU would have it.
+  silence rule of RTU would have it. A stray byte that comes in a later read
+  than the frame cannot be told from the head of the next frame; the frame
+  has been answered by then.
 
 The CRC lets a false frame through with odds near 2^-16 per candidate; the
 server then still checks the request's own length and fields.
