@@ -15,10 +15,10 @@ import importlib.util
 import json
 import logging
 import signal
-import sys
 import threading
 
 from edge.config import AppConfig, load_config
+from edge.errors import UsageError
 from edge.service.loop import Appliance, FrameRecord
 from edge.types import Detections
 from firmware_link.messages import State
@@ -26,7 +26,6 @@ from firmware_link.messages import State
 logger = logging.getLogger(__name__)
 
 DEMO_FRAMES = 20
-EX_USAGE = 64
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -116,8 +115,7 @@ def _summary(app: Appliance, cfg: AppConfig, controller) -> dict:
 def main(args: argparse.Namespace) -> int:
     cfg = load_config(args.config)
     if args.frames is not None and args.frames < 1:
-        print(f"tomato-edge run: --frames must be at least 1, got {args.frames}", file=sys.stderr)
-        return EX_USAGE
+        raise UsageError(f"--frames must be at least 1, got {args.frames}")
     limit = args.frames if args.frames is not None else (DEMO_FRAMES if args.demo else cfg.service.max_frames)
     logging.getLogger().setLevel(args.log_level or cfg.service.log_level)
     printer = _Printer()

@@ -11,8 +11,6 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
-
 from edge.cli import main
 
 MODELS = Path(__file__).resolve().parents[3] / "models"
