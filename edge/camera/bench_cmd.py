@@ -9,8 +9,8 @@ would the camera's frames. Measured:
 * ``synthetic_fps``: the synthetic camera rendering every frame;
 * ``synthetic_bank_fps``: the synthetic camera cycling a bank (unpaced capacity);
 * ``playback_fps``: PlaybackCamera with real time off (filters off, alignment on);
-* ``align_ms`` and ``filter_ms``: median cost per frame of ``rs.align`` and of each
-  filter of the chain, in chain order, at that layout;
+* ``align_ms`` and ``filter_ms``: median CPU time per frame of ``rs.align`` and of
+  each filter of the chain, in chain order, at that layout;
 * ``recording_bytes``: the size of a 10 s recording at that layout, as the software
   recorder writes it (uncompressed), and ``compressed_mb_per_frame`` with
   librealsense's compression (what a live recording uses).
@@ -97,7 +97,7 @@ def source_fps(cfg: CameraConfig, recording: Path, n: int) -> dict:
 
 
 def processing_costs(cfg: CameraConfig, recording: Path, n: int) -> dict:
-    """Median ms per frame of rs.align and of each filter, every filter switched on."""
+    """Median CPU ms per frame of rs.align and of each filter, every filter switched on."""
     from edge.camera.rsframes import build_filters, import_rs
 
     rs = import_rs()
@@ -129,9 +129,11 @@ def processing_costs(cfg: CameraConfig, recording: Path, n: int) -> dict:
 
 
 def _timed(times: dict, name: str, fn, arg):
-    t0 = time.perf_counter()
+    # Thread CPU time: librealsense runs a processing block on the calling thread, and
+    # CPU time, unlike wall time, does not grow with what else the machine is running.
+    t0 = time.thread_time()
     out = fn(arg)
-    times[name].append((time.perf_counter() - t0) * 1e3)
+    times[name].append((time.thread_time() - t0) * 1e3)
     return out
 
 

@@ -98,4 +98,12 @@ def record_realsense(cfg, out: Path, seconds: float) -> int:
                 raise CameraError(f"recording stopped after {n} frames: {e}; {out} holds what came before") from None
             n += 1
             bar.update(1)
+    # librealsense compresses in a writer thread of its own and drops what is still
+    # queued when the recording closes; a file with fewer frames than were read says so.
+    from edge.camera.recorder import frames_in
+
+    kept = frames_in(out)
+    if min(kept.values()) < n:
+        raise CameraError(f"{out} holds {kept} frames of the {n} framesets read: librealsense's writer fell "
+                          "behind (a slow disk or CPU); record shorter or at a lower rate")
     return n
