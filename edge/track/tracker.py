@@ -1,0 +1,344 @@
+"""The tracker of picking targets: stable ids and depth fused over frames.
+
+Each frame's picking results are associated with live tracks (see
+:mod:`edge.track.associate`); each track keeps its recent measured points with
+their depth source and fuses them (:mod:`edge.track.fusion`). A stem whose depth is
+missing in a frame keeps its fused point, flagged ``depth_fresh=False``, while its
+last depth is younger than ``max_age_s``; a point is published only once the track
+has ``min_confirmations`` frames with a measured depth.
+
+Frames of reference. Tracks live in the robot base frame. When the arm reports the
+camera's pose for a frame, pass it as ``T_base_cam``: each measurement is then
+``T_base_cam @ xyz_cam_mm``, and a stem standing still stays where it is however the
+camera moves. Without it, the tracker takes ``xyz_base_mm`` as the picking path
+computed it with the configured (fixed) hand-eye transform, so any motion of the
+camera looks like motion of the stems. That is tolerated as far as the gates allow:
+between two sightings of a stem the unreported motion must move its point by less
+than ``gate_mm`` (translation plus rotation times range), and for a stem seen
+without depth its box must keep an IoU of ``iou_min`` with the last one. The fused
+point then also lags the true one by about half the window's worth of motion, which
+is why the pose should be passed.
+
+Bad input never raises out of :meth:`Tracker.update`; it is counted in
+:class:`TrackerCounters` and handled so: a frame whose ``frame_seq`` is not above the
+last one's, or whose capture time is earlier or not finite, is refused and gives no
+targets; a non-finite point or an unusable ``T_base_cam`` leaves the frame's
+measurements without depth (associated by their boxes); a result that is no
+PickResult or has an unusable box is dropped; a measurement that would open a
+track in a full table is dropped.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections import deque
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from edge.errors import PickingError
+from edge.picking.geometry import check_rigid
+from edge.track.associate import assign
+from edge.track.fusion import fuse_points
+from edge.track.settings import TrackingConfig
+from edge.types import PickResult, PickStatus, Target
+
+logger = logging.getLogger(__name__)
+
+Box = tuple[float, float, float, float]
+Point = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class SourceCounts:
+    """Frames of a track by the depth they had: direct (D), secondary (D1), none."""
+
+    d: int = 0
+    d1: int = 0
+    none: int = 0
+
+
+@dataclass(frozen=True)
+class TrackedTarget:
+    """One live track after a frame.
+
+    ``xyz_base_mm`` is the fused point, set only once the track is ``confirmed`` and
+    its last depth is younger than ``max_age_s``; ``depth_fresh`` says whether this
+    frame itself measured the stem's depth. ``result_index`` is the position of the
+    frame's result this track was associated with (None when unseen this frame).
+    """
+
+    track_id: int
+    frame_seq: int
+    t_capture_s: float
+    xyz_base_mm: Point | None
+    frames_fused: int
+    confirmations: int
+    confirmed: bool
+    depth_fresh: bool
+    result_index: int | None
+    sources: SourceCounts
+    box_xyxy_px: Box
+    score: float
+    t_last_seen_s: float
+
+
+@dataclass
+class TrackerCounters:
+    """What the tracker did and refused, counted since it was made."""
+
+    frames: int = 0
+    stale_frames: int = 0         # frame_seq not above the last one, or capture time going back
+    empty_frames: int = 0         # no usable measurement in the frame
+    non_finite_points: int = 0    # a point that is not finite, kept as a measurement without depth
+    bad_transforms: int = 0       # a T_base_cam that is not rigid; the frame's points go unused
+    bad_results: int = 0          # not a PickResult, or a box that is not finite and ordered
+    ignored_results: int = 0      # a result with no picking point (status neither OK nor no depth)
+    table_full: int = 0           # a measurement that found no room for a new track
+    tracks_created: int = 0
+    tracks_dropped: int = 0       # aged out
+    associations: int = 0
+
+
+@dataclass(frozen=True)
+class _Measurement:
+    index: int
+    box: Box
+    xyz: Point | None
+    source: str            # "D", "D1" or "none"
+    score: float
+
+
+class _Track:
+    """A track's state; mutable, owned by the tracker."""
+
+    __slots__ = ("track_id", "points", "weights", "box", "score", "t_seen", "t_depth", "confirmations",
+                 "counts", "fused", "n_fused", "last_xyz", "seq_depth")
+
+    def __init__(self, track_id: int, window: int) -> None:
+        self.track_id = track_id
+        self.points: deque[Point] = deque(maxlen=window)
+        self.weights: deque[float] = deque(maxlen=window)
+        self.box: Box = (0.0, 0.0, 0.0, 0.0)
+        self.score = 0.0
+        self.t_seen = self.t_depth = -math.inf
+        self.confirmations = 0
+        self.counts = {"D": 0, "D1": 0, "none": 0}
+        self.fused: Point | None = None
+        self.n_fused = 0
+        self.last_xyz: Point | None = None
+        self.seq_depth = -1      # frame_seq of the last measured depth
+
+    def reference(self) -> Point | None:
+        """The point new measurements are gated against."""
+        return self.fused if self.fused is not None else self.last_xyz
+
+
+def _box_of(res: PickResult) -> Box | None:
+    try:
+        b = tuple(float(c) for c in res.box_xyxy_px)
+    except (TypeError, ValueError):
+        return None
+    if len(b) != 4 or not all(math.isfinite(c) for c in b) or b[2] < b[0] or b[3] < b[1]:
+        return None
+    return b  # type: ignore[return-value]
+
+
+class Tracker:
+    """Follows picking targets over frames; see the module notes.
+
+    Parameters
+    ----------
+    config : TrackingConfig
+        The ``tracking:`` section.
+
+    Examples
+    --------
+    >>> from edge.types import PickResult, PickStatus
+    >>> r = PickResult(PickStatus.OK, (10.0, 10.0, 20.0, 40.0), 0.9, uv_px=(15.0, 25.0), depth_mm=500.0,
+    ...                depth_source="D", xyz_cam_mm=(1.0, 2.0, 500.0), xyz_base_mm=(1.0, 2.0, 500.0))
+    >>> tr = Tracker(TrackingConfig(min_confirmations=2))
+    >>> [t.confirmed for t in tr.update(0, 0.0, [r])], [t.confirmed for t in tr.update(1, 0.033, [r])]
+    ([False], [True])
+    """
+
+    def __init__(self, config: TrackingConfig | None = None) -> None:
+        self.config = config or TrackingConfig()
+        self._tracks: list[_Track] = []
+        self._next_id = 1
+        self._last_seq: int | None = None
+        self._last_t = -math.inf
+        self._counters = TrackerCounters()
+        self._T_key: bytes | None = None
+        self._T: np.ndarray | None = None
+
+    def counters(self) -> TrackerCounters:
+        """A snapshot of the counters."""
+        return replace(self._counters)
+
+    def __len__(self) -> int:
+        return len(self._tracks)
+
+    def reset(self) -> None:
+        """Forget every track (after a fault, so nothing from before it is fused after it)."""
+        self._tracks.clear()
+        self._last_seq = None
+        self._last_t = -math.inf
+
+    def update(self, frame_seq: int, t_capture_s: float, results, T_base_cam=None) -> list[TrackedTarget]:
+        """Fold one frame's picking results into the tracks; the live tracks after it.
+
+        Parameters
+        ----------
+        frame_seq : int
+            The frame's sequence number; must rise from frame to frame.
+        t_capture_s : float
+            Its capture time (``time.monotonic()`` seconds); must not go back.
+        results : sequence of PickResult
+            The picking path's results for the frame; OK ones and those with no
+            valid depth are used, others are counted and left out.
+        T_base_cam : (4, 4) array_like, optional
+            The camera's pose in the base frame for this frame (arm pose times
+            hand-eye transform). None takes each result's ``xyz_base_mm``.
+
+        Returns
+        -------
+        list of TrackedTarget
+            Every live track, in track-id order; empty for a refused frame.
+        """
+        c = self._counters
+        c.frames += 1
+        if not self._in_order(frame_seq, t_capture_s):
+            c.stale_frames += 1
+            logger.debug("tracker: frame %s at %s s refused (last %s at %s s)", frame_seq, t_capture_s,
+                         self._last_seq, self._last_t)
+            return []
+        self._last_seq, self._last_t = frame_seq, t_capture_s
+        self._age_out(t_capture_s)
+        meas = self._measurements(results, self._transform(T_base_cam))
+        if not meas:
+            c.empty_frames += 1
+        seen: dict[int, int] = {}
+        pairs = assign([m.xyz for m in meas], [m.box for m in meas], [t.reference() for t in self._tracks],
+                       [t.box for t in self._tracks], gate_mm=self.config.gate_mm, iou_min=self.config.iou_min,
+                       iou_weight=self.config.iou_weight)
+        matched = set()
+        for mi, ti in pairs:
+            self._observe(self._tracks[ti], meas[mi], frame_seq, t_capture_s)
+            seen[self._tracks[ti].track_id] = meas[mi].index
+            matched.add(mi)
+        c.associations += len(pairs)
+        for mi, m in enumerate(meas):
+            if mi in matched:
+                continue
+            if len(self._tracks) >= self.config.max_tracks:
+                c.table_full += 1
+                continue
+            track = _Track(self._next_id, self.config.window)
+            self._next_id += 1
+            c.tracks_created += 1
+            self._tracks.append(track)
+            self._observe(track, m, frame_seq, t_capture_s)
+            seen[track.track_id] = m.index
+        return [self._target(t, frame_seq, t_capture_s, seen.get(t.track_id)) for t in self._tracks]
+
+    # -- steps of update ----------------------------------------------------------------
+    def _in_order(self, frame_seq, t_capture_s) -> bool:
+        try:
+            seq, t = int(frame_seq), float(t_capture_s)
+        except (TypeError, ValueError):
+            return False
+        if not math.isfinite(t):
+            return False
+        return self._last_seq is None or (seq > self._last_seq and t >= self._last_t)
+
+    def _transform(self, T_base_cam) -> np.ndarray | None | bool:
+        """The checked pose, None when not given, False when unusable (counted)."""
+        if T_base_cam is None:
+            return None
+        try:
+            m = np.asarray(T_base_cam, dtype=np.float64)
+            key = m.tobytes()
+            if key != self._T_key:   # a fixed pose is checked once, not every frame
+                self._T = check_rigid(m)
+                self._T_key = key
+            return self._T
+        except (PickingError, TypeError, ValueError):
+            self._counters.bad_transforms += 1
+            return False
+
+    def _measurements(self, results, T) -> list[_Measurement]:
+        c = self._counters
+        out = []
+        for i, r in enumerate(results or ()):
+            if not isinstance(r, PickResult):
+                c.bad_results += 1
+                continue
+            if r.status not in (PickStatus.OK, PickStatus.NO_VALID_DEPTH):
+                c.ignored_results += 1
+                continue
+            box = _box_of(r)
+            if box is None:
+                c.bad_results += 1
+                continue
+            xyz = self._point_of(r, T) if r.status is PickStatus.OK else None
+            source = r.depth_source if xyz is not None and r.depth_source in ("D", "D1") else "none"
+            out.append(_Measurement(i, box, xyz if source != "none" else None, source, float(r.score)))
+        return out
+
+    def _point_of(self, r: PickResult, T) -> Point | None:
+        if T is False:
+            return None
+        try:
+            if T is None:
+                p = tuple(float(v) for v in r.xyz_base_mm)
+            else:
+                cam = [float(v) for v in r.xyz_cam_mm]
+                p = tuple(float(T[k, 0] * cam[0] + T[k, 1] * cam[1] + T[k, 2] * cam[2] + T[k, 3]) for k in range(3))
+        except (TypeError, ValueError, IndexError):
+            p = ()
+        if len(p) != 3 or not all(math.isfinite(v) for v in p):
+            self._counters.non_finite_points += 1
+            return None
+        return p  # type: ignore[return-value]
+
+    def _age_out(self, t_now: float) -> None:
+        keep = [t for t in self._tracks if t_now - t.t_seen <= self.config.max_age_s]
+        self._counters.tracks_dropped += len(self._tracks) - len(keep)
+        self._tracks = keep
+
+    def _observe(self, track: _Track, m: _Measurement, seq: int, t_now: float) -> None:
+        cfg = self.config
+        track.box, track.score, track.t_seen = m.box, m.score, t_now
+        track.counts[m.source] += 1
+        if m.xyz is None:
+            return
+        track.last_xyz, track.t_depth, track.seq_depth = m.xyz, t_now, seq
+        track.confirmations += 1
+        if cfg.mode == "off":
+            track.fused, track.n_fused = m.xyz, 1
+            return
+        track.points.append(m.xyz)
+        track.weights.append(1.0 if m.source == "D" else cfg.d1_weight)
+        track.fused, track.n_fused = fuse_points(track.points, track.weights, outlier_mm=cfg.outlier_mm)
+
+    def _target(self, t: _Track, seq: int, t_now: float, index: int | None) -> TrackedTarget:
+        cfg = self.config
+        fresh = t.seq_depth == seq
+        if cfg.mode == "off":
+            confirmed = fresh
+        else:
+            confirmed = t.confirmations >= cfg.min_confirmations and t_now - t.t_depth <= cfg.max_age_s
+        return TrackedTarget(
+            track_id=t.track_id, frame_seq=seq, t_capture_s=t_now,
+            xyz_base_mm=t.fused if confirmed else None, frames_fused=t.n_fused if confirmed else 0,
+            confirmations=t.confirmations, confirmed=confirmed, depth_fresh=fresh, result_index=index,
+            sources=SourceCounts(t.counts["D"], t.counts["D1"], t.counts["none"]), box_xyxy_px=t.box,
+            score=t.score, t_last_seen_s=t.t_seen)
+
+
+def as_targets(tracked: list[TrackedTarget]) -> list[Target]:
+    """Targets for the link from the confirmed tracks, each stamped with the frame it was updated in."""
+    return [Target(t.frame_seq, t.t_capture_s, t.xyz_base_mm, float(min(max(t.score, 0.0), 1.0)))
+            for t in tracked if t.xyz_base_mm is not None]
