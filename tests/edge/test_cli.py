@@ -59,7 +59,7 @@ def test_global_options_before_the_command(before, capsys):
     with pytest.raises(SystemExit) as e:
         main([*before, "run", "--help"])
     assert e.value.code == 0
-    assert "--demo" in capsys.readouterr().out, "the run command's own options were not loaded"
+    assert "--frames" in capsys.readouterr().out, "the run command's own options were not loaded"
 
 
 @pytest.mark.parametrize("argv,key", [

@@ -106,9 +106,30 @@ def test_oversized_config_file_is_refused(tmp_path, capsys):
     assert "bytes: not a config" in capsys.readouterr().err
 
 
-def test_nan_given_as_text_is_refused():
-    with pytest.raises(ConfigError, match="picking.secondary_k_mm"):
-        parse_config({"picking": {"secondary_k_mm": "nan"}})
+def _float_fields():
+    """(section, key, value with one non-finite number) for every float field of the defaults."""
+    defaults = AppConfig()
+    for section in AppConfig.model_fields:
+        model = getattr(defaults, section)
+        for key in type(model).model_fields:
+            value = getattr(model, key)
+            if isinstance(value, float):
+                yield section, key, lambda bad: bad
+            elif isinstance(value, tuple) and value and isinstance(value[0], float):
+                yield section, key, lambda bad, v=value: [bad, *v[1:]]
+            elif isinstance(value, tuple) and value and isinstance(value[0], tuple):
+                yield section, key, lambda bad, v=value: [[bad, *v[0][1:]], *v[1:]]
+
+
+@pytest.mark.parametrize("bad", [float("nan"), "nan", float("inf"), float("-inf")])
+def test_no_float_field_of_any_section_takes_a_non_finite_number(bad):
+    fields = list(_float_fields())
+    assert len(fields) > 10
+    for section, key, with_bad in fields:
+        with pytest.raises(ConfigError) as err:
+            parse_config({section: {key: with_bad(bad)}})
+        # Named as the section's own check names it, or as the config-wide check does.
+        assert f"'{section}" in str(err.value) and key in str(err.value), (section, key, str(err.value))
 
 
 def test_envelope_corners_may_touch_nothing_else():
