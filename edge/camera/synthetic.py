@@ -15,7 +15,9 @@ The frames form one stream, frame ``i`` of which is:
 
 Rendering a scene costs far more than a frame period, so ``synthetic_bank: K``
 renders the first K frames of that stream at open() and cycles them; every served
-frame still gets its own seq and ``t_capture_s``.
+frame still gets its own seq and ``t_capture_s``. Frames served from the bank share
+their arrays, so those arrays are read-only: a stage that drew on a frame in place
+would otherwise change every later frame cut from the same scene.
 """
 
 from __future__ import annotations
@@ -44,6 +46,12 @@ def scaled_intrinsics(width_px: int, height_px: int, base: Intrinsics = D455_COL
         return base
     return replace(base, width_px=width_px, height_px=height_px, fx_px=base.fx_px * sx, fy_px=base.fy_px * sy,
                    cx_px=(base.cx_px + 0.5) * sx - 0.5, cy_px=(base.cy_px + 0.5) * sy - 0.5)
+
+
+def _read_only(scene: Scene) -> Scene:
+    for a in (scene.frame.bgr, scene.frame.depth_mm, scene.depth_true_mm, *(t.mask for t in scene.stems)):
+        a.flags.writeable = False
+    return scene
 
 
 class SyntheticCamera:
@@ -95,7 +103,7 @@ class SyntheticCamera:
         k = self._cfg.synthetic_bank
         if k and not self._bank:
             t0 = time.perf_counter()
-            self._bank = [self.render(i) for i in range(k)]
+            self._bank = [_read_only(self.render(i)) for i in range(k)]
             logger.info("synthetic camera: %d scenes rendered for the bank in %.1f s", k, time.perf_counter() - t0)
         self._next_due_s = time.monotonic()
         self._open = True

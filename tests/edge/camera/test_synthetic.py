@@ -49,6 +49,9 @@ def test_bank_cycles_scenes_with_fresh_seq_and_time():
     assert np.array_equal(frames[0].bgr, frames[2].bgr) and np.array_equal(frames[1].bgr, frames[3].bgr)
     assert not np.array_equal(frames[0].bgr, frames[1].bgr)
     assert cam.counters().frames == 5 and cam.timestamp_domain == "host_monotonic"
+    # Shared between served frames, so nobody may draw on them in place.
+    with pytest.raises(ValueError, match="read-only"):
+        frames[0].bgr[0, 0] = 0
 
 
 def test_never_faster_than_fps():
