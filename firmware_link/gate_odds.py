@@ -30,8 +30,8 @@ import random
 import sys
 from collections import Counter
 
-from .codec import Decoder, Frame, decode_block, encode, encode_raw
 from .cobs import cobs_encode, crc16_ccitt_false
+from .codec import Decoder, Frame, decode_block, encode, encode_raw
 from .messages import State, Status, TargetRecord, Targets
 
 logger = logging.getLogger(__name__)
@@ -68,7 +68,7 @@ def _largest_change_mm(msg: Targets, sent: Targets) -> float:
     if len(msg.targets) != len(sent.targets):
         return float("inf")  # a target appeared or vanished
     worst = 0.0
-    for a, b in zip(msg.targets, sent.targets):
+    for a, b in zip(msg.targets, sent.targets, strict=True):
         for u, v in ((a.x_tenth_mm, b.x_tenth_mm), (a.y_tenth_mm, b.y_tenth_mm),
                      (a.z_tenth_mm, b.z_tenth_mm)):
             worst = max(worst, abs(u - v) / 10)

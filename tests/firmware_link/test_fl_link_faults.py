@@ -131,7 +131,7 @@ def test_commands_the_queue_cannot_take_are_nacked_busy_not_acked(up_link, wait_
     delivered = []
     while (event := link.get_command(timeout=0)) is not None:
         delivered.append((event.command, event.seq))
-    assert delivered == list(zip(codes[:3], seqs[:3]))  # what was ACKed, the PAUSE first
+    assert delivered == list(zip(codes[:3], seqs[:3], strict=True))  # what was ACKed, the PAUSE first
     assert (link.counters().commands_received, link.counters().commands_refused) == (3, 2)
 
 

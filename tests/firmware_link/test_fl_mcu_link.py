@@ -154,7 +154,6 @@ def test_the_c_controller_refuses_implausible_targets(mcu, pty_pair, framed_conf
         wait_until(lambda: link.counters().targets_acked == 4, what="the ACK of 105")
         link.clear()
         mcu.expect("CLEAR")  # a clear is taken whatever frame_seq it carries
-        time.sleep(0.5); print(link.counters())
         wait_until(lambda: link.counters().targets_acked == 5, what="the clear's ACK")
         assert link.counters().targets_nacked == sum(1 for *_, taken in steps if not taken)
     finally:
