@@ -209,9 +209,14 @@ def _field(loc: tuple) -> str:
     return short_repr(".".join(str(p) for p in loc), 100).strip("'\"") or "(top level)"
 
 
+#: Problems listed in one error message; the rest are counted.
+MAX_LISTED_PROBLEMS = 20
+
+
 def _describe(err: ValidationError) -> str:
     lines = []
-    for e in err.errors():
+    problems = err.errors()
+    for e in problems[:MAX_LISTED_PROBLEMS]:
         field = _field(e["loc"])
         given = short_repr(e.get("input"))
         if e["type"] == "extra_forbidden":
@@ -222,6 +227,8 @@ def _describe(err: ValidationError) -> str:
             lines.append(e["msg"].removeprefix("Value error, "))
         else:
             lines.append(f"'{field}': {e['msg'].removeprefix('Value error, ')} (given {given})")
+    if len(problems) > MAX_LISTED_PROBLEMS:
+        lines.append(f"... and {len(problems) - MAX_LISTED_PROBLEMS} more")
     return "invalid config:\n  " + "\n  ".join(lines)
 
 

@@ -99,6 +99,13 @@ def test_error_message_quotes_a_huge_value_short():
     assert len(message) < 1000
 
 
+def test_error_message_lists_a_bounded_number_of_problems():
+    with pytest.raises(ConfigError) as err:
+        parse_config({f"section{i}": {} for i in range(5000)})
+    lines = str(err.value).splitlines()
+    assert len(lines) == 22 and lines[-1].strip() == "... and 4980 more"
+
+
 def test_oversized_config_file_is_refused(tmp_path, capsys):
     p = tmp_path / "big.yaml"
     p.write_text("# padding\n" * 30_000)
