@@ -42,6 +42,8 @@ BENCH_COLUMNS = (
     ("reference_ms_p50", "reference p50 (ms)"),
     ("speedup_p50", "speed-up"),
     ("speedup_kmeans_p50", "K-means speed-up"),
+    ("lean_cpu_ms_p50", "path CPU p50 (ms)"),
+    ("reference_cpu_ms_p50", "reference CPU p50 (ms)"),
     ("cpu", "CPU"),
     ("load_avg_1m", "load (1 min)"),
 )
@@ -111,8 +113,8 @@ def bench_table(results: list[dict]) -> list[str]:
     """The markdown lines of the picking-speed table, one row per bench run."""
     head = ["segmenter", "ROIs"] + [title for _, title in BENCH_COLUMNS] + ["command"]
     lines = ["## Picking speed (`tomato-edge bench picking`)", "",
-             "Per ROI, one core, best of `--repeat` runs per ROI; wall-clock times depend on "
-             "the machine and its load, which the row records.", "",
+             "Per ROI, one core, best of `--repeat` runs per ROI. Wall-clock times depend on "
+             "the machine and its load, which the row records; the thread's CPU time much less.", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in results:
         command = f"`tomato-edge bench picking --rois {r['n_rois']} --repeat {r['repeat']} --json`"
