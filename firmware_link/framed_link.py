@@ -365,8 +365,10 @@ class FramedLink(LinkCore):
         if not self._peer_up:
             self._peer_up = True
             self._drop_queued("link came up")
-            logger.info("link: controller %d up (schema %#010x)", hello.device_id,
-                        hello.schema_hash)
+            # Limited too: a controller flapping between a good and a bad HELLO
+            # would otherwise log every up.
+            self._limit.event("peer_up", logging.INFO, "link: controller %d up (schema %#010x)",
+                              hello.device_id, hello.schema_hash)
             self._up_event.set()
         elif now - self._last_hello_tx_s > self.config.link_down_timeout_s:
             # An unsolicited HELLO while up: the controller restarted and holds

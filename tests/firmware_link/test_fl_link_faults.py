@@ -160,6 +160,7 @@ def test_repeated_hostile_frames_are_counted_and_logged_once_per_interval(
         up_link, caplog, make, counter: str, text: str, wait_until) -> None:
     link, ctrl = up_link
     ctrl.heartbeats.clear()
+    ctrl.answer_hello = False  # only the hostile frames from now on
     with caplog.at_level(logging.INFO, logger="firmware_link"):
         t0 = time.monotonic()
         for i in range(_N):
@@ -201,3 +202,22 @@ def test_a_serial_error_text_is_kept(tmp_path, framed_config, wait_until) -> Non
     finally:
         link.close()
     assert "[Errno 13] denied" in link.counters().last_port_error
+
+
+def test_a_controller_flapping_between_good_and_bad_hellos_is_logged_once(up_link, caplog,
+                                                                         wait_until) -> None:
+    link, ctrl = up_link
+    ctrl.answer_hello = False
+    good = Hello(SPEC.protocol_version, Role.CONTROLLER, 9, SPEC.schema_hash)
+    bad = Hello(SPEC.protocol_version, Role.CONTROLLER, 9, SPEC.schema_hash ^ 1)
+    with caplog.at_level(logging.INFO, logger="firmware_link"):
+        t0 = time.monotonic()
+        for _ in range(100):
+            ctrl.send(bad)
+            ctrl.send(good)
+        wait_until(lambda: link.counters().hello_mismatches == 100, what="100 mismatches")
+        wait_until(lambda: link.is_up, what="up after the last good HELLO")
+        elapsed = time.monotonic() - t0
+    limit = 1 + int(elapsed // LOG_INTERVAL_S)
+    assert 1 <= len(_records(caplog, "no targets will be sent")) <= limit
+    assert len(_records(caplog, " up (schema")) <= limit  # 100 ups, not 100 records
