@@ -57,11 +57,16 @@ class SoftwareRecording:
     compress : bool
         librealsense's lossless compression: a smaller file, but only for frames pushed
         no faster than it compresses (see the module notes).
+    domain : str
+        The timestamps' ``rs.timestamp_domain``: "hardware_clock" (the device's clock),
+        "global_time", or "system_time" (the host's, as a device without hardware
+        timestamps gives).
     """
 
     def __init__(self, path: str | Path, colour: Intrinsics, fps: int, *, depth: Intrinsics | None = None,
                  depth_to_colour: tuple | None = None, depth_units_m: float = 0.001,
-                 name: str = "Synthetic D455", serial: str = "SYNTHETIC", compress: bool = False) -> None:
+                 name: str = "Synthetic D455", serial: str = "SYNTHETIC", compress: bool = False,
+                 domain: str = "hardware_clock") -> None:
         self._rs = rs = import_rs()
         self.path = Path(path)
         if self.path.suffix.lower() != ".db3":
@@ -71,6 +76,7 @@ class SoftwareRecording:
             raise CameraError(f"cannot record to {self.path}: directory {self.path.parent} does not exist")
         depth = depth or colour
         self._depth_units = float(depth_units_m)
+        self._domain = getattr(rs.timestamp_domain, domain)
         self._device = dev = rs.software_device()   # our reference keeps it alive
         if dev.supports(rs.camera_info.name):
             dev.update_info(rs.camera_info.name, name)
@@ -131,7 +137,7 @@ class SoftwareRecording:
             self._held.append(arr)
             f = rs.software_video_frame()
             f.pixels, f.stride, f.bpp = arr, arr.shape[1] * bpp, bpp
-            f.timestamp, f.domain, f.frame_number = float(t_ms), rs.timestamp_domain.hardware_clock, int(frame_number)
+            f.timestamp, f.domain, f.frame_number = float(t_ms), self._domain, int(frame_number)
             f.profile = prof
             if bpp == 2:
                 f.depth_units = self._depth_units

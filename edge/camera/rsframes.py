@@ -89,6 +89,7 @@ class DeviceClock:
     def __init__(self) -> None:
         self._offset_s: float | None = None
         self._domain = ""
+        self._last_s = float("-inf")
 
     def reset(self) -> None:
         self._offset_s = None
@@ -98,11 +99,16 @@ class DeviceClock:
         now = time.monotonic()
         domain = frame.get_frame_timestamp_domain().name
         if domain not in _DEVICE_DOMAINS:
+            self._last_s = now
             return now, "host_monotonic"
         t_dev_s = frame.get_timestamp() / 1000.0
-        if self._offset_s is None or domain != self._domain:
-            self._offset_s, self._domain = now - t_dev_s, domain
-        return t_dev_s + self._offset_s, domain
+        if self._offset_s is None or domain != self._domain or t_dev_s + self._offset_s < self._last_s:
+            # First frame, a change of clock, or a device clock that went back (a reset):
+            # fix the offset again, no earlier than the last frame, so capture times
+            # never run backwards.
+            self._offset_s, self._domain = max(now, self._last_s) - t_dev_s, domain
+        self._last_s = t_dev_s + self._offset_s
+        return self._last_s, domain
 
 
 def build_filters(rs, cfg: CameraConfig) -> list[tuple[str, object]]:
@@ -142,7 +148,7 @@ def _stream(rs, profile, kind, what: str, source: str):
                           "record with both colour and depth enabled") from None
 
 
-def _registered(rs, depth_p, colour_p, decimated: bool) -> bool:
+def _registered(depth_p, colour_p, decimated: bool) -> bool:
     if decimated:
         return False
     di, ci = depth_p.get_intrinsics(), colour_p.get_intrinsics()
@@ -181,7 +187,7 @@ class FrameAssembler:
         self._mm_exact = abs(self._mm_per_unit - 1.0) < 1e-6
         self.filters = build_filters(rs, cfg)
         decimated = any(name == "decimation" for name, _ in self.filters)
-        self.registered = _registered(rs, depth_p, colour_p, decimated)
+        self.registered = _registered(depth_p, colour_p, decimated)
         self._align = None if self.registered else rs.align(rs.stream.color)
         self._colour_format = colour_p.format().name
         if self._colour_format not in ("bgr8", "rgb8", "yuyv"):

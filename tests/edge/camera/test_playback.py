@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import shutil
+import time
 
 import numpy as np
 import pytest
 
 from edge.camera import EndOfRecording, open_camera
 from edge.camera.playback import PlaybackCamera
+from edge.camera.recorder import SoftwareRecording
 from edge.camera.settings import CameraConfig
 from edge.config import AppConfig
 from edge.errors import CameraError
@@ -47,6 +49,32 @@ def test_playback_is_pixel_exact_with_intrinsics_scale_and_times(small_recording
     assert cam.timestamp_domain == "hardware_clock"
     c = cam.counters()
     assert (c.frames, c.hardware_timestamps, c.host_timestamps, c.dropped) == (len(got), len(got), 0, 0)
+
+
+def test_host_timestamped_recording_is_stamped_on_arrival(small_recording, tmp_path):
+    path = tmp_path / "system_time.db3"
+    with SoftwareRecording(path, small_recording.intrinsics, 30, domain="system_time") as rec:
+        for i, f in enumerate(small_recording.frames[:3]):
+            rec.write(i, 1.7e12 + i * 33.3, f.bgr, f.depth_mm)
+    cam, got = play_all(path)
+    assert len(got) == 3 and cam.timestamp_domain == "host_monotonic"
+    c = cam.counters()
+    assert (c.host_timestamps, c.hardware_timestamps) == (3, 0)
+    assert np.all(np.diff([f.t_capture_s for f in got]) >= 0)
+    assert got[-1].t_capture_s <= time.monotonic()
+
+
+def test_a_device_clock_that_restarts_never_runs_capture_time_backwards(small_recording, tmp_path):
+    path = tmp_path / "clock_reset.db3"
+    t_ms = [5000.0, 5033.3, 40.0, 73.3]        # the device's clock restarted after frame 1
+    with SoftwareRecording(path, small_recording.intrinsics, 30) as rec:
+        for i, t in enumerate(t_ms):
+            f = small_recording.frames[i]
+            rec.write(i, t, f.bgr, f.depth_mm)
+    _, got = play_all(path)
+    t = np.array([f.t_capture_s for f in got])
+    assert len(got) == 4 and np.all(np.diff(t) >= 0)
+    assert t[1] - t[0] == pytest.approx(0.0333, abs=1e-4) and t[3] - t[2] == pytest.approx(0.0333, abs=1e-4)
 
 
 def test_open_camera_builds_playback_and_reads(small_recording):

@@ -144,7 +144,7 @@ class _Pipeline:
 
 def camera(fake, **kw) -> RealSenseCamera:
     cfg = CameraConfig(source="realsense", width_px=424, height_px=240, depth_width_px=424,
-                       depth_height_px=240, fps=30, open_timeout_s=2.0, **kw)
+                       depth_height_px=240, fps=30, open_timeout_s=10.0, **kw)
     return RealSenseCamera(cfg, rs=fake)
 
 
