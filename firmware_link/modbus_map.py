@@ -106,7 +106,8 @@ REGISTER_MAP: tuple[Register, ...] = (
              "Increments on every accepted command, wraps: the PLC's confirmation."),
     Register(10, "last_command", "u16", "R", "enum", "Code of the last accepted command."),
     Register(11, "command", "u16", "RW", "enum",
-             f"Write one of: {_command_doc()}. Reads 0. Other values: exception 03."),
+             f"Write one of: {_command_doc()}. Reads 0. Other values: exception 03; "
+             "exception 06 while the command queue is full (write again later)."),
     Register(12, "target_count", "u16", "R", "count",
              "Valid targets in the block, 0..8; slots beyond it read 0."),
     Register(13, "map_version", "u16", "R", "", f"Layout version of this map ({MAP_VERSION})."),
