@@ -83,6 +83,15 @@ class LinkCounters:
     port_open: bool = False
     last_port_error: str = ""
 
+    @property
+    def commands_dropped(self) -> int:
+        """Former name of ``commands_refused``, kept for readers of the old name.
+
+        Commands are no longer dropped after being confirmed; the ones that do
+        not fit the queue are refused, and this counts them.
+        """
+        return self.commands_refused
+
 
 CommandCallback = Callable[[CommandEvent], None]
 

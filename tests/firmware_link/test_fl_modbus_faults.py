@@ -202,6 +202,7 @@ def test_commands_the_queue_cannot_take_are_refused_busy(server, plc) -> None:
         delivered.append(event.command)
     assert delivered == codes[:4]  # every confirmed command, the PAUSE first
     assert (server.counters().commands_received, server.counters().commands_refused) == (4, 2)
+    assert server.counters().commands_dropped == 2  # the former name reads the same count
     assert not plc.write_register(COMMAND_ADDRESS, 2, device_id=UNIT).isError()  # room again
 
 
