@@ -181,9 +181,10 @@ class _Variant:
         self.by_result = {t.result_index: t.track_id for t in out if t.result_index is not None}
         return dt_ms
 
-    def log_ids(self, truth_ids) -> None:
-        self.idlog.stem_frames += len(truth_ids)
-        for i, g in enumerate(truth_ids):
+    def log_ids(self, truth_keys) -> None:
+        """Log the track of each of a frame's stems, ``truth_keys[i]`` being result i's true stem."""
+        self.idlog.stem_frames += len(truth_keys)
+        for i, g in enumerate(truth_keys):
             tid = self.by_result.get(i)
             self.idlog.add(g, tid)
             if tid is not None:
@@ -269,18 +270,19 @@ def evaluate(count: int, seed: int, config, tracking, options, *, frames: int, a
             v.last_track = {}
         for f in seq_frames:
             truth_ids = match_truth(known, [apply(f.T_base_cam, s.pick_xyz_cam_mm) for s in f.stems])
+            keys = [(n_seq, g) for g in truth_ids]
             for v in variants:
                 dt = v.update(f.seq, f.t_capture_s, f.results, f.T_base_cam)
                 if v.posed:
                     times_ms.append(dt)
-                v.log_ids(truth_ids)
+                v.log_ids(keys)
             n_frames += 1
         last = seq_frames[-1]
         for s, r, g in zip(last.stems, last.results, truth_ids, strict=True):
             reached = r.status in (PickStatus.OK, PickStatus.NO_VALID_DEPTH)
             single.add(s, (r.uv_px, r.xyz_cam_mm) if r.status is PickStatus.OK else None, reached)
             for v in variants:
-                v.tally.add(s, v.fused_point(g, last.T_base_cam if v.posed else T_cfg, last.intrinsics), reached)
+                v.tally.add(s, v.fused_point((n_seq, g), last.T_base_cam if v.posed else T_cfg, last.intrinsics), reached)
         n_seq += 1
         bar.update(len(last.stems))
     bar.close()

@@ -2,11 +2,16 @@
 
 A pair's cost is built from what both sides have:
 
-* both have a 3-D point in the base frame: ``distance / gate_mm + iou_weight * (1 - IoU)``,
-  refused beyond ``gate_mm``. Distance decides (it separates a stem from one behind
-  it that the image puts in the same place); box overlap breaks near ties.
+* both have a 3-D point in the base frame, within ``gate_mm``:
+  ``distance / gate_mm + iou_weight * (1 - IoU)``. Distance decides (it separates a
+  stem from one behind it that the image puts in the same place); box overlap breaks
+  near ties.
 * either lacks one (no valid depth in this frame, or a track that never had a depth):
   ``1 + (1 - IoU)``, refused below ``iou_min``; the image alone decides.
+* both have one, further apart than ``gate_mm``: ``2 + (1 - IoU)``, refused below
+  ``iou_min``. A depth that read the background behind a thin stem lands far from
+  the stem's track while its box stays put; the pair is the costliest allowed, so
+  any in-gate pairing wins over it, and the tracker keeps the id but not the point.
 
 The optimal assignment over the matrix is scipy's ``linear_sum_assignment`` (the
 Hungarian method's modern form); refused pairs carry a large finite cost and are
@@ -59,19 +64,23 @@ def pair_cost(m_xyz: Point | None, m_box: Box, t_xyz: Point | None, t_box: Box, 
     >>> pair_cost((0, 0, 500), (0, 0, 10, 10), (0, 0, 505), (0, 0, 10, 10),
     ...           gate_mm=25.0, iou_min=0.2, iou_weight=0.5)
     0.2
+    >>> pair_cost((0, 0, 500), (0, 0, 10, 10), (0, 0, 700), (0, 0, 10, 10),
+    ...           gate_mm=25.0, iou_min=0.2, iou_weight=0.5)
+    2.0
     >>> pair_cost(None, (0, 0, 10, 10), (0, 0, 505), (50, 50, 60, 60),
     ...           gate_mm=25.0, iou_min=0.2, iou_weight=0.5) == REFUSED
     True
     """
     iou = box_iou(m_box, t_box)
+    base = 1.0
     if m_xyz is not None and t_xyz is not None:
         d = math.dist(m_xyz, t_xyz)
-        if d > gate_mm:
-            return REFUSED
-        return d / gate_mm + iou_weight * (1.0 - iou)
+        if d <= gate_mm:
+            return d / gate_mm + iou_weight * (1.0 - iou)
+        base = 2.0
     if iou < iou_min or iou <= 0.0:
         return REFUSED
-    return 1.0 + (1.0 - iou)
+    return base + (1.0 - iou)
 
 
 def assign(m_xyz: Sequence[Point | None], m_box: Sequence[Box], t_xyz: Sequence[Point | None],

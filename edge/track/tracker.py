@@ -13,11 +13,13 @@ camera's pose for a frame, pass it as ``T_base_cam``: each measurement is then
 camera moves. Without it, the tracker takes ``xyz_base_mm`` as the picking path
 computed it with the configured (fixed) hand-eye transform, so any motion of the
 camera looks like motion of the stems. That is tolerated as far as the gates allow:
-between two sightings of a stem the unreported motion must move its point by less
-than ``gate_mm`` (translation plus rotation times range), and for a stem seen
-without depth its box must keep an IoU of ``iou_min`` with the last one. The fused
-point then also lags the true one by about half the window's worth of motion, which
-is why the pose should be passed.
+a stem keeps its id while, between two sightings, the unreported motion moves its
+point by less than ``gate_mm`` (translation plus rotation times range) or leaves its
+box an IoU of at least ``iou_min`` with the last one. A point beyond the gate is
+taken for a depth outlier (the background read behind a thin stem) and left out;
+after ``reseed_after`` such frames in a row the track restarts its fusion from the
+new points. Within the gate, the fused point lags the true one by about half the
+window's worth of motion, which is why the pose should be passed.
 
 Bad input never raises out of :meth:`Tracker.update`; it is counted in
 :class:`TrackerCounters` and handled so: a frame whose ``frame_seq`` is not above the
@@ -37,8 +39,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from edge.errors import PickingError
-from edge.picking.geometry import check_rigid
 from edge.track.associate import assign
 from edge.track.fusion import fuse_points
 from edge.track.settings import TrackingConfig
@@ -48,6 +48,9 @@ logger = logging.getLogger(__name__)
 
 Box = tuple[float, float, float, float]
 Point = tuple[float, float, float]
+
+#: Tolerance on the pose's orthonormality, det(R) = +1 and last row (as check_rigid's).
+RIGID_ATOL = 1e-4
 
 
 @dataclass(frozen=True)
@@ -96,6 +99,8 @@ class TrackerCounters:
     bad_results: int = 0          # not a PickResult, or a box that is not finite and ordered
     ignored_results: int = 0      # a result with no picking point (status neither OK nor no depth)
     table_full: int = 0           # a measurement that found no room for a new track
+    gated_points: int = 0         # a point beyond gate_mm of its track (associated by the box), left out
+    reseeds: int = 0              # tracks whose fusion restarted after reseed_after gated points in a row
     tracks_created: int = 0
     tracks_dropped: int = 0       # aged out
     associations: int = 0
@@ -114,7 +119,7 @@ class _Track:
     """A track's state; mutable, owned by the tracker."""
 
     __slots__ = ("track_id", "points", "weights", "box", "score", "t_seen", "t_depth", "confirmations",
-                 "counts", "fused", "n_fused", "last_xyz", "seq_depth")
+                 "counts", "fused", "n_fused", "last_xyz", "seq_depth", "gated")
 
     def __init__(self, track_id: int, window: int) -> None:
         self.track_id = track_id
@@ -129,6 +134,7 @@ class _Track:
         self.n_fused = 0
         self.last_xyz: Point | None = None
         self.seq_depth = -1      # frame_seq of the last measured depth
+        self.gated = 0           # points beyond the gate in a row
 
     def reference(self) -> Point | None:
         """The point new measurements are gated against."""
@@ -170,8 +176,6 @@ class Tracker:
         self._last_seq: int | None = None
         self._last_t = -math.inf
         self._counters = TrackerCounters()
-        self._T_key: bytes | None = None
-        self._T: np.ndarray | None = None
 
     def counters(self) -> TrackerCounters:
         """A snapshot of the counters."""
@@ -253,20 +257,18 @@ class Tracker:
             return False
         return self._last_seq is None or (seq > self._last_seq and t >= self._last_t)
 
-    def _transform(self, T_base_cam) -> np.ndarray | None | bool:
-        """The checked pose, None when not given, False when unusable (counted)."""
+    def _transform(self, T_base_cam) -> list[list[float]] | None | bool:
+        """The checked pose as rows, None when not given, False when unusable (counted)."""
         if T_base_cam is None:
             return None
         try:
-            m = np.asarray(T_base_cam, dtype=np.float64)
-            key = m.tobytes()
-            if key != self._T_key:   # a fixed pose is checked once, not every frame
-                self._T = check_rigid(m)
-                self._T_key = key
-            return self._T
-        except (PickingError, TypeError, ValueError):
+            rows = rigid_rows(T_base_cam)
+        except (TypeError, ValueError):
+            rows = None
+        if rows is None:
             self._counters.bad_transforms += 1
             return False
+        return rows
 
     def _measurements(self, results, T) -> list[_Measurement]:
         c = self._counters
@@ -294,8 +296,8 @@ class Tracker:
             if T is None:
                 p = tuple(float(v) for v in r.xyz_base_mm)
             else:
-                cam = [float(v) for v in r.xyz_cam_mm]
-                p = tuple(float(T[k, 0] * cam[0] + T[k, 1] * cam[1] + T[k, 2] * cam[2] + T[k, 3]) for k in range(3))
+                x, y, z = (float(v) for v in r.xyz_cam_mm)
+                p = tuple(a * x + b * y + c * z + d for a, b, c, d in T[:3])
         except (TypeError, ValueError, IndexError):
             p = ()
         if len(p) != 3 or not all(math.isfinite(v) for v in p):
@@ -311,6 +313,8 @@ class Tracker:
     def _observe(self, track: _Track, m: _Measurement, seq: int, t_now: float) -> None:
         cfg = self.config
         track.box, track.score, track.t_seen = m.box, m.score, t_now
+        if m.xyz is not None and not self._within_gate(track, m.xyz):
+            m = replace(m, xyz=None, source="none")
         track.counts[m.source] += 1
         if m.xyz is None:
             return
@@ -322,6 +326,24 @@ class Tracker:
         track.points.append(m.xyz)
         track.weights.append(1.0 if m.source == "D" else cfg.d1_weight)
         track.fused, track.n_fused = fuse_points(track.points, track.weights, outlier_mm=cfg.outlier_mm)
+
+    def _within_gate(self, track: _Track, xyz: Point) -> bool:
+        """Whether ``xyz`` may join ``track``'s points; restarts the track after too many that may not."""
+        ref = track.reference()
+        if ref is None or math.dist(ref, xyz) <= self.config.gate_mm:
+            track.gated = 0
+            return True
+        track.gated += 1
+        self._counters.gated_points += 1
+        if track.gated < self.config.reseed_after:
+            return False
+        # The stem has moved for good (or the camera, unreported): start the fusion afresh.
+        track.points.clear()
+        track.weights.clear()
+        track.fused, track.n_fused, track.last_xyz, track.gated = None, 0, None, 0
+        track.confirmations = 0
+        self._counters.reseeds += 1
+        return True
 
     def _target(self, t: _Track, seq: int, t_now: float, index: int | None) -> TrackedTarget:
         cfg = self.config
@@ -336,6 +358,39 @@ class Tracker:
             confirmations=t.confirmations, confirmed=confirmed, depth_fresh=fresh, result_index=index,
             sources=SourceCounts(t.counts["D"], t.counts["D1"], t.counts["none"]), box_xyxy_px=t.box,
             score=t.score, t_last_seen_s=t.t_seen)
+
+
+def rigid_rows(T_base_cam) -> list[list[float]] | None:
+    """``T_base_cam`` as four lists of floats if it is a finite rigid transform, else None.
+
+    The tolerance is :func:`edge.picking.geometry.check_rigid`'s; written out on the
+    lists, since a pose that changes every frame is checked every frame.
+
+    Examples
+    --------
+    >>> rigid_rows(np.eye(4))[3]
+    [0.0, 0.0, 0.0, 1.0]
+    >>> rigid_rows(np.diag([2.0, 1.0, 1.0, 1.0])) is None
+    True
+    """
+    m = np.asarray(T_base_cam, dtype=np.float64)
+    if m.shape != (4, 4):
+        return None
+    rows = m.tolist()
+    if not all(math.isfinite(v) for row in rows for v in row):
+        return None
+    r0, r1, r2 = (row[:3] for row in rows[:3])
+    tol = RIGID_ATOL
+    for i, a in enumerate((r0, r1, r2)):
+        for j, b in enumerate((r0, r1, r2)):
+            dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+            if abs(dot - (1.0 if i == j else 0.0)) > tol:
+                return None
+    det = (r0[0] * (r1[1] * r2[2] - r1[2] * r2[1]) - r0[1] * (r1[0] * r2[2] - r1[2] * r2[0])
+           + r0[2] * (r1[0] * r2[1] - r1[1] * r2[0]))
+    if abs(det - 1.0) > tol or any(abs(v - w) > tol for v, w in zip(rows[3], (0.0, 0.0, 0.0, 1.0), strict=True)):
+        return None
+    return rows
 
 
 def as_targets(tracked: list[TrackedTarget]) -> list[Target]:
