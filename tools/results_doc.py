@@ -59,7 +59,11 @@ def kind_of(result: dict) -> str | None:
 
 
 def segmenter_of(picking: dict) -> str:
-    """The segmenter a run's picking settings choose, in words."""
+    """The segmenter a run's picking settings choose, in words; the paper's own settings say so."""
+    from edge.picking.settings import PAPER_LITERAL
+
+    if all(picking.get(k, object()) == v for k, v in PAPER_LITERAL.items()):
+        return "paper-literal (K-means, shape score)"
     if picking.get("stem_map") is not None:
         return "stem map"
     return "K-means, ranker" if picking.get("stem_ranker") is not None else "K-means, shape score"
