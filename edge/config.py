@@ -130,9 +130,10 @@ class BoundedLoader(yaml.SafeLoader):
     Aliases share one node, so a few hundred bytes of nested aliases compose fast
     but expand to billions of values in anything that walks the data (validation,
     an error message quoting it). The composed node graph is weighed first, each
-    node once, and refused beyond :data:`MAX_YAML_NODES` expanded nodes,
-    :data:`MAX_YAML_DEPTH` levels, :data:`MAX_YAML_SCALAR_CHARS` per scalar, or
-    with a key given twice in one mapping.
+    node once, and refused beyond :data:`MAX_YAML_NODES` nodes or
+    :data:`MAX_YAML_DEPTH` levels once aliases are expanded,
+    :data:`MAX_YAML_SCALAR_CHARS` per scalar, or with a key given twice in one
+    mapping.
     """
 
     def __init__(self, stream) -> None:
@@ -179,8 +180,9 @@ def _children(node: yaml.Node, path: tuple[str, ...]):
     return out
 
 
-def _weigh(node: yaml.Node, path: tuple[str, ...], memo: dict[int, int], open_: set[int]) -> int:
-    """Nodes under ``node`` once aliases are expanded; each node is weighed once."""
+def _weigh(node: yaml.Node, path: tuple[str, ...], memo: dict[int, tuple[int, int]],
+           open_: set[int]) -> tuple[int, int]:
+    """(nodes, levels) under ``node`` once aliases are expanded; each node is weighed once."""
     key = id(node)
     if key in memo:
         return memo[key]
@@ -189,20 +191,25 @@ def _weigh(node: yaml.Node, path: tuple[str, ...], memo: dict[int, int], open_: 
     if isinstance(node, yaml.ScalarNode):
         if len(node.value) > MAX_YAML_SCALAR_CHARS:
             raise _Refused(f"a value at line {_line(node)} is over {MAX_YAML_SCALAR_CHARS} characters")
-        weight = 1
+        weight, height = 1, 1
     else:
         open_.add(key)
-        weight = 1
+        weight, below = 1, 0
         for child, child_path in _children(node, path):
-            weight += _weigh(child, child_path, memo, open_)
+            child_weight, child_height = _weigh(child, child_path, memo, open_)
+            weight, below = weight + child_weight, max(below, child_height)
             if weight > MAX_YAML_NODES:
                 break
         open_.discard(key)
+        height = 1 + below
     if weight > MAX_YAML_NODES:
         raise _Refused(f"it expands to more than {MAX_YAML_NODES} values through aliases or size "
                        f"(at line {_line(node)}); a config has a few hundred")
-    memo[key] = weight
-    return weight
+    if height > MAX_YAML_DEPTH:
+        # Aliases of nested nodes nest deeper than the text does.
+        raise _Refused(f"it nests deeper than {MAX_YAML_DEPTH} levels through aliases (at line {_line(node)})")
+    memo[key] = weight, height
+    return weight, height
 
 
 def _field(loc: tuple) -> str:

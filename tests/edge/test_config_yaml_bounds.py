@@ -89,6 +89,19 @@ def test_a_key_given_twice_is_refused_naming_it(mapping, data):
         parse_yaml("".join(f"{k}: {v}\n" for k, v in items))
 
 
+@SETTINGS
+@given(links=st.integers(1, MAX_YAML_DEPTH + 8))
+def test_aliases_of_nested_nodes_are_refused_beyond_the_depth(links):
+    # Each anchor wraps the one before in a list: short text, deep data.
+    lines = ["a0: &a0 [x]"] + [f"a{i}: &a{i} [*a{i - 1}]" for i in range(1, links)]
+    deepest = 1 + links + 1                 # the root mapping, the lists, the scalar
+    if deepest > MAX_YAML_DEPTH:
+        with pytest.raises(ConfigError, match="deeper than .* through aliases"):
+            parse_yaml("\n".join(lines))
+    else:
+        assert depth(parse_yaml("\n".join(lines))) == deepest
+
+
 @pytest.mark.parametrize("text, message", [
     ("a: &a [*a]\n", "refers to a node that contains it"),         # a list that holds itself
     ("a: &a {b: *a}\n", "refers to a node that contains it"),      # a mapping that holds itself
