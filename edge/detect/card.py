@@ -151,12 +151,18 @@ def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:
         if actual != card.sha256:
             raise ModelConfigError(f"model file {artefact} does not match its card: sha256 {actual[:12]}... "
                                    f"!= card {card.sha256[:12]}... (corrupt, truncated or replaced)")
-        if card.fields_sha256 != fields_sha256(card):
-            raise ModelConfigError(
-                f"model card {cpath} was edited after it was written: its fields_sha256 does not cover "
-                f"the values of {', '.join(SEALED_FIELDS)} as they are now; write it again with the "
-                f"command that made the artefact (tomato-edge model export / quantise)")
+        _check_seal(card, cpath)
     return card
+
+
+def _check_seal(card: ModelCard, cpath: Path) -> None:
+    again = "write it again with the command that made the artefact (tomato-edge model export / quantise)"
+    if not card.fields_sha256:
+        raise ModelConfigError(f"model card {cpath} has no fields_sha256 (written before the fields the "
+                               f"runtime reads were sealed); {again}")
+    if card.fields_sha256 != fields_sha256(card):
+        raise ModelConfigError(f"model card {cpath} was edited after it was written: its fields_sha256 does "
+                               f"not cover the values of {', '.join(SEALED_FIELDS)} as they are now; {again}")
 
 
 def _read_card(cpath: Path) -> ModelCard:

@@ -297,6 +297,14 @@ def test_card_edited_by_hand_is_refused_naming_the_field(shipped_copy, field, va
         _build("onnxruntime", shipped_copy)
 
 
+def test_card_written_before_the_seal_is_refused(shipped_copy):
+    raw = json.loads(card_path(shipped_copy).read_text())
+    del raw["fields_sha256"]
+    card_path(shipped_copy).write_text(json.dumps(raw))
+    with pytest.raises(ModelConfigError, match="has no fields_sha256"):
+        load_card(shipped_copy)
+
+
 @pytest.mark.parametrize("field,value", [("notes", "re-checked by hand"), ("metrics", {"mAP50": 0.5}),
                                          ("training_data", "elsewhere"), ("name", "renamed")])
 def test_descriptive_fields_may_be_edited(shipped_copy, field, value):
