@@ -58,7 +58,7 @@ class PlaybackCamera:
     Parameters
     ----------
     cfg : CameraConfig
-        ``playback_path``, ``playback_real_time``, ``open_timeout_s`` and the filters.
+        ``playback_path``, ``playback_real_time`` and the filters.
     path : str or Path, optional
         Overrides ``cfg.playback_path``.
     """
@@ -91,13 +91,6 @@ class PlaybackCamera:
     @property
     def timestamp_domain(self) -> str:
         return self._domain
-
-    @property
-    def duration_s(self) -> float:
-        """Length of the recording as librealsense reports it."""
-        if self._playback is None:
-            raise CameraError("open the recording first")
-        return self._playback.get_duration().total_seconds()
 
     def open(self) -> None:
         if self._pipe is not None:

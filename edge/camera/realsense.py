@@ -120,6 +120,10 @@ class RealSenseCamera:
         if not self._want_open:
             raise CameraError("the D455 is not open; call open() first")
         deadline = time.monotonic() + timeout_s
+        if self._lost and self._record_to:
+            # Restarting the pipeline would start the recording over, on top of this one.
+            raise CameraError(f"the D455 {self._serial} was lost while recording to {self._record_to}; "
+                              "the file keeps what came before")
         if self._lost and not self._reconnect(deadline):
             raise CameraError(f"the D455 {self._serial} is disconnected; reconnecting "
                               f"(next attempt in {max(self._next_attempt_s - time.monotonic(), 0):.1f} s)")
