@@ -17,7 +17,7 @@ import logging
 import os
 import sys
 
-from edge.errors import EX_USAGE, ConfigError, DependencyError, exit_status_of
+from edge.errors import EX_USAGE, ConfigError, DependencyError, UsageError, exit_status_of
 
 logger = logging.getLogger(__name__)
 
@@ -241,7 +241,7 @@ def _run(key: tuple[str | None, str], args: argparse.Namespace) -> int:
         status = exit_status_of(e)
         if status is None:
             raise
-        if isinstance(e, ConfigError):
+        if isinstance(e, (UsageError, ConfigError, DependencyError)):  # the message says it all
             report(str(e))
         elif isinstance(e, Exception):
             report(f"{type(e).__name__}: {e}")

@@ -70,6 +70,8 @@ def test_each_family_exits_with_its_status(fake_command, capsys, error, status, 
     err = capsys.readouterr().err
     assert text in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
+    # The type is named where the message alone would not say what failed.
+    assert ("Error:" in err) == (not isinstance(error, (UsageError, ConfigError, DependencyError)))
 
 
 def test_interrupt_exits_130_quietly(fake_command, capsys):
@@ -116,7 +118,7 @@ def test_missing_command_module_is_unavailable(monkeypatch, capsys):
 
 def test_run_frames_zero_is_a_usage_error(capsys):
     assert cli.main(["run", "--demo", "--frames", "0"]) == 64
-    assert "--frames must be at least 1" in capsys.readouterr().err
+    assert capsys.readouterr().err.startswith("tomato-edge: --frames must be at least 1")
 
 
 def test_missing_model_path_exits_78_through_the_command(fake_command, tmp_path, capsys):
