@@ -119,7 +119,12 @@ class SyntheticCamera:
         self.close()
 
     def read(self, timeout_s: float = 1.0) -> Frame:
-        """The next frame, no sooner than one period after the last one."""
+        """The next frame, no sooner than one period after the last one.
+
+        A frame whose rendering outlasts ``timeout_s`` (no bank, a slow machine) is
+        still returned, late, rather than thrown away; only waiting for the pace can
+        raise CameraError.
+        """
         if not self._open:
             raise CameraError("the synthetic camera is not open; call open() first")
         if self._pace:

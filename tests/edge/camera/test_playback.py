@@ -129,6 +129,24 @@ def test_filters_run_on_playback_and_frames_stay_aligned_to_colour(small_recordi
     assert all(np.array_equal(a.bgr, b.bgr) for a, b in zip(plain, decimated, strict=True))
 
 
+def test_filter_chain_follows_intels_order_and_is_off_by_default():
+    import pyrealsense2 as rs
+
+    from edge.camera.rsframes import build_filters
+
+    assert build_filters(rs, CameraConfig()) == []
+    every = CameraConfig(filter_decimation=3, filter_disparity=True, filter_spatial=True, filter_temporal=True,
+                         hole_filling="fill_from_left", spatial_magnitude=4, temporal_alpha=0.2)
+    chain = build_filters(rs, every)
+    assert [n for n, _ in chain] == ["decimation", "depth_to_disparity", "spatial", "temporal",
+                                     "disparity_to_depth", "hole_filling"]
+    f = dict(chain)
+    assert f["decimation"].get_option(rs.option.filter_magnitude) == 3
+    assert f["spatial"].get_option(rs.option.filter_magnitude) == 4
+    assert f["temporal"].get_option(rs.option.filter_smooth_alpha) == pytest.approx(0.2)
+    assert f["hole_filling"].get_option(rs.option.holes_fill) == 0
+
+
 def test_real_time_playback_keeps_order(small_recording):
     _, got = play_all(small_recording.path, playback_real_time=True)
     assert 0 < len(got) <= len(small_recording.frames)
