@@ -20,8 +20,7 @@ MODELS = Path(__file__).resolve().parents[3] / "models"
 
 
 def attached_realsense() -> int:
-    import pyrealsense2 as rs
-
+    rs = pytest.importorskip("pyrealsense2")
     return len(list(rs.context().query_devices()))
 
 
