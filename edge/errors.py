@@ -136,3 +136,30 @@ def short_repr(value: object, limit: int = 120) -> str:
     """
     text = _REPR.repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def validation_summary(error) -> str:
+    """A pydantic ``ValidationError`` as one line: the first problem, and how many more.
+
+    For messages about a file of the wrong kind (a detector card given as a stem
+    map's), whose full pydantic report runs to dozens of lines.
+
+    Examples
+    --------
+    >>> from pydantic import BaseModel, ValidationError
+    >>> class Card(BaseModel):
+    ...     name: str
+    ...     size: int
+    >>> try:
+    ...     Card.model_validate({"size": "big"})
+    ... except ValidationError as e:
+    ...     print(validation_summary(e))
+    name: Field required (given {'size': 'big'}) (and 1 more problem)
+    """
+    problems = error.errors()
+    first = problems[0]
+    where = ".".join(map(str, first["loc"])) or "(top level)"
+    text = f"{short_repr(where, 80).strip(chr(39))}: {first['msg']} (given {short_repr(first.get('input'))})"
+    if len(problems) > 1:
+        text += f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
+    return text

@@ -22,7 +22,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from edge.errors import ModelConfigError, ModelError, short_repr
+from edge.errors import ModelConfigError, ModelError, short_repr, validation_summary
 
 logger = logging.getLogger(__name__)
 
@@ -66,26 +66,6 @@ def fields_sha256(card: ModelCard) -> str:
     sealed = card.model_dump(include=set(SEALED_FIELDS))
     text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(text.encode("ascii")).hexdigest()
-
-
-def validation_summary(error: ValidationError) -> str:
-    """A pydantic error as one line: the first problem's field, message and input.
-
-    Examples
-    --------
-    >>> try:
-    ...     ModelCard.model_validate({"name": "m"})
-    ... except ValidationError as e:
-    ...     print(validation_summary(e))
-    arch: Field required (given {'name': 'm'}) (and 6 more problems)
-    """
-    problems = error.errors()
-    first = problems[0]
-    where = ".".join(map(str, first["loc"])) or "(top level)"
-    text = f"{short_repr(where, 80).strip(chr(39))}: {first['msg']} (given {short_repr(first.get('input'))})"
-    if len(problems) > 1:
-        text += f" (and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''})"
-    return text
 
 
 def artefact_files(path: Path) -> list[Path]:

@@ -390,7 +390,7 @@ def test_model_named_by_the_config_exits_78_in_one_line(shipped_copy, tmp_path, 
 def test_validation_summary_of_a_card_of_another_model_is_one_line():
     from pydantic import ValidationError
 
-    from edge.detect.card import validation_summary
+    from edge.errors import validation_summary
     from edge.picking.stem_map import StemMapCard
 
     detector_card = json.loads(card_path(shipped_mod.shipped_models_dir() / SHIPPED[0]).read_text())
