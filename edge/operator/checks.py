@@ -85,8 +85,8 @@ def usb_check(usb_type: str | None, width_px: int, height_px: int, fps: int) -> 
         return Check("camera USB", WARN, f"USB type {usb_type!r} not understood", "check it is USB 3")
     if major >= 3:
         return Check("camera USB", PASS, f"USB {usb_type}")
-    needs_usb3 = width_px * height_px >= 1280 * 720 and fps >= 30 or width_px * height_px * fps > 640 * 480 * 30
-    if needs_usb3:
+    # Above 640x480 at 30 fps the colour stream and depth together do not fit USB 2.
+    if width_px * height_px * fps > 640 * 480 * 30:
         return _fail("camera USB", f"USB {usb_type}: too slow for colour {width_px}x{height_px} at {fps} fps "
                      "with depth", "move the camera to a USB 3 port with a USB 3 cable (no USB 2 hub or "
                      "extension); USB 2 needs a smaller camera.width_px/height_px or fps", CameraError)
