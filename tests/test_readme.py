@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-TEST_COMMAND = 'pip install torch==2.14.1 torchvision==0.29.1 && pip install -e ".[appliance,train,dev]" && pytest'
-MAIN_COMMAND = 'pip install ".[appliance]" && tomato-edge run --demo'
+TEST_COMMAND = 'pip install torch==2.14.1 torchvision==0.29.1 && pip install -c constraints.txt -e ".[appliance,train,dev]" && pytest'
+MAIN_COMMAND = 'pip install -c constraints.txt ".[appliance]" && tomato-edge run --demo'
 
 
 def test_readme_opens_with_the_two_commands():
