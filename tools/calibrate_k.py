@@ -49,7 +49,7 @@ def complete_depth_pairs(count: int, seed: int, config, *, max_scenes: int = 500
     for scene, stems in iter_stems(10 ** 9, seed, SceneOptions(), max_scenes=max_scenes):
         for s in stems:
             seen += 1
-            d = pick_one(scene.frame, s.box_xyxy_px, 1.0, config, T).debug
+            d = pick_one(scene.frame, s.box_xyxy_px, 1.0, config.picking, config.geometry, T).debug
             if d.get("D_mm") is None or d.get("D1_mm") is None:
                 continue
             if d.get("n_valid", 0) < d.get("d1_px", 1):
