@@ -32,8 +32,8 @@ class TrackingConfig(BaseModel):
         0.5, ge=0.0, le=10.0, description="Weight of (1 - IoU) beside distance / gate_mm in the association cost "
                                           "of two 3-D points: box overlap as a second cue.")
     reseed_after: int = Field(
-        2, ge=1, le=64, description="Consecutive frames whose point lies beyond gate_mm of a track (associated by its "
-                                    "box) after which the track restarts its fusion from the new points: the stem, or "
+        2, ge=1, le=64, description="Consecutive frames whose direct (D) point lies beyond gate_mm of a track "
+                                    "(associated by its box) after which the track restarts its fusion from the new points: the stem, or "
                                     "the camera unreported, has moved. Fewer are taken as depth outliers and left out.")
     max_age_s: float = Field(
         0.5, gt=0.0, le=60.0, description="A track unseen for longer than this (capture time) is dropped.")

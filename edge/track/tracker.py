@@ -17,8 +17,8 @@ a stem keeps its id while, between two sightings, the unreported motion moves it
 point by less than ``gate_mm`` (translation plus rotation times range) or leaves its
 box an IoU of at least ``iou_min`` with the last one. A point beyond the gate is
 taken for a depth outlier (the background read behind a thin stem) and left out;
-after ``reseed_after`` such frames in a row the track restarts its fusion from the
-new points. Within the gate, the fused point lags the true one by about half the
+after ``reseed_after`` such direct (D) depths in a row the track restarts its fusion
+from the new points. Within the gate, the fused point lags the true one by about half the
 window's worth of motion, which is why the pose should be passed.
 
 Bad input never raises out of :meth:`Tracker.update`; it is counted in
@@ -36,6 +36,7 @@ import logging
 import math
 from collections import deque
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -53,8 +54,7 @@ Point = tuple[float, float, float]
 RIGID_ATOL = 1e-4
 
 
-@dataclass(frozen=True)
-class SourceCounts:
+class SourceCounts(NamedTuple):
     """Frames of a track by the depth they had: direct (D), secondary (D1), none."""
 
     d: int = 0
@@ -62,9 +62,8 @@ class SourceCounts:
     none: int = 0
 
 
-@dataclass(frozen=True)
-class TrackedTarget:
-    """One live track after a frame.
+class TrackedTarget(NamedTuple):
+    """One live track after a frame (a named tuple: one is made per track and frame, cheaply).
 
     ``xyz_base_mm`` is the fused point, set only once the track is ``confirmed`` and
     its last depth is younger than ``max_age_s``; ``depth_fresh`` says whether this
@@ -313,7 +312,7 @@ class Tracker:
     def _observe(self, track: _Track, m: _Measurement, seq: int, t_now: float) -> None:
         cfg = self.config
         track.box, track.score, track.t_seen = m.box, m.score, t_now
-        if m.xyz is not None and not self._within_gate(track, m.xyz):
+        if m.xyz is not None and not self._within_gate(track, m.xyz, m.source):
             m = replace(m, xyz=None, source="none")
         track.counts[m.source] += 1
         if m.xyz is None:
@@ -327,14 +326,18 @@ class Tracker:
         track.weights.append(1.0 if m.source == "D" else cfg.d1_weight)
         track.fused, track.n_fused = fuse_points(track.points, track.weights, outlier_mm=cfg.outlier_mm)
 
-    def _within_gate(self, track: _Track, xyz: Point) -> bool:
-        """Whether ``xyz`` may join ``track``'s points; restarts the track after too many that may not."""
+    def _within_gate(self, track: _Track, xyz: Point, source: str) -> bool:
+        """Whether ``xyz`` may join ``track``'s points; restarts the track after too many D that may not.
+
+        Only direct depths count towards a restart: a D1 beyond the gate is most often
+        the secondary extraction's bias on a thin stem, not a stem that moved.
+        """
         ref = track.reference()
         if ref is None or math.dist(ref, xyz) <= self.config.gate_mm:
             track.gated = 0
             return True
-        track.gated += 1
         self._counters.gated_points += 1
+        track.gated += source == "D"
         if track.gated < self.config.reseed_after:
             return False
         # The stem has moved for good (or the camera, unreported): start the fusion afresh.
