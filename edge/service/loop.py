@@ -21,9 +21,11 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Protocol
 
 from edge.camera.protocol import Camera
 from edge.config import AppConfig
+from edge.errors import TomatoEdgeError
 from edge.service.capture import CaptureThread
 from edge.service.commands import CommandState
 from edge.service.health import Health
@@ -77,6 +79,19 @@ def targets_of(results: list[PickResult], frame: Frame) -> list[Target]:
             for r in results if r.status is PickStatus.OK]
 
 
+class DetectorSource(Protocol):
+    """Where a new detector comes from on reload, and where the loop goes back to.
+
+    The model store (``edge.deploy``) provides one; without it, reload is refused.
+    """
+
+    def reload(self) -> object:
+        """Build and warm up the detector that is active now; raise a TomatoEdgeError on failure."""
+
+    def watch(self, state: State, fault_bits: int, now_s: float) -> object | None:
+        """After a switch: the previous detector when the new one keeps failing, else None."""
+
+
 class Appliance:
     """Runs the loop over a camera, a detector, the picking path and a link.
 
@@ -98,10 +113,13 @@ class Appliance:
         ``pick_fn(frame, detections) -> list[PickResult]``: the picking path.
     on_frame : callable, optional
         Called with each :class:`FrameRecord`.
+    detector_source : DetectorSource, optional
+        Serves ``request_reload`` (SIGHUP) and rolls a failing new model back.
     """
 
     def __init__(self, config: AppConfig, *, camera: Camera, detector, link: Link,
                  pick_fn: Callable, notifier=None, on_frame: FrameCallback | None = None,
+                 detector_source: DetectorSource | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.config = config
         self.svc = config.service
@@ -109,6 +127,7 @@ class Appliance:
         self.pick_fn = pick_fn
         self.notifier = notifier
         self.on_frame = on_frame
+        self.detector_source = detector_source
         self.clock = clock
         self.health = Health(self.svc, clock())
         # A recording played for evaluation hands over every frame; anything live, the latest.
@@ -122,11 +141,13 @@ class Appliance:
                                      backoff_s=(config.camera.reconnect_backoff_s, config.camera.reconnect_backoff_max_s),
                                      open_timeout_s=config.camera.open_timeout_s, clock=clock)
         self._stop = threading.Event()
+        self._reload = threading.Event()
         self._fault_since_s: float | None = None
         self._not_before_s = 0.0          # frames that arrived before this are never published
         self._next_summary_s = clock() + self.svc.summary_period_s
         self._next_status_s = 0.0
         self.stop_reason = ""
+        self.reloads = 0
 
     # -- control -------------------------------------------------------------------
     def request_stop(self, reason: str = "stop requested") -> None:
@@ -134,6 +155,10 @@ class Appliance:
         self.stop_reason = self.stop_reason or reason
         self._stop.set()
         self.slot.close()
+
+    def request_reload(self) -> None:
+        """Ask the loop to switch to the active model before the next frame (signal-safe)."""
+        self._reload.set()
 
     def run(self, max_frames: int | None = None) -> RunTotals:
         """Run until stopped, the source ends, or ``max_frames`` frames are done."""
@@ -165,6 +190,9 @@ class Appliance:
     def _step(self) -> None:
         now = self.clock()
         self.health.beat("main", now)
+        if self._reload.is_set():
+            self._reload.clear()
+            self._switch_detector()
         self._apply_commands()
         taken = self.slot.take(timeout_s=0.05)
         if taken is not None:
@@ -173,6 +201,25 @@ class Appliance:
             self.stop_reason = self.stop_reason or "end of recording"
             self._stop.set()
         self._tick(self.clock())
+
+    def _switch_detector(self) -> None:
+        """Build and warm the active model, then swap; the old one stays if that fails."""
+        if self.detector_source is None:
+            logger.warning("reload: no model store configured; the detector stays as it is")
+            return
+        if self.notifier is not None:
+            self.notifier.reloading()
+        self.health.beat("main", self.clock(), allow_s=120.0)   # loading a model is slow
+        try:
+            detector = self.detector_source.reload()
+        except TomatoEdgeError as exc:
+            logger.error("reload: the new model failed to load (%s); the old one stays", exc)
+        else:
+            self.detector = detector
+            self.reloads += 1
+            logger.info("reload: detector switched")
+        if self.notifier is not None:
+            self.notifier.ready(self.status_line())
 
     def _apply_commands(self) -> None:
         while (event := self.link.get_command(timeout=0)) is not None:
@@ -248,6 +295,11 @@ class Appliance:
             self._send_status(now)
         if self.notifier is not None and self.notifier.watchdog_due(now) and not self.health.hung_stages(now):
             self.notifier.watchdog(now)
+        if self.detector_source is not None:
+            back = self.detector_source.watch(self.health.state, self.health.wire_fault_bits, now)
+            if back is not None:
+                logger.error("the new model keeps failing: back to the previous one")
+                self.detector = back
         if now >= self._next_summary_s:
             self._next_summary_s = now + self.svc.summary_period_s
             logger.info("summary: %s", self.summary())

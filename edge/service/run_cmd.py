@@ -86,8 +86,8 @@ def _install_signals(app: Appliance) -> None:
 
     signal.signal(signal.SIGTERM, stop)
     signal.signal(signal.SIGINT, stop)
-    # systemctl reload sends SIGHUP; without a handler it would kill the service.
-    signal.signal(signal.SIGHUP, lambda *_: logger.warning("SIGHUP: nothing to reload in this version"))
+    # systemctl reload sends SIGHUP: switch to the active model (edge.deploy), never die of it.
+    signal.signal(signal.SIGHUP, lambda *_: app.request_reload())
 
 
 def _summary(app: Appliance, cfg: AppConfig, controller) -> dict:
