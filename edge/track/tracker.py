@@ -217,34 +217,13 @@ class Tracker:
             logger.debug("tracker: frame %s at %s s refused (last %s at %s s)", frame_seq, t_capture_s,
                          self._last_seq, self._last_t)
             return []
-        self._last_seq, self._last_t = frame_seq, t_capture_s
-        self._age_out(t_capture_s)
+        self._last_seq, self._last_t = int(frame_seq), float(t_capture_s)
+        self._age_out(self._last_t)
         meas = self._measurements(results, self._transform(T_base_cam))
         if not meas:
             c.empty_frames += 1
-        seen: dict[int, int] = {}
-        pairs = assign([m.xyz for m in meas], [m.box for m in meas], [t.reference() for t in self._tracks],
-                       [t.box for t in self._tracks], gate_mm=self.config.gate_mm, iou_min=self.config.iou_min,
-                       iou_weight=self.config.iou_weight)
-        matched = set()
-        for mi, ti in pairs:
-            self._observe(self._tracks[ti], meas[mi], frame_seq, t_capture_s)
-            seen[self._tracks[ti].track_id] = meas[mi].index
-            matched.add(mi)
-        c.associations += len(pairs)
-        for mi, m in enumerate(meas):
-            if mi in matched:
-                continue
-            if len(self._tracks) >= self.config.max_tracks:
-                c.table_full += 1
-                continue
-            track = _Track(self._next_id, self.config.window)
-            self._next_id += 1
-            c.tracks_created += 1
-            self._tracks.append(track)
-            self._observe(track, m, frame_seq, t_capture_s)
-            seen[track.track_id] = m.index
-        return [self._target(t, frame_seq, t_capture_s, seen.get(t.track_id)) for t in self._tracks]
+        seen = self._associate(meas, self._last_seq, self._last_t)
+        return [self._target(t, self._last_seq, self._last_t, seen.get(t.track_id)) for t in self._tracks]
 
     # -- steps of update ----------------------------------------------------------------
     def _in_order(self, frame_seq, t_capture_s) -> bool:
@@ -255,6 +234,32 @@ class Tracker:
         if not math.isfinite(t):
             return False
         return self._last_seq is None or (seq > self._last_seq and t >= self._last_t)
+
+    def _associate(self, meas: list[_Measurement], seq: int, t_now: float) -> dict[int, int]:
+        """Fold the measurements into their tracks, opening tracks for the rest; track id -> result index."""
+        cfg, c = self.config, self._counters
+        pairs = assign([m.xyz for m in meas], [m.box for m in meas], [t.reference() for t in self._tracks],
+                       [t.box for t in self._tracks], gate_mm=cfg.gate_mm, iou_min=cfg.iou_min,
+                       iou_weight=cfg.iou_weight)
+        c.associations += len(pairs)
+        seen: dict[int, int] = {}
+        for mi, ti in pairs:
+            self._observe(self._tracks[ti], meas[mi], seq, t_now)
+            seen[self._tracks[ti].track_id] = meas[mi].index
+        matched = {mi for mi, _ in pairs}
+        for mi, m in enumerate(meas):
+            if mi in matched:
+                continue
+            if len(self._tracks) >= cfg.max_tracks:
+                c.table_full += 1
+                continue
+            track = _Track(self._next_id, cfg.window)
+            self._next_id += 1
+            c.tracks_created += 1
+            self._tracks.append(track)
+            self._observe(track, m, seq, t_now)
+            seen[track.track_id] = m.index
+        return seen
 
     def _transform(self, T_base_cam) -> list[list[float]] | None | bool:
         """The checked pose as rows, None when not given, False when unusable (counted)."""
@@ -271,8 +276,13 @@ class Tracker:
 
     def _measurements(self, results, T) -> list[_Measurement]:
         c = self._counters
-        out = []
-        for i, r in enumerate(results or ()):
+        out: list[_Measurement] = []
+        try:
+            items = list(results or ())
+        except TypeError:          # not a sequence at all: nothing in it can be used
+            c.bad_results += 1
+            return out
+        for i, r in enumerate(items):
             if not isinstance(r, PickResult):
                 c.bad_results += 1
                 continue

@@ -186,6 +186,7 @@ def test_unusable_results_are_dropped_and_counted():
     assert tr.update(0, 0.0, junk) == []
     c = tr.counters()
     assert (c.bad_results, c.ignored_results, c.empty_frames, c.tracks_created) == (3, 1, 1, 0)
+    assert tr.update(1, DT_S, 42) == [] and tr.counters().bad_results == 4       # not a sequence at all
 
 
 def test_a_full_table_drops_new_tracks_and_keeps_the_old():
