@@ -25,5 +25,6 @@ class ServiceConfig(_Section):
     summary_period_s: float = Field(60.0, gt=0, le=3600, description="How often the rolling summary (fps, per-stage p50/p99, dropped frames) is logged and sent as STATUS.")
     stats_window: int = Field(300, ge=10, le=100000, description="Frames the rolling per-stage statistics are taken over.")
     max_targets_per_frame: int = Field(8, ge=1, le=8, description="Best-scored targets sent per frame (the link carries at most 8).")
+    status_http: str | None = Field(None, pattern=r"^[^\s:]+:\d{1,5}$", description="HOST:PORT of the read-only live view (latest annotated frame, state, fps, latency, last targets); unset: off. Keep it on 127.0.0.1 unless the network is trusted; the systemd unit's PrivateNetwork must then be relaxed.")
     max_frames: int | None = Field(None, ge=1, description="Stop after this many frames (demo and tests); unset runs until stopped.")
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = Field("INFO", description="Logging level.")
