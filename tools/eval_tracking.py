@@ -25,9 +25,9 @@ found by matching its true base-frame point to the sequence's stems; an id switc
 is a stem's track id changing from its previous one, a fragment each track id of a
 stem beyond its first; both per 100 stem-frames (labelled stems over frames).
 Sequences are a gap of more than ``tracking.max_age_s`` apart in capture time, so
-one tracker runs over all of them. ``tracker_ms_p50`` is the median CPU time of one
-``update`` of the posed tracker. The last stdout line is one JSON object; a
-progress bar goes to stderr.
+one tracker runs over all of them. ``tracker_ms_p50`` is the median CPU time
+(``time.process_time``) of one ``update`` of the posed tracker. The last stdout
+line is one JSON object; a progress bar goes to stderr.
 """
 
 from __future__ import annotations
@@ -174,9 +174,10 @@ class _Variant:
         self.targets: dict = {}
 
     def update(self, seq: int, t_s: float, results, T_k) -> float:
-        t0 = time.perf_counter()
+        # CPU time, not wall time: on a shared machine the wall clock also counts other processes.
+        t0 = time.process_time()
         out = self.tracker.update(seq, t_s, results, T_base_cam=T_k if self.posed else None)
-        dt_ms = (time.perf_counter() - t0) * 1e3
+        dt_ms = (time.process_time() - t0) * 1e3
         self.targets = {t.track_id: t for t in out}
         self.by_result = {t.result_index: t.track_id for t in out if t.result_index is not None}
         return dt_ms
