@@ -157,4 +157,8 @@ def build_appliance(cfg: AppConfig, *, demo: bool, on_frame, stack: contextlib.E
     app = Appliance(cfg, camera=camera, detector=detector, link=link, notifier=notifier,
                     pick_fn=lambda frame, dets: pick(frame, dets, cfg.picking, cfg.geometry), on_frame=on_frame)
     holder.append(app)
+    if cfg.service.status_http is not None:   # the read-only live view, off by default
+        from edge.service.live_view import attach
+
+        attach(app, stack)
     return app
