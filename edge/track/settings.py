@@ -21,6 +21,12 @@ class TrackingConfig(BaseModel):
         "fused", description="fused: each target's point is fused over the frames of its track and published once "
                              "confirmed; off: the paper's single-frame behaviour, each frame's own measured point "
                              "(tracks still give stable ids).")
+    motion: Literal["auto", "static", "constant_velocity"] = Field(
+        "auto", description="How a track's points are fused. static: a robust mean, for stems that stand still in "
+                            "the base frame; constant_velocity: a robust straight line over time read at the current "
+                            "frame, for stems that drift because the camera moves unreported (noisier, but it does "
+                            "not lag); auto: static for frames that come with the camera's pose (T_base_cam), "
+                            "constant_velocity for frames without.")
     gate_mm: float = Field(
         25.0, gt=0.0, le=500.0, description="Largest base-frame distance (mm) between a track's point and a new "
                                             "measurement that may be associated. Unreported camera motion between "

@@ -18,8 +18,10 @@ point by less than ``gate_mm`` (translation plus rotation times range) or leaves
 box an IoU of at least ``iou_min`` with the last one. A point beyond the gate is
 taken for a depth outlier (the background read behind a thin stem) and left out;
 after ``reseed_after`` such direct (D) depths in a row the track restarts its fusion
-from the new points. Within the gate, the fused point lags the true one by about half the
-window's worth of motion, which is why the pose should be passed.
+from the new points. A mean over the window would lag a drifting point by half
+the window's travel, so frames without a pose are fused by a constant-velocity fit
+(``tracking.motion: auto``), which follows the drift at some cost in noise; the
+pose, where the arm reports it, is still the better answer.
 
 Bad input never raises out of :meth:`Tracker.update`; it is counted in
 :class:`TrackerCounters` and handled so: a frame whose ``frame_seq`` is not above the
@@ -41,7 +43,7 @@ from typing import NamedTuple
 import numpy as np
 
 from edge.track.associate import assign
-from edge.track.fusion import fuse_points
+from edge.track.fusion import fuse_points, fuse_points_moving
 from edge.track.settings import TrackingConfig
 from edge.types import PickResult, PickStatus, Target
 
@@ -118,12 +120,13 @@ class _Track:
     """A track's state; mutable, owned by the tracker."""
 
     __slots__ = ("track_id", "points", "weights", "box", "score", "t_seen", "t_depth", "confirmations",
-                 "counts", "fused", "n_fused", "last_xyz", "seq_depth", "gated")
+                 "counts", "fused", "n_fused", "last_xyz", "seq_depth", "gated", "times")
 
     def __init__(self, track_id: int, window: int) -> None:
         self.track_id = track_id
         self.points: deque[Point] = deque(maxlen=window)
         self.weights: deque[float] = deque(maxlen=window)
+        self.times: deque[float] = deque(maxlen=window)
         self.box: Box = (0.0, 0.0, 0.0, 0.0)
         self.score = 0.0
         self.t_seen = self.t_depth = -math.inf
@@ -175,6 +178,7 @@ class Tracker:
         self._last_seq: int | None = None
         self._last_t = -math.inf
         self._counters = TrackerCounters()
+        self._moving = False          # this frame's points are fused by a constant-velocity fit
 
     def counters(self) -> TrackerCounters:
         """A snapshot of the counters."""
@@ -219,7 +223,10 @@ class Tracker:
             return []
         self._last_seq, self._last_t = int(frame_seq), float(t_capture_s)
         self._age_out(self._last_t)
-        meas = self._measurements(results, self._transform(T_base_cam))
+        T = self._transform(T_base_cam)
+        motion = self.config.motion
+        self._moving = motion == "constant_velocity" or (motion == "auto" and T_base_cam is None)
+        meas = self._measurements(results, T)
         if not meas:
             c.empty_frames += 1
         seen = self._associate(meas, self._last_seq, self._last_t)
@@ -334,7 +341,12 @@ class Tracker:
             return
         track.points.append(m.xyz)
         track.weights.append(1.0 if m.source == "D" else cfg.d1_weight)
-        track.fused, track.n_fused = fuse_points(track.points, track.weights, outlier_mm=cfg.outlier_mm)
+        track.times.append(t_now)
+        if self._moving:
+            track.fused, track.n_fused = fuse_points_moving(track.points, track.weights, track.times, t_now,
+                                                            outlier_mm=cfg.outlier_mm)
+        else:
+            track.fused, track.n_fused = fuse_points(track.points, track.weights, outlier_mm=cfg.outlier_mm)
 
     def _within_gate(self, track: _Track, xyz: Point, source: str) -> bool:
         """Whether ``xyz`` may join ``track``'s points; restarts the track after too many D that may not.
@@ -353,6 +365,7 @@ class Tracker:
         # The stem has moved for good (or the camera, unreported): start the fusion afresh.
         track.points.clear()
         track.weights.clear()
+        track.times.clear()
         track.fused, track.n_fused, track.last_xyz, track.gated = None, 0, None, 0
         track.confirmations = 0
         self._counters.reseeds += 1

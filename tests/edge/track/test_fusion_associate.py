@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from edge.track.associate import REFUSED, assign, box_iou, pair_cost
-from edge.track.fusion import fuse_points, weighted_median
+from edge.track.fusion import fuse_points, fuse_points_moving, weighted_median
 
 GATES = {"gate_mm": 25.0, "iou_min": 0.2, "iou_weight": 0.5}
 BOX = (100.0, 100.0, 120.0, 160.0)
@@ -56,6 +56,27 @@ def test_fused_point_stays_inside_the_points_bounds():
         lo, hi = np.min(pts, axis=0), np.max(pts, axis=0)
         assert np.all(np.asarray(xyz) >= lo - 1e-9) and np.all(np.asarray(xyz) <= hi + 1e-9)
         assert 0 <= k <= n
+
+
+def test_moving_fusion_recovers_a_line_and_reads_it_now():
+    times = [0.0, 0.1, 0.2, 0.3, 0.4]
+    pts = [(1.0 + 10.0 * t, -2.0, 500.0 - 30.0 * t) for t in times]
+    xyz, n = fuse_points_moving(pts, [1.0] * 5, times, 0.5, outlier_mm=6.0)
+    assert n == 5 and xyz == pytest.approx((6.0, -2.0, 485.0))
+
+
+def test_moving_fusion_leaves_out_outliers_and_copes_with_one_instant():
+    times = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0]
+    pts = [(0.0, 0.0, 500.0 - t) for t in times]
+    pts[2] = (0.0, 0.0, 520.0)                          # a background reading mid-way
+    xyz, n = fuse_points_moving(pts, [1.0] * 6, times, 5.0, outlier_mm=6.0)
+    assert n == 5 and xyz == pytest.approx((0.0, 0.0, 495.0))
+    # All at one time: no slope, the weighted mean.
+    xyz, n = fuse_points_moving([(0.0, 0.0, 500.0), (0.0, 0.0, 502.0)], [1.0, 1.0], [1.0, 1.0], 1.0, outlier_mm=6.0)
+    assert n == 2 and xyz == pytest.approx((0.0, 0.0, 501.0))
+    assert fuse_points_moving([(1.0, 2.0, 3.0)], [1.0], [0.0], 7.0, outlier_mm=6.0) == ((1.0, 2.0, 3.0), 1)
+    with pytest.raises(ValueError, match="a time per point"):
+        fuse_points_moving([(1.0, 2.0, 3.0)], [1.0], [], 0.0, outlier_mm=6.0)
 
 
 @pytest.mark.parametrize(("a", "b", "iou"), [

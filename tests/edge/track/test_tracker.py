@@ -50,7 +50,7 @@ def test_two_stems_on_the_same_box_are_kept_apart_by_depth():
 
 
 def test_the_point_is_published_only_after_the_confirmations_and_then_is_the_fused_one():
-    tr = Tracker(TrackingConfig(min_confirmations=3))
+    tr = Tracker(TrackingConfig(min_confirmations=3, motion="static"))
     zs = [500.0, 502.0, 501.0, 515.0, 501.0]          # the fourth is off by more than outlier_mm
     out = run(tr, [[ok((0.0, 0.0, z))] for z in zs])
     assert [f[0].confirmed for f in out] == [False, False, True, True, True]
@@ -62,7 +62,7 @@ def test_the_point_is_published_only_after_the_confirmations_and_then_is_the_fus
 
 
 def test_a_frame_without_depth_keeps_the_fused_point_flagged_stale():
-    tr = Tracker(TrackingConfig(min_confirmations=2))
+    tr = Tracker(TrackingConfig(min_confirmations=2, motion="static"))
     out = run(tr, [[ok((0.0, 0.0, 500.0))], [ok((0.0, 0.0, 502.0))], [no_depth()], []])
     seen_no_depth, unseen = out[2][0], out[3][0]
     assert seen_no_depth.xyz_base_mm == pytest.approx((0.0, 0.0, 501.0))
@@ -119,7 +119,7 @@ def test_unknown_motion_beyond_the_gate_with_a_steady_box_keeps_the_id_and_resta
 
 
 def test_a_background_reading_keeps_the_id_and_stays_out_of_the_fused_point():
-    tr = Tracker(TrackingConfig(min_confirmations=2))
+    tr = Tracker(TrackingConfig(min_confirmations=2, motion="static"))
     out = run(tr, [[ok((0.0, 0.0, 500.0))], [ok((0.0, 0.0, 502.0))], [ok((0.0, 0.0, 690.0))],
                    [ok((0.0, 0.0, 501.0))]])
     assert {t.track_id for f in out for t in f} == {1}
@@ -132,6 +132,31 @@ def test_unknown_motion_within_the_gate_keeps_the_id():
     tr = Tracker(TrackingConfig(gate_mm=25.0))
     out = run(tr, [[ok((0.0, 0.0, 600.0 - 5.0 * k))] for k in range(8)])
     assert {t.track_id for f in out for t in f} == {1}
+
+
+@pytest.mark.parametrize(("motion", "lag_mm"), [
+    ("auto", 0.0),                  # no pose: the line follows the drift
+    ("static", 3.5),                # a mean of the 8 kept points lags by 3.5 frames' travel
+    ("constant_velocity", 0.0),
+])
+def test_unreported_drift_is_followed_by_the_constant_velocity_fit(motion, lag_mm):
+    # The camera approaches 1 mm per frame unreported: the stem drifts 1 mm per frame nearer.
+    tr = Tracker(TrackingConfig(motion=motion))
+    out = run(tr, [[ok((0.0, 0.0, 600.0 - 1.0 * k))] for k in range(12)])
+    assert out[-1][0].track_id == 1
+    assert out[-1][0].xyz_base_mm[2] == pytest.approx(600.0 - 11.0 + lag_mm, abs=1e-6)
+
+
+def test_auto_fuses_posed_frames_as_standing_still():
+    # Told the pose, a stem's points scatter about one place; the mean and the line differ at the end.
+    zs = [500.0, 501.0, 500.0, 501.0, 500.0, 503.0]
+    posed = Tracker(TrackingConfig(motion="auto"))
+    blind = Tracker(TrackingConfig(motion="auto"))
+    for k, z in enumerate(zs):
+        a = posed.update(k, k * DT_S, [ok((0.0, 0.0, z))], T_base_cam=np.eye(4))
+        b = blind.update(k, k * DT_S, [ok((0.0, 0.0, z))])
+    assert a[0].xyz_base_mm[2] == pytest.approx(np.mean(zs))
+    assert b[0].xyz_base_mm[2] > a[0].xyz_base_mm[2]
 
 
 def test_a_result_without_depth_is_associated_by_its_box_alone():
