@@ -9,7 +9,8 @@ frame (the arm approaching). Each frame's labelled stems' true boxes go to
   hand-eye transform times the camera's travel, as the arm reports it), so a stem
   stands still in the base frame;
 * ``nopose_fused``: not told it, taking the picking path's ``xyz_base_mm`` (fixed
-  hand-eye transform), so the approach looks like the stems moving.
+  hand-eye transform), so the approach looks like the stems moving; with
+  ``tracking.motion: auto`` such frames are fused by the constant-velocity fit.
 
 Scoring, at the last frame of each sequence, over the stems labelled there, with
 :mod:`tomato_edge_tools.eval_picking`'s criteria: the single-frame result against

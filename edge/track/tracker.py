@@ -101,7 +101,7 @@ class TrackerCounters:
     ignored_results: int = 0      # a result with no picking point (status neither OK nor no depth)
     table_full: int = 0           # a measurement that found no room for a new track
     gated_points: int = 0         # a point beyond gate_mm of its track (associated by the box), left out
-    reseeds: int = 0              # tracks whose fusion restarted after reseed_after gated points in a row
+    reseeds: int = 0              # tracks whose fusion restarted after reseed_after gated D points in a row
     tracks_created: int = 0
     tracks_dropped: int = 0       # aged out
     associations: int = 0
@@ -420,6 +420,10 @@ def rigid_rows(T_base_cam) -> list[list[float]] | None:
 
 
 def as_targets(tracked: list[TrackedTarget]) -> list[Target]:
-    """Targets for the link from the confirmed tracks, each stamped with the frame it was updated in."""
+    """Targets for the link from the confirmed tracks, each stamped with the frame it was updated in.
+
+    A target's point may rest on earlier frames only (``depth_fresh`` False, within
+    ``max_age_s``); a caller that wants this frame's measurements alone filters on it.
+    """
     return [Target(t.frame_seq, t.t_capture_s, t.xyz_base_mm, float(min(max(t.score, 0.0), 1.0)))
             for t in tracked if t.xyz_base_mm is not None]
