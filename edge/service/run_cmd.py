@@ -146,7 +146,15 @@ def build_appliance(cfg: AppConfig, *, demo: bool, on_frame, stack: contextlib.E
 
     holder: list[Appliance] = []
     camera = open_camera(cfg.camera)
+    source = None
+    if not demo:   # the demo runs the shipped model; a service the store's active one
+        from edge.deploy.settings import DeployConfig
+        from edge.deploy.source import StoreDetectorSource
+
+        source = StoreDetectorSource(cfg.detector, getattr(cfg, "deploy", DeployConfig()))
+        cfg = cfg.model_copy(update={"detector": source.active_detector_config()})
     cfg, detector = _detector(cfg, camera, holder, demo)
+    detector = source.track(detector) if source is not None else detector
     # The ranker only runs on the K-means path, which the stem map replaces.
     warm_up(cfg.picking.feature_space, stem_map=cfg.picking.stem_map,
             stem_ranker=cfg.picking.stem_ranker if cfg.picking.stem_map is None else None)
@@ -155,7 +163,8 @@ def build_appliance(cfg: AppConfig, *, demo: bool, on_frame, stack: contextlib.E
     stack.callback(camera.close)
     notifier = stack.enter_context(Notifier.from_env())
     app = Appliance(cfg, camera=camera, detector=detector, link=link, notifier=notifier,
-                    pick_fn=lambda frame, dets: pick(frame, dets, cfg.picking, cfg.geometry), on_frame=on_frame)
+                    pick_fn=lambda frame, dets: pick(frame, dets, cfg.picking, cfg.geometry), on_frame=on_frame,
+                    detector_source=source)
     holder.append(app)
     if cfg.service.status_http is not None:   # the read-only live view, off by default
         from edge.service.live_view import attach
