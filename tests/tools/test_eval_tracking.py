@@ -58,9 +58,14 @@ def test_fused_beats_single_where_the_last_frame_is_off_and_without_depth():
     assert out["fused_depth_within_2_5mm"] == 1.0 and out["fused_no_valid_depth"] == 0.0
     assert out["fused_pick_success"] == 1.0 and out["single_pick_success"] == 0.5      # 6 mm is within 10 mm
     assert out["id_switches_per_100"] == 0.0 and out["fragmented_per_100"] == 0.0
-    # Not told the 5 mm steps, the fused point lags the approach by about half the window's travel.
-    assert out["nopose_fused_depth_abs_err_mm_median"] > 5.0
     assert out["fusion_latency_ms"] == pytest.approx(100.0)
+    # Not told the 5 mm steps, a mean lags the approach by about half the window's travel;
+    # the constant-velocity fit, which motion: auto gives unposed frames, lags less.
+    static = evaluate(2, 0, config, TrackingConfig(motion="static"), None, frames=5, approach_mm=APPROACH_MM,
+                      progress=False, sequences=[biased, holed])
+    assert static["nopose_fused_depth_abs_err_mm_median"] > 5.0
+    assert out["nopose_fused_depth_abs_err_mm_median"] < static["nopose_fused_depth_abs_err_mm_median"]
+    assert static["fused_depth_within_2_5mm"] == 1.0          # told the pose, the model does not matter
 
 
 def test_id_log_counts_switches_and_fragments_per_100_stem_frames():
