@@ -20,7 +20,7 @@ from edge.deploy.settings import DeployConfig
 from edge.deploy.store import ID_LENGTH, ModelRecord, ModelStore, invoking_user, utc_now
 from edge.detect.card import artefact_files, card_path, check_card_against_config, load_card
 from edge.detect.settings import DetectorConfig
-from edge.errors import ConfigError, ModelConfigError, UsageError
+from edge.errors import ConfigError, ModelConfigError, TomatoEdgeError, UsageError
 
 logger = logging.getLogger(__name__)
 
@@ -115,7 +115,11 @@ def _copy_check_record(src: Path, files: list[Path], model_id: str, detector: De
             shutil.copyfile(f, staging / f.name)
         copied = staging / src.name
         card = load_card(copied)            # the copy, hashed again: a short copy is caught here
-        check = check_model(copied, detector, deploy)
+        try:
+            check = check_model(copied, detector, deploy)
+        except TomatoEdgeError as e:     # the same family, said of the file the user gave
+            raise type(e)(f"{src} failed install's check, nothing installed: "
+                          f"{str(e).replace(str(staging), '<store>')}") from None
         record = ModelRecord(id=model_id, artefact=src.name, sha256=card.sha256, card=card.model_dump(),
                              source=str(src.resolve()), installed_at=utc_now(), installed_by=invoking_user(),
                              check=check, ran_ok=True,
