@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from edge.sim import d455
+
 
 @dataclass(frozen=True)
 class DepthModel:
@@ -35,6 +37,12 @@ class DepthModel:
     flying_edge_mm: float = 40.0
     thin_structures: bool = True
     thin_width_px: float = 6.0  # structures narrower than this may be lost
+    # Beyond the base model (edge.sim.d455), all off so the default scenes stay as they were.
+    correlated_noise: bool = False   # the noise smooth over the matching window, not white
+    stereo_occlusion: bool = False   # invalid bands left of near objects (95 mm baseline)
+    edge_fattening: bool = False     # near surfaces grow a few pixels into the background
+    thin_patches: bool = False       # thin structures lose depth in stretches, not pixel by pixel
+    thin_loss_probability: float | None = None   # fixed chance a thin structure is hit; None: by width
 
     def sigma_mm(self, z_mm: np.ndarray | float) -> np.ndarray | float:
         """RMS depth error at z, in mm."""
@@ -56,14 +64,28 @@ class ThinStructure:
 
 
 def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStructure],
-                      model: DepthModel, rng: np.random.Generator) -> np.ndarray:
-    """Turn true depth (float32 mm, 0 = nothing) into a D455-like uint16 depth image."""
+                      model: DepthModel, rng: np.random.Generator,
+                      extra_rng: np.random.Generator | None = None) -> np.ndarray:
+    """Turn true depth (float32 mm, 0 = nothing) into a D455-like uint16 depth image.
+
+    The base artefacts draw from ``rng`` exactly as they always have, whichever of the
+    further ones (:mod:`edge.sim.d455`) are on; those draw from ``extra_rng`` (``rng``
+    when it is None), so switching one on changes nothing else in the scene.
+    """
+    extra = rng if extra_rng is None else extra_rng
     z = true_mm.copy()
     if model.thin_structures:
+        field = d455.patch_field(extra, z.shape) if model.thin_patches else None
         for t in thin:
-            _lose_thin(z, ids, t, model, rng)
+            _lose_thin(z, ids, t, model, rng, field, extra)
     if model.flying_pixels:
         _flying(z, model, rng)
+    if model.edge_fattening:
+        d455.edge_fattening(z, extra)
+    if model.stereo_occlusion:
+        d455.stereo_occlusion(z, true_mm, model.focal_px, model.baseline_mm)
+    if model.correlated_noise:
+        d455.correlated_noise(z, model.subpixel_px / (model.focal_px * model.baseline_mm), extra)
     if model.noise:
         from edge.sim.photometry import bank_crop
 
@@ -77,24 +99,51 @@ def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStruc
 
 
 def _lose_thin(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,
-               rng: np.random.Generator) -> None:
+               rng: np.random.Generator, field: np.ndarray | None = None,
+               extra: np.random.Generator | None = None) -> None:
     # How likely the object is lost grows as it gets thinner than the matcher's window.
     p_lost = float(np.clip((model.thin_width_px - t.width_px) / model.thin_width_px, 0.0, 1.0))
     p_lost = 0.15 + 0.8 * p_lost
-    if rng.random() > p_lost:
+    lost = rng.random() <= p_lost
+    if model.thin_loss_probability is not None:
+        lost_here = (extra or rng).random() < model.thin_loss_probability
+    else:
+        lost_here = lost
+    if not (lost or lost_here):
         return
     r0, r1, c0, c1 = t.window
     rows, cols = np.nonzero(ids[r0:r1, c0:c1] == t.obj_id)
     if rows.size == 0:
         return
-    frac = rng.uniform(0.4, 1.0)            # share of the object's pixels affected
-    hit = rng.random(rows.size) < frac
-    r, c = rows[hit], cols[hit]
+    # The base model's draws are made whenever it would have made them, used or not.
+    frac = rng.uniform(0.4, 1.0) if lost else float((extra or rng).uniform(0.4, 1.0))
+    hit = rng.random(rows.size) < frac if lost else None
+    hole = rng.random() < 0.5 if lost else None
+    if not lost_here:
+        return
     patch = z[r0:r1, c0:c1]
-    if rng.random() < 0.5:
+    if field is not None:
+        _lose_in_patches(patch, t, rows, cols, field[r0:r1, c0:c1], frac, extra or rng)
+        return
+    if hit is None:
+        hit = (extra or rng).random(rows.size) < frac
+        hole = (extra or rng).random() < 0.5
+    r, c = rows[hit], cols[hit]
+    if hole:
         patch[r, c] = 0.0                    # a hole
     else:
         patch[r, c] = t.behind_mm[r, c]      # the background read through
+
+
+def _lose_in_patches(patch: np.ndarray, t: ThinStructure, rows: np.ndarray, cols: np.ndarray,
+                     field: np.ndarray, frac: float, rng: np.random.Generator) -> None:
+    """Lose about ``frac`` of the object's pixels in stretches: holes in some, see-through in others."""
+    f = field[rows, cols]
+    hit = f < np.quantile(f, frac) if f.size > 1 else np.ones(f.size, bool)
+    # A second field value splits the lost stretches into holes and background read through.
+    through = ((f * 7.0) % 1.0) < rng.uniform(0.2, 0.8)
+    r, c = rows[hit], cols[hit]
+    patch[r, c] = np.where(through[hit], t.behind_mm[r, c], np.float32(0.0))
 
 
 def _flying(z: np.ndarray, model: DepthModel, rng: np.random.Generator) -> None:

@@ -22,14 +22,16 @@ picked: at least ``min_visible_fraction`` of it visible, at least
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field, replace
 
 import cv2
 import numpy as np
 
-from edge.sim import plants
+from edge.sim import plants, randomise
 from edge.sim.camera_model import D455_COLOUR_1280x720, project_points
 from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
+from edge.sim.optics import Effects, camera_effects, relight
 from edge.sim.photometry import Lighting, apply_lighting, bank_crop, sample_lighting
 from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
 from edge.types import Frame, Intrinsics
@@ -37,7 +39,14 @@ from edge.types import Frame, Intrinsics
 
 @dataclass(frozen=True)
 class SceneOptions:
-    """Switches for everything random about a scene; the defaults are the realistic ones."""
+    """Switches for everything random about a scene; the defaults are the realistic ones.
+
+    The fields after ``intrinsics`` are domain randomisation (:mod:`edge.sim.randomise`,
+    :mod:`edge.sim.optics`, :mod:`edge.sim.d455`), each independently switchable and
+    all off by default, so ``render_scene(seed)`` gives the same bytes as before they
+    existed; :meth:`randomised` turns them all on, and :mod:`edge.sim.conditions` names
+    held-out profiles built from them.
+    """
 
     depth_noise: bool = True
     depth_holes_thin: bool = True     # thin stems lose their depth (hole or background)
@@ -47,10 +56,45 @@ class SceneOptions:
     min_visible_fraction: float = 0.6
     min_length_px: float = 15.0
     intrinsics: Intrinsics = D455_COLOUR_1280x720
+    textures: bool = False                       # procedural mottle and grain instead of flat colours
+    stem_colour: str | None = None               # "wide" (green to brown), "off_green" (yellow-green to brown)
+    stem_radius_mm: tuple[float, float] | None = None   # peduncle radius range; None: the plant model's
+    distractors: bool = False                    # petioles, knuckled pedicels, loose twine, truss clips
+    background: str | None = None                # "film", "dense", "dark", "random"; None: the default rows
+    light: str | None = None                     # "overcast", "sun", "hard_sun", "backlit", "random"
+    colour_cast: str | None = None               # "hps", "led", "random"
+    exposure_range: tuple[float, float] | None = None   # global gain range (under- and over-exposure)
+    camera_roll_deg: float = 0.0                 # roll drawn in +-this, about the optical axis
+    optics: bool = False                         # defocus, motion blur, chroma noise, JPEG down to 35
+    depth_correlated_noise: bool = False         # stereo matching error smooth over its window
+    depth_stereo_occlusion: bool = False         # invalid bands left of near objects
+    depth_edge_fattening: bool = False           # near surfaces grow into the background
+    depth_thin_patches: bool = False             # thin structures lose depth in stretches
+    depth_thin_loss: float | None = None         # fixed chance a thin structure loses depth
 
     def depth_model(self) -> DepthModel:
         return DepthModel(noise=self.depth_noise, flying_pixels=self.flying_pixels,
-                          thin_structures=self.depth_holes_thin, focal_px=self.intrinsics.fx_px)
+                          thin_structures=self.depth_holes_thin, focal_px=self.intrinsics.fx_px,
+                          correlated_noise=self.depth_correlated_noise,
+                          stereo_occlusion=self.depth_stereo_occlusion,
+                          edge_fattening=self.depth_edge_fattening, thin_patches=self.depth_thin_patches,
+                          thin_loss_probability=self.depth_thin_loss)
+
+    @property
+    def randomising(self) -> bool:
+        """Whether any content or light factor is on (they draw from a generator of their own)."""
+        return bool(self.textures or self.stem_colour or self.stem_radius_mm or self.distractors
+                    or self.background or self.light or self.colour_cast or self.exposure_range
+                    or self.camera_roll_deg or self.optics)
+
+    @classmethod
+    def randomised(cls, **overrides) -> SceneOptions:
+        """Every randomisation factor on, over its whole range; ``overrides`` on top."""
+        wide = dict(textures=True, stem_colour="wide", stem_radius_mm=(0.75, 2.0), distractors=True,
+                    background="random", light="random", colour_cast="random", exposure_range=(0.5, 1.8),
+                    camera_roll_deg=15.0, optics=True, depth_correlated_noise=True,
+                    depth_stereo_occlusion=True, depth_edge_fattening=True, depth_thin_patches=True)
+        return cls(**{**wide, **overrides})
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,6 +119,7 @@ class Scene:
     stems: list[StemTruth]
     depth_true_mm: np.ndarray = field(repr=False)   # float32 (H, W), 0 = no surface
     lighting: Lighting | None = None
+    effects: Effects | None = None   # the randomised camera effects, when any were drawn
 
     @property
     def labelled(self) -> list[StemTruth]:
@@ -233,6 +278,9 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
     z0 = float(rng.uniform(470, 980))        # the crop row: stems end up in 400..1000 mm
     half_h = 0.62 * z0 * intr.height_px / intr.fx_px
     _background(cv, rng, z0, offset if moved else None)
+    # Randomisation draws from a generator of its own, so the layout below stays the
+    # default scene's and the default scene's bytes stay as they were.
+    rr = np.random.default_rng([int(seed), 0x5D0]) if opts.randomising else None
 
     items: list[tuple[float, str, object]] = []   # (depth key, kind, geometry)
     n_vines = int(rng.choice([1, 1, 2]))
@@ -267,6 +315,9 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
         for lf in plants.leaf(rng, anchor):
             items.append((float(lf.poly_mm[:, 2].mean()), "leaf", lf))
 
+    if rr is not None:
+        items = _randomised_items(items, opts, rr, z0, half_h)
+        _randomised_background(cv, opts, rr)
     if moved:
         items = _moved(items, offset)
     light_dir = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.8, -0.2), 0.6])
@@ -274,10 +325,12 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
     thin: list[ThinStructure] = []
     stems: list[tuple[int, plants.Tube, tuple[int, int, int, int]]] = []
     next_id = 1
+    kind_of_id = ["background"]
     h, w = cv.depth_mm.shape
     for _, kind, g in sorted(items, key=lambda it: -it[0]):   # far to near
         oid = next_id
         next_id += 1
+        kind_of_id.append(kind)
         if kind in ("stem", "thin"):
             uv = project_points(g.axis_mm, intr)
             if np.all(np.isfinite(uv)):
@@ -299,20 +352,67 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
             draw_polygon(cv, g.poly_mm, g.bgr, oid, g.vein_bgr)
 
     truths = [t for t in (_truth(cv, oid, tube, win, opts) for oid, tube, win in stems) if t is not None]
+    if opts.textures and rr is not None:
+        randomise.texture(cv, kind_of_id, rr)
     depth_true = cv.depth_mm
-    if noise_seed is None:
-        depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), rng)
-        light = sample_lighting(rng, enabled=opts.photometry)
-        bgr = apply_lighting(cv.bgr, depth_true, light, rng) if opts.photometry else cv.bgr
-    else:
-        # The scene's own rng still draws the lighting and its illumination field, so
-        # they stay the same over a sequence; the noise comes from noise_rng.
-        noise_rng = np.random.default_rng([int(seed), int(noise_seed)])
-        depth = apply_depth_model(depth_true, cv.ids, thin, opts.depth_model(), noise_rng)
-        light = sample_lighting(rng, enabled=opts.photometry)
+    noise_rng = rng if noise_seed is None else np.random.default_rng([int(seed), int(noise_seed)])
+    depth = _depth(depth_true, cv.ids, thin, opts, noise_rng, seed, noise_seed)
+    # The scene's own rng still draws the lighting and its illumination field, so
+    # they stay the same over a sequence; the noise comes from noise_rng.
+    light = sample_lighting(rng, enabled=opts.photometry)
+    fx = None
+    if not opts.photometry:
         bgr = cv.bgr
-        if opts.photometry:
-            quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
-            bgr = _sensor_noise(apply_lighting(cv.bgr, depth_true, quiet, rng), light, noise_rng)
+    elif rr is not None:
+        light, fx = relight(light, rr, light_kind=opts.light, cast=opts.colour_cast,
+                            exposure_range=opts.exposure_range, optics=opts.optics)
+        quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
+        lit = camera_effects(apply_lighting(cv.bgr, depth_true, quiet, rng), depth_true, fx, rr)
+        bgr = _sensor_noise(lit, light, noise_rng)
+    elif noise_seed is None:
+        bgr = apply_lighting(cv.bgr, depth_true, light, rng)
+    else:
+        quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
+        bgr = _sensor_noise(apply_lighting(cv.bgr, depth_true, quiet, rng), light, noise_rng)
     frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
-    return Scene(seed, frame, truths, depth_true, light if opts.photometry else None)
+    return Scene(seed, frame, truths, depth_true, light if opts.photometry else None, fx)
+
+
+def _depth(depth_true, ids, thin, opts: SceneOptions, rng: np.random.Generator, seed: int,
+           noise_seed: int | None) -> np.ndarray:
+    """The sensor's depth; with the further D455 artefacts on, ``rng`` still ends where the default leaves it.
+
+    Depth loss changes which pixels are depth edges, and so how many draws the flying
+    pixels take; the lighting drawn after the depth would then differ from the default
+    scene's. So the extended model runs on a copy of ``rng``, and the base model once
+    more on ``rng`` itself, only to advance it.
+    """
+    model = opts.depth_model()
+    base = replace(model, correlated_noise=False, stereo_occlusion=False, edge_fattening=False,
+                   thin_patches=False, thin_loss_probability=None)
+    if model == base:
+        return apply_depth_model(depth_true, ids, thin, model, rng)
+    extra = np.random.default_rng([int(seed), 0xDE] + ([] if noise_seed is None else [int(noise_seed)]))
+    depth = apply_depth_model(depth_true, ids, thin, model, copy.deepcopy(rng), extra)
+    apply_depth_model(depth_true, ids, thin, base, rng)
+    return depth
+
+
+def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float):
+    """The scene's objects with the content factors of ``opts`` applied (edge.sim.randomise)."""
+    if opts.stem_colour or opts.stem_radius_mm:
+        items = randomise.restyle_trusses(items, rr, colour=opts.stem_colour, radius_mm=opts.stem_radius_mm)
+    if opts.distractors:
+        items = items + randomise.distractors(rr, z0, half_h)
+    if opts.camera_roll_deg:
+        items = randomise.rolled(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_roll_deg)))
+    return items
+
+
+def _randomised_background(cv: Canvas, opts: SceneOptions, rr: np.random.Generator) -> None:
+    if opts.background == "random":
+        family = [None, *randomise.BACKGROUNDS][int(rr.integers(0, len(randomise.BACKGROUNDS) + 1))]
+    else:
+        family = opts.background
+    if family is not None:
+        randomise.recolour_background(cv, family, rr)

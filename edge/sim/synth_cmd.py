@@ -11,6 +11,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from edge.sim.conditions import condition
 from edge.sim.dataset import prepare, scene_seed, write_scene
 
 logger = logging.getLogger(__name__)
@@ -23,10 +24,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--workers", type=int, default=1, help="processes rendering in parallel (default 1)")
     p.add_argument("--preview", type=int, default=0, metavar="N",
                    help="also save the first N scenes as PNGs with the ground truth drawn on")
+    p.add_argument("--condition", default="default", metavar="NAME",
+                   help="scene profile: default, or a held-out condition or 'randomised' of edge.sim.conditions")
 
 
-def _one(out: Path, seed: int, index: int) -> int:
-    return write_scene(out, index, seed)
+def _one(out: Path, seed: int, condition_name: str, index: int) -> int:
+    return write_scene(out, index, seed, condition(condition_name))
 
 
 def main(args: argparse.Namespace) -> int:
@@ -34,8 +37,12 @@ def main(args: argparse.Namespace) -> int:
         raise SystemExit("tomato-edge synth: --count must be at least 1")
     if args.workers < 1:
         raise SystemExit("tomato-edge synth: --workers must be at least 1")
+    try:
+        options = condition(args.condition)
+    except ValueError as e:
+        raise SystemExit(f"tomato-edge synth: --condition: {e}") from None
     out = prepare(args.out)
-    work = partial(_one, out, args.seed)
+    work = partial(_one, out, args.seed, args.condition)
     labelled = 0
     with tqdm(total=args.count, desc="synth", unit="scene") as bar:
         if args.workers == 1:
@@ -57,6 +64,6 @@ def main(args: argparse.Namespace) -> int:
         pdir = out / "preview"
         pdir.mkdir(exist_ok=True)
         for i in range(min(args.preview, args.count)):
-            cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(render_scene(scene_seed(args.seed, i))))
+            cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(render_scene(scene_seed(args.seed, i), options)))
     print(f"wrote {args.count} scenes with {labelled} labelled stems to {out} (data.yaml inside)")
     return 0

@@ -1,0 +1,73 @@
+"""Held-out conditions: named scene profiles that the shipped models were never trained on.
+
+Each condition is the default scene (:class:`~edge.sim.scene.SceneOptions`) with one
+family of factors pushed outside what training saw, so a figure measured on it says
+how the path generalises to that change alone, scored apart from the rest:
+
+========================  ===============================================================
+``backlit``               facing the sun: plants in their own shadow, glowing glass, glare
+``hps_cast``              high-pressure sodium top light: an orange cast
+``led_cast``              red-blue LED interlighting: a magenta cast
+``film_background``       white floor film and whitewashed glass behind the row
+``thin_stems``            peduncles under 2 mm thick (radius 0.5 to 1 mm)
+``stem_colours``          peduncles from yellow-green to brown, not the vine's green
+``heavy_depth_loss``      every thin stem loses depth in stretches; occlusion bands, fattening
+``distractors``           petioles, knuckled pedicels, loose twine and clips near the trusses
+``randomised``            every randomisation factor at once (SceneOptions.randomised())
+========================  ===============================================================
+
+A model trained on :meth:`SceneOptions.randomised` scenes has seen all of these
+factors; to keep one held out, train with that factor switched off
+(``SceneOptions.randomised(colour_cast=None)``, say) and evaluate on its condition.
+"""
+
+from __future__ import annotations
+
+from edge.sim.scene import SceneOptions
+
+CONDITIONS: dict[str, SceneOptions] = {
+    "backlit": SceneOptions(light="backlit"),
+    "hps_cast": SceneOptions(colour_cast="hps"),
+    "led_cast": SceneOptions(colour_cast="led"),
+    "film_background": SceneOptions(background="film"),
+    "thin_stems": SceneOptions(stem_radius_mm=(0.5, 1.0)),
+    "stem_colours": SceneOptions(stem_colour="off_green"),
+    "heavy_depth_loss": SceneOptions(depth_thin_loss=1.0, depth_thin_patches=True, depth_stereo_occlusion=True,
+                                     depth_edge_fattening=True, depth_correlated_noise=True),
+    "distractors": SceneOptions(distractors=True),
+    "randomised": SceneOptions.randomised(),
+}
+
+
+def condition(name: str) -> SceneOptions:
+    """The scene options of condition ``name``; "default" is the default scene.
+
+    Raises
+    ------
+    ValueError
+        No such condition; the message lists them.
+
+    Examples
+    --------
+    >>> condition("hps_cast").colour_cast
+    'hps'
+    """
+    if name == "default":
+        return SceneOptions()
+    if name not in CONDITIONS:
+        raise ValueError(f"no condition {name!r}; known: default, {', '.join(CONDITIONS)}")
+    return CONDITIONS[name]
+
+
+def condition_names(requested: list[str] | None, *, all_: bool = False) -> list[str]:
+    """The conditions a command asked for: every one with ``all_``, else ``requested`` in order, once each.
+
+    Examples
+    --------
+    >>> condition_names(["backlit", "hps_cast", "backlit"])
+    ['backlit', 'hps_cast']
+    """
+    names = list(CONDITIONS) if all_ else list(dict.fromkeys(requested or []))
+    for n in names:
+        condition(n)
+    return names

@@ -1,0 +1,159 @@
+"""Domain randomisation of a scene's content: stems, distractors, textures, backgrounds, roll.
+
+Every function here acts on a scene that :func:`edge.sim.scene.render_scene` has
+already laid out, and draws from its own generator (seeded from the scene's seed
+apart from the layout's), so a randomised scene keeps the default scene's plants
+and the default scenes, with every factor off, keep their bytes. The ground truth
+stays exact: stems are restyled and the camera rolled in 3-D, before rendering,
+and the textures change colour only, never the object ids the truth is read from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import cv2
+import numpy as np
+
+from edge.sim import plants
+from edge.sim.photometry import bank_crop
+from edge.sim.render import Canvas
+
+#: Stem colours (BGR) from fresh green through yellow-green to an old, brown peduncle.
+STEM_PALETTE = np.array([[62.0, 128.0, 88.0], [60.0, 165.0, 150.0], [45.0, 85.0, 125.0]])
+#: Where on the palette each stem-colour choice may fall: 0 green, 0.5 yellow-green, 1 brown.
+STEM_COLOUR_RANGES = {"wide": (0.0, 1.0), "off_green": (0.45, 1.0)}
+BACKGROUNDS = ("film", "dense", "dark")
+#: Texture amplitude by object kind: (mottle, grain), as shares of the colour.
+TEXTURE = {"leaf": (0.30, 0.10), "tube": (0.12, 0.14), "stem": (0.12, 0.16), "thin": (0.05, 0.05),
+           "fruit": (0.06, 0.03), "background": (0.18, 0.06)}
+
+Items = list[tuple[float, str, object]]
+
+
+def stem_colour(rng: np.random.Generator, choice: str) -> tuple[float, float, float]:
+    """A stem colour from :data:`STEM_PALETTE`, at a random place in ``STEM_COLOUR_RANGES[choice]``."""
+    if choice not in STEM_COLOUR_RANGES:
+        raise ValueError(f"stem colour must be one of {sorted(STEM_COLOUR_RANGES)}, got {choice!r}")
+    lo, hi = STEM_COLOUR_RANGES[choice]
+    t = float(rng.uniform(lo, hi)) * 2.0
+    i = min(int(t), 1)
+    c = STEM_PALETTE[i] + (t - i) * (STEM_PALETTE[i + 1] - STEM_PALETTE[i])
+    return plants.jitter_colour(rng, c, 0.06)
+
+
+def restyle_trusses(items: Items, rng: np.random.Generator, *, colour: str | None,
+                    radius_mm: tuple[float, float] | None) -> Items:
+    """Give each truss (peduncle, rachis, pedicels) a new colour and each peduncle a new radius.
+
+    A truss's parts follow its peduncle in ``items``, so each takes the colour last
+    drawn for a peduncle.
+    """
+    out: Items = []
+    current = None
+    for key, kind, g in items:
+        if isinstance(g, plants.Tube) and g.kind == "peduncle":
+            current = stem_colour(rng, colour) if colour else g.bgr
+            r = float(rng.uniform(*radius_mm)) if radius_mm else g.radius_mm
+            g = replace(g, bgr=current, radius_mm=r)
+        elif isinstance(g, plants.Tube) and g.kind in ("rachis", "pedicel") and current is not None:
+            g = replace(g, bgr=current)
+        out.append((key, kind, g))
+    return out
+
+
+def _tube(kind: str, axis: np.ndarray, radius: float, bgr) -> tuple[float, str, plants.Tube]:
+    return (float(axis[:, 2].mean()), kind, plants.Tube(axis, radius, tuple(float(c) for c in bgr), "distractor"))
+
+
+def distractors(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Items:
+    """Things that look like peduncles: petioles, knuckled pedicels, loose twine, truss clips."""
+    out: Items = []
+    for _ in range(int(rng.integers(2, 7))):
+        start = np.array([rng.uniform(-0.6, 0.6) * z0_mm, rng.uniform(-0.8, 0.6) * half_h_mm,
+                          z0_mm + rng.uniform(-120, 60)])
+        ang = rng.uniform(np.deg2rad(20), np.deg2rad(160))
+        what = rng.choice(["petiole", "pedicel", "twine", "clip"], p=[0.4, 0.3, 0.15, 0.15])
+        if what == "petiole":   # a leaf stalk: green, a little thicker than a peduncle, curved
+            length = rng.uniform(40, 130)
+            end = start + length * np.array([np.cos(ang), np.sin(ang), rng.uniform(-0.3, 0.3)])
+            ctrl = 0.5 * (start + end) + rng.uniform(-0.2, 0.2, 3) * length
+            out.append(_tube("tube", plants.bezier(start, ctrl, end, 10), rng.uniform(1.2, 3.0),
+                             plants.jitter_colour(rng, plants.VINE_BGR, 0.15)))
+        elif what == "pedicel":   # a pedicel with its knuckle (abscission zone) half way
+            length = rng.uniform(20, 45)
+            mid = start + 0.5 * length * np.array([np.cos(ang), np.sin(ang), 0.0])
+            end = mid + 0.5 * length * np.array([np.cos(ang + 0.6), np.sin(ang + 0.6), 0.1])
+            col = stem_colour(rng, "wide")
+            r = rng.uniform(0.9, 1.6)
+            out.append(_tube("tube", np.stack([start, mid, end]), r, col))
+            out.append((float(mid[2]) - 0.5, "fruit", plants.Fruit(mid, float(r * 1.7), col)))
+        elif what == "twine":   # loose polypropylene twine
+            end = start + rng.uniform(60, 200) * np.array([np.cos(ang), np.sin(ang), 0.0])
+            out.append(_tube("thin", np.linspace(start, end, 5), rng.uniform(0.7, 1.2),
+                             plants.jitter_colour(rng, np.array([175.0, 205.0, 215.0]), 0.1)))
+        else:   # a plastic truss clip or support hook
+            end = start + rng.uniform(12, 25) * np.array([np.cos(ang), np.sin(ang), 0.0])
+            bgr = [(235, 235, 235), (60, 160, 70), (40, 200, 230), (200, 120, 40)][int(rng.integers(0, 4))]
+            out.append(_tube("tube", np.stack([start, end]), rng.uniform(2.5, 4.0), bgr))
+    return out
+
+
+def rolled(items: Items, angle_rad: float) -> Items:
+    """The items seen by a camera rolled by ``angle_rad`` about its optical axis."""
+    c, s = np.cos(angle_rad), np.sin(angle_rad)
+    rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    out: Items = []
+    for key, kind, g in items:
+        if isinstance(g, plants.Fruit):
+            g = replace(g, centre_mm=g.centre_mm @ rot.T)
+        elif isinstance(g, plants.Leaflet):
+            g = replace(g, poly_mm=g.poly_mm @ rot.T)
+        else:
+            g = replace(g, axis_mm=g.axis_mm @ rot.T)
+        out.append((key, kind, g))
+    return out
+
+
+def recolour_background(cv: Canvas, family: str, rng: np.random.Generator) -> None:
+    """Repaint the far background (drawn before any plant) as another greenhouse's, in place.
+
+    ``film``: white floor film and whitewashed glass, bright gaps and pale rows;
+    ``dense``: the rows behind close up into dark foliage; ``dark``: a night or
+    screened house, the background nearly black.
+    """
+    if family not in BACKGROUNDS:
+        raise ValueError(f"background must be one of {BACKGROUNDS}, got {family!r}")
+    h, w = cv.depth_mm.shape
+    gaps = cv.depth_mm == 0
+    if family == "film":
+        level = rng.uniform(215, 250)
+        cv.bgr[gaps] = np.uint8(level)
+        rows = np.linspace(0.75, 1.05, h, dtype=np.float32)[:, None, None]
+        cv.bgr[:] = np.clip(cv.bgr.astype(np.float32) * 0.6 + 0.4 * level * rows, 0, 255).astype(np.uint8)
+    elif family == "dense":
+        tone = cv2.resize(rng.random((18, 32)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+        leaf = np.array([30, 75, 40], np.float32) * rng.uniform(0.6, 1.1)
+        cv.bgr[gaps] = np.clip((0.5 + tone[gaps])[:, None] * leaf, 0, 255).astype(np.uint8)
+    else:
+        cv.bgr[:] = (cv.bgr.astype(np.float32) * rng.uniform(0.08, 0.25)).astype(np.uint8)
+
+
+def texture(cv: Canvas, kind_of_id: list[str], rng: np.random.Generator) -> None:
+    """Modulate every surface's flat colour with mottle and grain by its kind, in place.
+
+    Leaves get strong low-frequency mottling (veins, wilting, light through them),
+    stems and vines a fine grain (trichomes), fruit a faint blush; amplitudes are
+    :data:`TEXTURE`. Ids index ``kind_of_id`` (0 is the background).
+    """
+    h, w = cv.depth_mm.shape
+    lut_m = np.array([TEXTURE.get(k, (0.0, 0.0))[0] for k in kind_of_id], np.float32)
+    lut_g = np.array([TEXTURE.get(k, (0.0, 0.0))[1] for k in kind_of_id], np.float32)
+    ids = cv.ids
+    mottle = cv2.resize(rng.random((45, 80)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+    grain = bank_crop(rng, h, w, 1).astype(np.float32)
+    # factor = 1 + 2 m (mottle - 0.5) + g (grain - 128) / 32, with m and g by each pixel's kind.
+    factor = cv2.multiply(np.take(2.0 * lut_m, ids), mottle - np.float32(0.5))
+    factor += cv2.multiply(np.take(lut_g / 32.0, ids), grain - np.float32(128.0))
+    factor += np.float32(1.0)
+    cv.bgr[:] = cv2.multiply(cv.bgr, cv2.merge([factor, factor, factor]), dtype=cv2.CV_8U)

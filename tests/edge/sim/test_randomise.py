@@ -1,0 +1,128 @@
+"""Domain randomisation and held-out conditions: off by default, exact truth when on."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from edge.sim import d455
+from edge.sim.camera_model import project_points
+from edge.sim.conditions import CONDITIONS, condition, condition_names
+from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
+from edge.sim.scene import SceneOptions, render_scene
+
+RANDOMISATION_FIELDS = [f.name for f in dataclasses.fields(SceneOptions)][8:]
+
+
+def test_every_randomisation_factor_is_off_by_default():
+    d = SceneOptions()
+    assert not d.randomising
+    for name in RANDOMISATION_FIELDS:
+        assert getattr(d, name) in (False, None, 0.0), name
+
+
+def test_randomised_turns_every_factor_on_and_overrides_win():
+    r = SceneOptions.randomised()
+    assert r.randomising
+    off = [n for n in RANDOMISATION_FIELDS if getattr(r, n) in (False, None, 0.0)]
+    assert off == ["depth_thin_loss"]          # left to the heavy_depth_loss condition
+    assert SceneOptions.randomised(colour_cast=None).colour_cast is None
+
+
+@pytest.mark.parametrize("name", list(CONDITIONS))
+def test_condition_truth_is_exact(name):
+    # The same invariants as the default scenes: the truth point projects onto its
+    # pixel, lies on the box's centre line and on the visible mask.
+    n = 0
+    for seed in (3, 11):
+        sc = render_scene(seed, CONDITIONS[name])
+        assert sc.frame.bgr.shape == (720, 1280, 3) and sc.frame.depth_mm.dtype == np.uint16
+        for s in sc.labelled:
+            uv = project_points(np.array([s.pick_xyz_cam_mm]), sc.frame.intrinsics)[0]
+            assert np.allclose(uv, s.pick_uv_px, atol=0.25)
+            x1, y1, x2, y2 = s.box_xyxy_px
+            assert abs(s.pick_uv_px[1] - (y1 + y2 - 1) / 2) < 1e-6
+            r, c = int(round(s.pick_uv_px[1])), int(round(s.pick_uv_px[0]))
+            assert s.mask[r - 1:r + 2, c - 1:c + 2].any()
+            n += 1
+    assert n >= 2
+
+
+def test_randomised_scene_is_deterministic():
+    a, b = render_scene(5, SceneOptions.randomised()), render_scene(5, SceneOptions.randomised())
+    assert np.array_equal(a.frame.bgr, b.frame.bgr) and np.array_equal(a.frame.depth_mm, b.frame.depth_mm)
+    assert a.effects == b.effects
+
+
+@pytest.mark.parametrize(("name", "same_colour", "same_depth"), [
+    ("hps_cast", False, True),           # light only: plants, truth and depth as the default scene's
+    ("backlit", False, True),
+    ("film_background", False, True),
+    ("heavy_depth_loss", True, False),   # depth only: the colour image is the default one
+])
+def test_a_condition_changes_only_its_own_factor(name, same_colour, same_depth):
+    base, cond = render_scene(11), render_scene(11, CONDITIONS[name])
+    assert [s.box_xyxy_px for s in base.stems] == [s.box_xyxy_px for s in cond.stems]
+    assert np.array_equal(base.depth_true_mm, cond.depth_true_mm)
+    assert np.array_equal(base.frame.bgr, cond.frame.bgr) == same_colour
+    assert np.array_equal(base.frame.depth_mm, cond.frame.depth_mm) == same_depth
+
+
+def test_thin_stems_and_stem_colours_restyle_the_peduncles():
+    radii = [s.radius_mm for seed in range(4) for s in render_scene(seed, CONDITIONS["thin_stems"]).stems]
+    assert radii and all(0.5 <= r <= 1.0 for r in radii)
+    sc = render_scene(3, CONDITIONS["stem_colours"])
+    base = render_scene(3, SceneOptions(photometry=False))
+    off = render_scene(3, dataclasses.replace(CONDITIONS["stem_colours"], photometry=False))
+    s = base.labelled[0]
+    # Yellow-green to brown: more red than the green peduncle had, on the same pixels.
+    assert off.frame.bgr[s.mask][:, 2].mean() > base.frame.bgr[s.mask][:, 2].mean() + 15
+    assert sc.labelled
+
+
+def test_unknown_condition_names_the_known_ones():
+    with pytest.raises(ValueError, match="backlit"):
+        condition("moonlight")
+    assert condition_names(None, all_=True) == list(CONDITIONS)
+    assert condition("default") == SceneOptions()
+
+
+def test_stereo_occlusion_band_is_the_disparity_step():
+    t = np.full((3, 200), 1200.0, np.float32)
+    t[:, 150:] = 600.0
+    z = t.copy()
+    d455.stereo_occlusion(z, t, 640.0, 95.0)
+    step = 640.0 * 95.0 * (1 / 600 - 1 / 1200)
+    hidden = np.nonzero(z[1] == 0)[0]
+    assert abs(hidden.size - step) <= 1.5 and hidden.max() == 149
+    assert np.all(z[:, 150:] == 600.0)        # the near object itself keeps its depth
+
+
+def test_correlated_noise_grows_with_z_squared_and_is_smooth():
+    rng = np.random.default_rng(0)
+    near = np.full((240, 320), 500.0, np.float32)
+    far = np.full((240, 320), 1000.0, np.float32)
+    d455.correlated_noise(near, 1e-5, np.random.default_rng(1))
+    d455.correlated_noise(far, 1e-5, np.random.default_rng(1))
+    ratio = np.std(far - 1000.0) / np.std(near - 500.0)
+    assert 3.5 < ratio < 4.5
+    dn = near - 500.0
+    assert np.corrcoef(dn[:, :-1].ravel(), dn[:, 1:].ravel())[0, 1] > 0.8
+    assert rng is not None
+
+
+def test_thin_patches_lose_depth_in_stretches():
+    true = np.full((60, 60), 1500.0, np.float32)
+    true[:, 29:31] = 600.0
+    ids = np.zeros((60, 60), np.int32)
+    ids[:, 29:31] = 7
+    thin = [ThinStructure(7, (0, 60, 20, 40), np.full((60, 20), 1500.0, np.float32), 2.0)]
+    model = DepthModel(noise=False, flying_pixels=False, thin_patches=True, thin_loss_probability=1.0)
+    z = apply_depth_model(true, ids, thin, model, np.random.default_rng(2), np.random.default_rng(3))
+    lost = z[:, 29] != 600
+    assert 0 < lost.sum() < 60
+    # Stretches, not single pixels: far fewer runs than lost pixels.
+    runs = int(np.count_nonzero(np.diff(lost.astype(int)) == 1)) + int(lost[0])
+    assert runs < lost.sum() / 3
