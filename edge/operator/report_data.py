@@ -239,10 +239,13 @@ class Evaluation:
         self.status.update(r.status.value for r in results)
         if sample.labels_xyxy_px is not None:
             self._score_boxes(sample.labels_xyxy_px, dets)
-        notes = self._score_stems(sample, kept, results) if sample.stems is not None else []
-        if sample.stems is None and results:
-            notes = [(1.0, f"#{i}: no target: {r.status.value}") for i, r in enumerate(results)
-                     if r.status is not PickStatus.OK]
+        if sample.stems is not None:
+            notes = self._score_stems(sample, kept, results)
+        else:   # no picking truth: the boxes' misses where labels are known, and the path's refusals
+            notes = [] if sample.labels_xyxy_px is None else _box_notes(
+                match_labels(sample.labels_xyxy_px, kept), len(sample.labels_xyxy_px), kept)
+            notes += [(SEVERITY["no_target"], f"box #{i}: no target: {r.status.value}")
+                      for i, r in enumerate(results) if r.status is not PickStatus.OK]
         self._keep_if_worst(sample, results, notes)
 
     def _score_boxes(self, truth: np.ndarray, dets: Detections) -> None:
@@ -269,10 +272,9 @@ class Evaluation:
                 self.dz_mm.append(out.dz_mm)
             if out.kind != "ok":
                 notes.append((SEVERITY[out.kind], f"stem {i}: {out.note}"))
-        for j in sorted(set(range(len(kept))) - set(matched.values())):
-            self.outcomes["false_detection"] += 1
-            notes.append((SEVERITY["false_detection"], f"box #{j} ({kept.score[j]:.2f}): no labelled stem there"))
-        return notes
+        false = _box_notes(matched, 0, kept)
+        self.outcomes["false_detection"] += len(false)
+        return notes + false
 
     def _keep_if_worst(self, sample: Sample, results: list[PickResult], notes: list) -> None:
         severity = sum(s for s, _ in notes)
@@ -335,6 +337,14 @@ class Evaluation:
                 "depth_errors_mm": [round(v, 3) for v in self.dz_mm], "status_counts": dict(self.status),
                 "latency_ms": self.latency(), "per_frame_ms": {k: [round(v, 3) for v in vs] for k, vs in self.ms.items()},
                 "worst": [item for _, _, item in sorted(self._gallery, reverse=True)]}
+
+
+def _box_notes(matched: dict[int, int], n_labels: int, kept: Detections) -> list[tuple[float, str]]:
+    """Gallery notes: labels no box matched (of the first ``n_labels``), boxes on no label."""
+    notes = [(SEVERITY["not_detected"], f"stem {i}: not detected") for i in range(n_labels) if i not in matched]
+    notes += [(SEVERITY["false_detection"], f"box #{j} ({kept.score[j]:.2f}): no labelled stem there")
+              for j in sorted(set(range(len(kept))) - set(matched.values()))]
+    return notes
 
 
 def _share(x: int, d: int) -> float | None:

@@ -143,6 +143,22 @@ def test_a_synth_data_set_is_scored_from_its_labels_depth_and_truth(tmp_path, ca
     assert all(p["drawn"] > 0 for p in seen["plots"])
 
 
+def test_a_plain_yolo_data_set_gives_detection_figures_and_its_misses(tmp_path, capsys):
+    root = prepare(tmp_path / "ds")
+    write_scene(root, 0, base_seed=5)
+    shutil.rmtree(root / "depth")
+    shutil.rmtree(root / "gt")
+    label = root / "labels" / "train" / "scene_000000.txt"
+    # A label where there is no stem at all (the top-left corner): no box can find it.
+    label.write_text(label.read_text() + "0 0.010000 0.010000 0.010000 0.010000\n")
+    out = tmp_path / "out"
+    _run(capsys, "--data", str(root / "data.yaml"), "--split", "train", "--out", str(out))
+    f = json.loads((out / "report.json").read_text())
+    assert f["detection"]["labels"] >= 2 and f["picking"] is None
+    (worst,) = f["worst"]
+    assert any(n.endswith("not detected") for n in worst["notes"]), worst
+
+
 def test_a_recording_has_no_truth_and_says_so(tmp_path, capsys):
     rec = tmp_path / "row.db3"
     with SoftwareRecording(rec, D455, 30) as w:
