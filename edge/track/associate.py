@@ -110,7 +110,27 @@ def assign(m_xyz: Sequence[Point | None], m_box: Sequence[Box], t_xyz: Sequence[
     """
     if not m_box or not t_box:
         return []
-    cost = np.array([[pair_cost(mx, mb, tx, tb, gate_mm=gate_mm, iou_min=iou_min, iou_weight=iou_weight)
-                      for tx, tb in zip(t_xyz, t_box, strict=True)] for mx, mb in zip(m_xyz, m_box, strict=True)])
-    rows, cols = linear_sum_assignment(cost)
-    return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if cost[r, c] < REFUSED]
+    cost = [[pair_cost(mx, mb, tx, tb, gate_mm=gate_mm, iou_min=iou_min, iou_weight=iou_weight)
+             for tx, tb in zip(t_xyz, t_box, strict=True)] for mx, mb in zip(m_xyz, m_box, strict=True)]
+    pairs = _unambiguous(cost)
+    if pairs is not None:
+        return pairs
+    rows, cols = linear_sum_assignment(np.array(cost))
+    return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if cost[r][c] < REFUSED]
+
+
+def _unambiguous(cost: list[list[float]]) -> list[tuple[int, int]] | None:
+    """The allowed pairs, when no row or column has more than one: then they are the optimum.
+
+    The common frame (stems well apart, each near its own track) needs no solver.
+    """
+    pairs = []
+    used = set()
+    for r, row in enumerate(cost):
+        allowed = [c for c, v in enumerate(row) if v < REFUSED]
+        if len(allowed) > 1 or (allowed and allowed[0] in used):
+            return None
+        if allowed:
+            used.add(allowed[0])
+            pairs.append((r, allowed[0]))
+    return pairs

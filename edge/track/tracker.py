@@ -399,7 +399,7 @@ def rigid_rows(T_base_cam) -> list[list[float]] | None:
     >>> rigid_rows(np.diag([2.0, 1.0, 1.0, 1.0])) is None
     True
     """
-    m = np.asarray(T_base_cam, dtype=np.float64)
+    m = T_base_cam if isinstance(T_base_cam, np.ndarray) else np.asarray(T_base_cam, dtype=np.float64)
     if m.shape != (4, 4):
         return None
     rows = m.tolist()

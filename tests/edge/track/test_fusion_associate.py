@@ -124,3 +124,27 @@ def test_assign_prefers_the_global_optimum_to_a_greedy_one():
     t = [(-4.0, 0.0, 500.0), (20.0, 0.0, 500.0)]
     assert sorted(assign(m, [BOX] * 2, t, [BOX] * 2, **GATES)) == [(0, 1), (1, 0)]
     assert math.dist(m[0], t[1]) <= 25.0 and math.dist(m[1], t[0]) <= 25.0
+
+
+def test_assign_agrees_with_the_solver_on_random_scenes():
+    # The solver-free path for conflict-free frames must give what the solver gives.
+    from scipy.optimize import linear_sum_assignment
+
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        n_m, n_t = int(rng.integers(0, 5)), int(rng.integers(0, 5))
+        spread = float(rng.choice([30.0, 300.0]))       # crowded (conflicts) or far apart
+        m = [tuple(rng.normal(0.0, spread, 3) + (0, 0, 600)) if rng.random() > 0.2 else None for _ in range(n_m)]
+        t = [tuple(rng.normal(0.0, spread, 3) + (0, 0, 600)) for _ in range(n_t)]
+        mb = [(float(x), 0.0, float(x) + 20.0, 60.0) for x in rng.uniform(0, 100, n_m)]
+        tb = [(float(x), 0.0, float(x) + 20.0, 60.0) for x in rng.uniform(0, 100, n_t)]
+        got = assign(m, mb, t, tb, **GATES)
+        if not n_m or not n_t:
+            assert got == []
+            continue
+        cost = np.array([[pair_cost(a, ab, b, bb, **GATES) for b, bb in zip(t, tb, strict=True)]
+                         for a, ab in zip(m, mb, strict=True)])
+        rows, cols = linear_sum_assignment(cost)
+        ref = [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if cost[r, c] < REFUSED]
+        assert len(got) == len(ref)
+        assert sum(cost[r, c] for r, c in got) == pytest.approx(sum(cost[r, c] for r, c in ref))
