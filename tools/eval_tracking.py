@@ -68,8 +68,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def tracking_config(config, overrides: list[str]):
     """The tracking section of ``config`` (defaults where it has none) with ``overrides`` applied."""
+    import pydantic
     import yaml
 
+    from edge.errors import ConfigError
     from edge.track import TrackingConfig
 
     base = getattr(config, "tracking", None) or TrackingConfig()
@@ -77,9 +79,12 @@ def tracking_config(config, overrides: list[str]):
     for item in overrides:
         key, sep, value = item.partition("=")
         if not sep:
-            raise SystemExit(f"--set wants KEY=VALUE, got {item!r}")
+            raise ConfigError(f"--set wants KEY=VALUE, got {item!r}")
         data[key.strip()] = yaml.safe_load(value)
-    return TrackingConfig(**data)
+    try:
+        return TrackingConfig(**data)
+    except pydantic.ValidationError as e:
+        raise ConfigError(f"tracking override refused: {e}") from None
 
 
 def travel(T_cfg: np.ndarray, offset_mm: float) -> np.ndarray:

@@ -101,6 +101,14 @@ def test_eval_tracking_command(capsys):
     assert "eval tracking" in cap.err
 
 
+def test_eval_tracking_bad_override_is_a_config_error(capsys):
+    from edge.cli import main
+
+    assert main(["eval", "tracking", "--count", "1", "--no-progress", "--set", "min_confirmations=0"]) == 78
+    assert main(["eval", "tracking", "--count", "1", "--no-progress", "--set", "gate"]) == 78
+    assert "min_confirmations" in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("argv", [["--count", "0"], ["--frames", "0"], ["--approach-mm-per-frame", "60"]])
 def test_eval_tracking_refuses_bad_arguments(argv, capsys):
     from edge.cli import main
