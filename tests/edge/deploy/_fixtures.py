@@ -69,7 +69,9 @@ def slow_onnx(src: Path, folder: Path, name: str = "stem_slow", *, convs: int = 
               helper.make_node("Add", [image, "slow_nothing"], ["slow_image"])]
     for node in graph.node:
         node.input[:] = ["slow_image" if n == image else n for n in node.input]
-    graph.node[:0] = nodes
+    original = list(graph.node)
+    del graph.node[:]
+    graph.node.extend([*nodes, *original])
     graph.initializer.extend([*inits, zero])
     folder.mkdir(parents=True, exist_ok=True)
     dst = folder / f"{name}.onnx"
