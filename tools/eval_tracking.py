@@ -24,7 +24,8 @@ all stems. ``*_no_valid_depth`` is the share of stems that reached the depth ste
 Id metrics over every frame: the truth identity of a stem within a sequence is
 found by matching its true base-frame point to the sequence's stems; an id switch
 is a stem's track id changing from its previous one, a fragment each track id of a
-stem beyond its first; both per 100 stem-frames (labelled stems over frames).
+stem beyond its first, a merge each true stem of a track beyond its first; all per
+100 stem-frames (labelled stems over frames).
 Sequences are a gap of more than ``tracking.max_age_s`` apart in capture time, so
 one tracker runs over all of them. ``tracker_ms_p50`` is the median CPU time
 (``time.process_time``) of one ``update`` of the posed tracker. The last stdout
@@ -95,6 +96,7 @@ def travel(T_cfg: np.ndarray, offset_mm: float) -> np.ndarray:
 
 
 def apply(T: np.ndarray, xyz) -> np.ndarray:
+    """The point ``xyz`` moved by the 4x4 transform ``T``."""
     return T[:3, :3] @ np.asarray(xyz, dtype=np.float64) + T[:3, 3]
 
 
@@ -148,9 +150,15 @@ class IdLog:
     def summary(self, prefix: str) -> dict:
         switches = sum(sum(a != b for a, b in zip(v[:-1], v[1:], strict=True)) for v in self.ids.values())
         fragments = sum(len(set(v)) - 1 for v in self.ids.values())
+        stems_of: dict = defaultdict(set)
+        for g, v in self.ids.items():
+            for tid in v:
+                stems_of[tid].add(g)
+        merges = sum(len(g) - 1 for g in stems_of.values())
         per = 100.0 / self.stem_frames if self.stem_frames else 0.0
         return {f"{prefix}id_switches_per_100": round(switches * per, 3),
-                f"{prefix}fragmented_per_100": round(fragments * per, 3)}
+                f"{prefix}fragmented_per_100": round(fragments * per, 3),
+                f"{prefix}merged_per_100": round(merges * per, 3)}
 
 
 def match_truth(known: list[np.ndarray], points: list[np.ndarray]) -> list[int]:
@@ -178,6 +186,7 @@ class _Variant:
         self.tally, self.idlog = Tally(), IdLog()
         self.last_track: dict = {}
         self.targets: dict = {}
+        self.by_result: dict = {}
 
     def update(self, seq: int, t_s: float, results, T_k) -> float:
         # CPU time, not wall time: on a shared machine the wall clock also counts other processes.

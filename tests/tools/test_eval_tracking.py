@@ -72,9 +72,9 @@ def test_id_log_counts_switches_and_fragments_per_100_stem_frames():
     log = IdLog(stem_frames=10)
     for tid in (1, 1, 2, 1, 1):        # away and back: two switches, one extra id
         log.add("a", tid)
-    for tid in (3, 3, None, 3, 3):     # a frame without a track is neither
+    for tid in (3, 3, None, 3, 2):     # a frame without a track is neither; track 2 then takes a second stem
         log.add("b", tid)
-    assert log.summary("") == {"id_switches_per_100": 20.0, "fragmented_per_100": 10.0}
+    assert log.summary("") == {"id_switches_per_100": 30.0, "fragmented_per_100": 20.0, "merged_per_100": 10.0}
 
 
 def test_truth_identity_follows_a_stem_and_opens_new_ones():
