@@ -7,8 +7,11 @@ the artefact's sha256 agrees with it. Cards live beside the artefact as
 Every field the runtime reads (input size, classes, padding, strides, ...) is
 covered by a second hash, ``fields_sha256``, that :func:`write_card` stamps and
 :func:`load_card` checks, so a card edited by hand is refused instead of changing
-what the detector does. The descriptive fields (:data:`DESCRIPTIVE_FIELDS`) stay
-free to edit.
+what the detector does. The descriptive fields (a card class's
+``DESCRIPTIVE_FIELDS``) stay free to edit. The seal knows nothing of the detector
+beyond that class attribute: the picking path's learned models
+(:mod:`edge.picking.learned`) seal their cards with the same :func:`write_card` and
+:func:`check_seal`.
 """
 
 from __future__ import annotations
@@ -18,19 +21,28 @@ import json
 import logging
 import math
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from edge.artefacts import CARD_SUFFIX, artefact_files, card_path, sha256_of
 from edge.errors import ModelConfigError, ModelError, short_repr, validation_summary
 
 logger = logging.getLogger(__name__)
 
-CARD_SUFFIX = ".card.json"
+__all__ = ["CARD_SUFFIX", "DESCRIPTIVE_FIELDS", "SEALED_FIELDS", "ModelCard", "artefact_files", "card_path",
+           "check_card_against_config", "check_card_against_io", "check_seal", "expected_anchors",
+           "fields_sha256", "load_card", "make_card", "sealed_fields", "sha256_of", "write_card"]
 
 
 class ModelCard(BaseModel):
+    """The detector's card, beside its artefact as ``<artefact>.card.json``."""
+
     model_config = ConfigDict(extra="forbid", protected_namespaces=())
+
+    #: Fields the runtime never reads; editing them by hand is allowed.
+    DESCRIPTIVE_FIELDS: ClassVar[frozenset[str]] = frozenset(
+        {"name", "arch", "training_data", "training_command", "metrics", "notes"})
 
     name: str = Field(description="Model name, e.g. fastmlca-n.")
     arch: str = Field(description="Architecture the weights belong to.")
@@ -55,50 +67,75 @@ class ModelCard(BaseModel):
                                                "sha256 included) as canonical JSON; stamped by write_card.")
 
 
-#: Fields the runtime never reads; editing them by hand is allowed.
-DESCRIPTIVE_FIELDS = frozenset({"name", "arch", "training_data", "training_command", "metrics", "notes"})
-#: Fields under ``fields_sha256``: all the others.
-SEALED_FIELDS = tuple(f for f in ModelCard.model_fields if f not in DESCRIPTIVE_FIELDS | {"fields_sha256"})
+def sealed_fields(card_model: type[BaseModel]) -> tuple[str, ...]:
+    """The fields of a card class under its ``fields_sha256``: all but its ``DESCRIPTIVE_FIELDS``.
+
+    Parameters
+    ----------
+    card_model : type
+        A pydantic card class with a ``fields_sha256`` field and a
+        ``DESCRIPTIVE_FIELDS`` class attribute.
+
+    Returns
+    -------
+    tuple of str
+        In the class's field order; ``fields_sha256`` itself is never among them.
+    """
+    free = card_model.DESCRIPTIVE_FIELDS | {"fields_sha256"}
+    return tuple(f for f in card_model.model_fields if f not in free)
 
 
-def fields_sha256(card: ModelCard) -> str:
-    """sha256 of the card's :data:`SEALED_FIELDS` as canonical JSON (sorted keys, no spaces)."""
-    sealed = card.model_dump(include=set(SEALED_FIELDS))
+#: The detector card's descriptive fields, free to edit.
+DESCRIPTIVE_FIELDS = ModelCard.DESCRIPTIVE_FIELDS
+#: Fields under the detector card's ``fields_sha256``: all the others.
+SEALED_FIELDS = sealed_fields(ModelCard)
+
+
+def fields_sha256(card: BaseModel) -> str:
+    """sha256 of the card's :func:`sealed_fields` as canonical JSON (sorted keys, no spaces)."""
+    sealed = card.model_dump(include=set(sealed_fields(type(card))))
     text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(text.encode("ascii")).hexdigest()
 
 
-def artefact_files(path: Path) -> list[Path]:
-    """The files whose bytes the card's hash covers."""
-    if path.suffix == ".xml":
-        return [path, path.with_suffix(".bin")]
-    return [path]
+def write_card(artefact: str | Path, card: BaseModel) -> Path:
+    """Write ``card`` beside ``artefact``, stamped with its :func:`fields_sha256`; the card's path.
 
-
-def sha256_of(path: str | Path) -> str:
-    path = Path(path)
-    h = hashlib.sha256()
-    for f in artefact_files(path):
-        try:
-            with open(f, "rb") as fh:
-                for chunk in iter(lambda: fh.read(1 << 20), b""):
-                    h.update(chunk)
-        except OSError as e:
-            raise ModelConfigError(f"cannot read model file {f}: {e.strerror}") from None
-    return h.hexdigest()
-
-
-def card_path(artefact: str | Path) -> Path:
-    artefact = Path(artefact)
-    return artefact.with_name(artefact.stem + CARD_SUFFIX)
-
-
-def write_card(artefact: str | Path, card: ModelCard) -> Path:
-    """Write ``card`` beside ``artefact``, stamped with its :func:`fields_sha256`."""
+    ``card`` is a :class:`ModelCard` or any card class :func:`sealed_fields` accepts.
+    """
     path = card_path(artefact)
     sealed = card.model_copy(update={"fields_sha256": fields_sha256(card)})
     path.write_text(json.dumps(sealed.model_dump(), indent=2) + "\n", encoding="utf-8")
     return path
+
+
+def check_seal(card: BaseModel, cpath: Path, *, what: str, again: str) -> None:
+    """Refuse a card whose sealed fields are not the ones :func:`write_card` stamped.
+
+    Parameters
+    ----------
+    card : BaseModel
+        A card read from ``cpath``.
+    cpath : path
+        The card file, named in the error.
+    what : str
+        What the card describes ("model", "stem map", ...), first word of the error.
+    again : str
+        How to write the card again, the end of the error.
+
+    Raises
+    ------
+    ModelConfigError
+        The card has no ``fields_sha256``, or a sealed field was edited after it
+        was written.
+    """
+    if not card.fields_sha256:
+        raise ModelConfigError(f"{what} card {cpath} has no fields_sha256 (written before the fields the "
+                               f"runtime reads were sealed); {again}")
+    if card.fields_sha256 != fields_sha256(card):
+        raise ModelConfigError(f"{what} card {cpath} was edited after it was written: its fields_sha256 does "
+                               f"not cover the values of {', '.join(sealed_fields(type(card)))} as they are "
+                               f"now; {again}")
 
 
 def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:
@@ -131,18 +168,9 @@ def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:
         if actual != card.sha256:
             raise ModelConfigError(f"model file {artefact} does not match its card: sha256 {actual[:12]}... "
                                    f"!= card {card.sha256[:12]}... (corrupt, truncated or replaced)")
-        _check_seal(card, cpath)
+        check_seal(card, cpath, what="model", again="write it again with the command that made the artefact "
+                                                   "(tomato-edge model export / quantise)")
     return card
-
-
-def _check_seal(card: ModelCard, cpath: Path) -> None:
-    again = "write it again with the command that made the artefact (tomato-edge model export / quantise)"
-    if not card.fields_sha256:
-        raise ModelConfigError(f"model card {cpath} has no fields_sha256 (written before the fields the "
-                               f"runtime reads were sealed); {again}")
-    if card.fields_sha256 != fields_sha256(card):
-        raise ModelConfigError(f"model card {cpath} was edited after it was written: its fields_sha256 does "
-                               f"not cover the values of {', '.join(SEALED_FIELDS)} as they are now; {again}")
 
 
 def _read_card(cpath: Path) -> ModelCard:

@@ -1,21 +1,21 @@
-"""Where the shipped default models live.
+"""Where the detector's shipped default models live.
 
 They ship in the repository's ``models/`` folder, installed as the package
-``tomato_edge_models`` (a generic name like ``models`` must not land in
-site-packages as it is). Each backend names its default file per precision.
+``tomato_edge_models`` (:func:`edge.artefacts.shipped_models_dir`). Each backend
+names its default file per precision.
 """
 
 from __future__ import annotations
 
-import importlib.resources
 import logging
 from pathlib import Path
 
+from edge.artefacts import shipped_artefact, shipped_models_dir
 from edge.errors import ModelConfigError
 
 logger = logging.getLogger(__name__)
 
-SHIPPED_PACKAGE = "tomato_edge_models"
+__all__ = ["resolve_model_path", "shipped_model_path", "shipped_models_dir"]
 
 _HOW_TO_MAKE = (
     "train and export one (pip install \"tomato-edge[train]\"; tomato-edge model train; "
@@ -23,34 +23,15 @@ _HOW_TO_MAKE = (
     "or set detector.model_path to an exported .onnx or .xml")
 
 
-def shipped_models_dir() -> Path:
-    """The folder of the installed ``tomato_edge_models`` package.
-
-    Raises
-    ------
-    ModelConfigError
-        The package is not installed.
-    """
-    try:
-        root = importlib.resources.files(SHIPPED_PACKAGE)
-    except ModuleNotFoundError:
-        raise ModelConfigError(f"the shipped models package {SHIPPED_PACKAGE!r} is not installed "
-                         f"(install tomato-edge from a checkout, or set detector.model_path)") from None
-    return Path(str(root))
-
-
 def shipped_model_path(filename: str) -> Path:
-    """Path of the shipped artefact ``filename``, which must exist.
+    """Path of the shipped detector artefact ``filename``, which must exist.
 
     Raises
     ------
     ModelConfigError
         The file is not there; the message says how to make one.
     """
-    path = shipped_models_dir() / filename
-    if not path.is_file():
-        raise ModelConfigError(f"no shipped model {filename} in {path.parent}: {_HOW_TO_MAKE}")
-    return path
+    return shipped_artefact(filename, how_to_make=_HOW_TO_MAKE)
 
 
 def resolve_model_path(config, default_models: dict[str, str]) -> Path:

@@ -19,7 +19,7 @@ from edge.detect.preprocess import InputWriter, LetterboxGeometry
 from edge.detect.protocol import InferenceEngine
 from edge.detect.settings import DetectorConfig
 from edge.detect.shipped import resolve_model_path
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError
 from edge.types import Detections
 
 logger = logging.getLogger(__name__)
@@ -119,15 +119,19 @@ def open_yolo_detector(config: DetectorConfig, open_engine: EngineOpener,
 
     Raises
     ------
+    ModelConfigError
+        Missing artefact or card; hash mismatch or an edited card; a card whose
+        precision, input size or classes are not the config's.
     ModelError
-        Missing artefact or card; hash, input size, classes or layout mismatch;
-        corrupt file; runtime failure.
+        A normalisation this code does not implement; layout mismatch; corrupt
+        file; runtime failure.
     """
     path = resolve_model_path(config, default_models)
     card = load_card(path)
     if config.model_path is None and card.precision != config.precision:
-        raise ModelError(f"shipped model {path.name} has a {card.precision} card but "
-                         f"detector.precision is {config.precision}")
+        # The file was picked by detector.precision, so the config is what to fix.
+        raise ModelConfigError(f"shipped model {path.name} has a {card.precision} card but "
+                               f"detector.precision is {config.precision}")
     if card.normalisation != _SUPPORTED_NORMALISATION:
         raise ModelError(f"model card of {path} asks for normalisation {card.normalisation!r}; "
                          f"only {_SUPPORTED_NORMALISATION!r} is implemented")

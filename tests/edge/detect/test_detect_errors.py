@@ -9,11 +9,12 @@ import sys
 import numpy as np
 import pytest
 
+from edge import artefacts
 from edge.detect import DetectorConfig, build_detector
 from edge.detect import shipped as shipped_mod
 from edge.detect.card import card_path, load_card, make_card, write_card
 from edge.detect.yolo import YoloDetector
-from edge.errors import ModelConfigError, ModelError
+from edge.errors import ModelConfigError, ModelError, exit_status_of
 
 # --- helpers -----------------------------------------------------------------------------
 
@@ -218,21 +219,32 @@ def test_missing_openvino_device(tiny_model):
 ])
 def test_shipped_default_missing_says_how_to_make_one(monkeypatch, tmp_path, backend, precision, name):
     pytest.importorskip(backend)
-    monkeypatch.setattr(shipped_mod, "shipped_models_dir", lambda: tmp_path)
+    monkeypatch.setattr(artefacts, "shipped_models_dir", lambda: tmp_path)
     with pytest.raises(ModelError, match=f"no shipped model {name} .*tomato-edge model export"):
         build_detector(DetectorConfig(backend=backend, precision=precision))
 
 
 def test_shipped_default_is_found_and_its_precision_checked(monkeypatch, tmp_path, tiny_model):
-    monkeypatch.setattr(shipped_mod, "shipped_models_dir", lambda: tmp_path)
+    monkeypatch.setattr(artefacts, "shipped_models_dir", lambda: tmp_path)
     shutil.copy(tiny_model.onnx, tmp_path / "stem_fastmlca_n_fp32.onnx")
     shutil.copy(card_path(tiny_model.onnx), tmp_path / "stem_fastmlca_n_fp32.card.json")
     det = build_detector(DetectorConfig(backend="onnxruntime", precision="fp32", threads=1))
     assert det.source.endswith("stem_fastmlca_n_fp32.onnx")
     shutil.copy(tmp_path / "stem_fastmlca_n_fp32.onnx", tmp_path / "stem_fastmlca_n_int8.onnx")
     shutil.copy(tmp_path / "stem_fastmlca_n_fp32.card.json", tmp_path / "stem_fastmlca_n_int8.card.json")
-    with pytest.raises(ModelError, match="has a fp32 card but detector.precision is int8"):
+    # It names detector.precision, the setting to fix: a config error, exit 78.
+    with pytest.raises(ModelConfigError, match="has a fp32 card but detector.precision is int8") as err:
         build_detector(DetectorConfig(backend="onnxruntime", precision="int8", threads=1))
+    assert exit_status_of(err.value) == 78
+
+
+def test_the_detector_finds_and_hashes_artefacts_with_the_shared_functions():
+    # One definition each, in edge.artefacts: the detector and the picking models agree.
+    from edge.detect import card
+
+    for name in ("CARD_SUFFIX", "artefact_files", "sha256_of", "card_path"):
+        assert getattr(card, name) is getattr(artefacts, name), name
+    assert shipped_mod.shipped_models_dir is artefacts.shipped_models_dir
 
 
 def test_shipped_models_dir_is_the_models_package():
