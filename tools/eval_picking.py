@@ -16,6 +16,14 @@ Metrics (over the labelled stems unless said otherwise):
 * ``secondary_used``: share of the stems given a depth where D1 was chosen;
 * ``status_counts``: how many stems ended in each status (the no-target reasons).
 
+Held-out conditions (``--condition NAME``, repeatable, or ``--conditions all``; the
+names are :data:`edge.sim.conditions.CONDITIONS`, plus ``default``) score the same
+count of stems on each condition's scenes apart, from the same seed; ``--variant
+"LABEL: KEY=VALUE ..."`` (repeatable) adds another setting of the path, e.g.
+``"kmeans: stem_map=null"``, run on every condition beside the configured one. The
+JSON then carries ``conditions``, one row per (variant, condition) with the
+metrics above; its top-level figures are those of the first row.
+
 ``--per-stem FILE`` adds one JSON line per stem (its scene seed, box, truth, status,
 point, 3-D error, D and D1, the clustering's k), the place to start when a figure
 moves: every stem can be re-rendered from its ``scene_seed``.
@@ -56,6 +64,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--box-jitter", type=float, default=0.0,
                         help="move each edge of the true boxes by up to this share of the box's size, at random, "
                              "as a detector's boxes would differ (default 0: the true boxes)")
+    parser.add_argument("--condition", action="append", default=[], metavar="NAME",
+                        help="score the stems of this held-out condition apart (repeatable; 'default' is the "
+                             "default scenes; names: edge.sim.conditions)")
+    parser.add_argument("--conditions", choices=["all"], default=None,
+                        help="'all': the default scenes and every held-out condition")
+    parser.add_argument("--variant", action="append", default=[], metavar="'LABEL: KEY=VALUE ...'",
+                        help="with conditions: also run the path with these picking overrides on top of the "
+                             "configuration, e.g. 'kmeans: stem_map=null' (repeatable)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     parser.add_argument("--per-stem", metavar="FILE", default=None,
                         help="also write one JSON line per stem (truth, result, errors, debug) to FILE, "
@@ -238,6 +254,8 @@ def main(args) -> int:
     if not 0.0 <= args.box_jitter <= 0.5:
         print(f"tomato-edge eval picking: --box-jitter must be in [0, 0.5], got {args.box_jitter}", file=sys.stderr)
         return 64
+    if args.condition or args.conditions:
+        return _main_conditions(args)
     config = build_config(args)
     options = scene_options(args)
     t0 = time.perf_counter()
@@ -251,5 +269,99 @@ def main(args) -> int:
         for key in ("n_stems", "pick_success", "depth_within_2_5mm", "depth_abs_err_mm_median",
                     "depth_abs_err_mm_p95", "secondary_used", "status_counts"):
             print(f"{key}: {out[key]}")
+    print(json.dumps(out, sort_keys=True))
+    return 0
+
+
+#: The figures a per-condition row keeps.
+CONDITION_KEYS = ("n_stems", "pick_success", "point_on_mask", "point_within_10mm", "picked",
+                  "depth_within_2_5mm", "depth_abs_err_mm_median", "depth_abs_err_mm_p95", "secondary_used",
+                  "status_counts", "rules")
+
+
+def parse_variant(text: str) -> tuple[str, list[str]]:
+    """``"LABEL: KEY=VALUE KEY=VALUE"`` -> ``(LABEL, ["KEY=VALUE", ...])``.
+
+    Examples
+    --------
+    >>> parse_variant("kmeans: stem_map=null d1_statistic=mean")
+    ('kmeans', ['stem_map=null', 'd1_statistic=mean'])
+    """
+    label, sep, rest = text.partition(":")
+    sets = rest.split()
+    if not sep or not label.strip() or not sets or any("=" not in x for x in sets):
+        raise SystemExit(f"--variant wants 'LABEL: KEY=VALUE ...', got {text!r}")
+    return label.strip(), sets
+
+
+def condition_options(name: str, args):
+    """A condition's scene options, with the command's --no-* depth switches on top."""
+    from dataclasses import replace
+
+    from edge.sim.conditions import condition
+
+    base = condition(name)
+    return replace(base, depth_noise=base.depth_noise and not getattr(args, "no_depth_noise", False),
+                   depth_holes_thin=base.depth_holes_thin and not getattr(args, "no_holes", False),
+                   flying_pixels=base.flying_pixels and not getattr(args, "no_flying", False))
+
+
+def evaluate_conditions(names: list[str], variants: list[tuple[str, object]], count: int, seed: int, args,
+                        *, progress: bool = False) -> list[dict]:
+    """One row per (variant, condition): the condition's stems scored with the variant's config."""
+    rows = []
+    for label, config in variants:
+        for name in names:
+            res = evaluate(count, seed, config, condition_options(name, args), progress=progress,
+                           box_jitter=args.box_jitter)
+            row = {"variant": label, "condition": name, "segmenter": _segmenter(config.picking)}
+            row.update({k: res[k] for k in CONDITION_KEYS})
+            rows.append(row)
+    return rows
+
+
+def _segmenter(picking) -> str:
+    if picking.stem_map is not None:
+        return "stem map"
+    return "K-means, ranker" if picking.stem_ranker is not None else "K-means, shape score"
+
+
+def condition_table(rows: list[dict]) -> str:
+    """The rows as a plain-text table, one line per (variant, condition)."""
+    head = f"{'variant':<14} {'condition':<18} {'stems':>5} {'success':>8} {'on stem':>8} {'dz<=2.5':>8} {'dz p95':>8}"
+    lines = [head]
+    for r in rows:
+        p95 = r["depth_abs_err_mm_p95"]
+        lines.append(f"{r['variant']:<14} {r['condition']:<18} {r['n_stems']:>5} {r['pick_success']:>8.4f} "
+                     f"{r['point_on_mask']:>8.4f} {r['depth_within_2_5mm']:>8.4f} "
+                     f"{'' if p95 is None else round(p95, 2):>8}")
+    return "\n".join(lines)
+
+
+def _main_conditions(args) -> int:
+    from edge.sim.conditions import condition_names
+
+    try:
+        names = (["default"] if args.conditions else []) + condition_names(args.condition,
+                                                                            all_=bool(args.conditions))
+        names = list(dict.fromkeys(names))
+    except ValueError as e:
+        print(f"tomato-edge eval picking: --condition: {e}", file=sys.stderr)
+        return 64
+    config = build_config(args)
+    variants = [("config", config)]
+    for text in args.variant:
+        label, sets = parse_variant(text)
+        extra = argparse.Namespace(**{**vars(args), "set": list(args.set) + sets})
+        variants.append((label, build_config(extra)))
+    t0 = time.perf_counter()
+    rows = evaluate_conditions(names, variants, args.count, args.seed, args, progress=not args.no_progress)
+    out = {k: rows[0][k] for k in CONDITION_KEYS}
+    out.update(seed=args.seed, box_jitter=args.box_jitter, count_per_condition=args.count,
+               config={k: v for k, v in config.picking.model_dump().items() if k != "debug_dir"},
+               variants={label: sets for label, sets in (parse_variant(t) for t in args.variant)},
+               conditions=rows, wall_s=round(time.perf_counter() - t0, 1))
+    if not args.json:
+        print(condition_table(rows))
     print(json.dumps(out, sort_keys=True))
     return 0

@@ -29,10 +29,14 @@ from edge.picking.point import principal_axis
 logger = logging.getLogger(__name__)
 
 K_RULES = frozenset({"mean", "max"})
-D1_STATISTICS = frozenset({"mean", "median", "surface"})
+D1_STATISTICS = frozenset({"mean", "median", "surface", "along_stem"})
 #: Depths near the point that must agree with D (the point's own among them) for D to
 #: be kept against a D1 that none of them agrees with (see secondary_extraction).
 MIN_SUPPORT_PX = 3
+#: Stem depths near the point that D1 needs to be trusted, with point_depth's trust_px.
+MIN_TRUSTED = 3
+#: How a result with too little of the stem's own depth says so (PickResult.reason).
+TOO_THIN = "stem depth too thin to trust"
 
 
 @dataclass(frozen=True)
@@ -156,12 +160,86 @@ def surface_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0, i
     return float(min(max(a, zs.min()), zs.max()))
 
 
+def along_stem_depth(z_mm: np.ndarray, s_px: np.ndarray, *, trim_mm: float = 2.0,
+                     bandwidth_px: float = 12.0, iterations: int = 4) -> tuple[float, np.ndarray]:
+    """Depth of the stem's surface at ``s = 0`` from a local fit of the depths along its length.
+
+    Parameters
+    ----------
+    z_mm : (n,) float
+        Valid depths of stem pixels, n >= 1.
+    s_px : (n,) float
+        Each pixel's position along the stem relative to the picking point, in pixels.
+    trim_mm : float
+        Depths more than this behind the fit, or more than three times this in front
+        of it, are dropped as not the stem's.
+    bandwidth_px : float
+        Standard deviation of the Gaussian weight along the stem: depths near the
+        point count most, so a stem that curves in depth is followed where it matters.
+    iterations : int
+        Rounds of the local fit after :func:`surface_depth`'s global one.
+
+    Returns
+    -------
+    depth : float
+        The local line's depth at ``s = 0``.
+    kept : (n,) bool
+        The depths the final fit kept (the stem's own, as far as the fit can tell).
+
+    Notes
+    -----
+    :func:`surface_depth` fits one line to the whole piece; a peduncle leaning 30 mm
+    in depth over its length and curving is not one line, and where the point's own
+    depth is a hole the global line's error at the point is the whole story. Here the
+    global, behind-trimmed line only starts a weighted local line (weights
+    ``exp(-s^2 / 2 bw^2)``), refitted while trimming what lies behind it (see-through,
+    holes filled by the background) and, more loosely, what lies in front (a nearer
+    leaf or vine fattened into the stem's pixels). The result is clipped to the range
+    of the depths kept, so it never extrapolates past the stem's own depths.
+
+    Examples
+    --------
+    >>> s = np.arange(-20.0, 21.0)
+    >>> z = 600.0 + 0.02 * s * s                 # a stem curving away in depth
+    >>> z[::3] += 90.0                           # the background read through
+    >>> d, kept = along_stem_depth(z, s)
+    >>> round(d, 1), round(surface_depth(z, s), 1), bool(kept[::3].any())
+    (600.8, 601.2, False)
+    """
+    z = np.asarray(z_mm, dtype=np.float64)
+    s = np.asarray(s_px, dtype=np.float64)
+    a = surface_depth(z, s, trim_mm=trim_mm)
+    w = np.exp(-0.5 * (s / bandwidth_px) ** 2)
+    keep = (z - a <= 4.0 * trim_mm + 0.05 * np.abs(s)) & (a - z <= 12.0 * trim_mm)
+    at_point = a
+    for _ in range(iterations):
+        if not keep.any():
+            break
+        wk, sk, zk = w[keep], s[keep], z[keep]
+        sw = wk.sum()
+        sm = float(wk @ sk) / sw
+        var = float(wk @ (sk - sm) ** 2) / sw
+        zm = float(wk @ zk) / sw
+        b = float(wk @ ((sk - sm) * (zk - zm))) / sw / var if var > 1.0 else 0.0
+        at_point = zm - b * sm
+        pred = zm + b * (s - sm)
+        new = (z - pred <= trim_mm) & (pred - z <= 3.0 * trim_mm)
+        if new.sum() < 2 or np.array_equal(new, keep):
+            break
+        keep = new
+    if not keep.any():
+        return a, keep
+    zs = z[keep]
+    return float(min(max(at_point, zs.min()), zs.max())), keep
+
+
 def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndarray | None = None,
                 trim_mm: float = 2.0) -> float | None:
     """D1 from the valid depths under the eroded mask; None when there are none.
 
-    ``statistic`` is "mean" (the paper), "median", or "surface" (:func:`surface_depth`,
-    which needs ``s_px``, the positions along the stem).
+    ``statistic`` is "mean" (the paper), "median", "surface" (:func:`surface_depth`) or
+    "along_stem" (:func:`along_stem_depth`); the last two need ``s_px``, the positions
+    along the stem.
 
     Examples
     --------
@@ -179,7 +257,9 @@ def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndar
     if statistic == "median":
         return float(np.median(depths_n1))
     if s_px is None or s_px.shape != depths_n1.shape:
-        raise ValueError("statistic 'surface' needs s_px, one position per depth")
+        raise ValueError(f"statistic {statistic!r} needs s_px, one position per depth")
+    if statistic == "along_stem":
+        return along_stem_depth(depths_n1, s_px, trim_mm=trim_mm)[0]
     return surface_depth(depths_n1, s_px, trim_mm=trim_mm)
 
 
@@ -267,7 +347,8 @@ def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm:
 def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *,
                 direction: tuple[float, float], k_mm: float, window_mm: tuple[float, float],
                 d1_statistic: str = "mean", trim_mm: float = 2.0, d_behind_mm: float | None = None,
-                support_px: int | None = None, half_rows_px: int | None = None) -> DepthResult:
+                support_px: int | None = None, half_rows_px: int | None = None,
+                trust_px: float | None = None, min_trusted: int = MIN_TRUSTED) -> DepthResult:
     """The picking point's depth: D at ``(u, v)`` against D1 from the mask's depths (section 2.3.7).
 
     Parameters
@@ -288,6 +369,13 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
         the ``near_mm`` of :func:`secondary_extraction`; None leaves the check out.
     half_rows_px : int, optional
         Keep only the mask's rows within this many of the point; None keeps all.
+    trust_px : float, optional
+        Beyond the paper: when D1 is chosen, at least ``min_trusted`` of the stem's own
+        depths (those :func:`along_stem_depth` keeps) must lie within this many pixels
+        of the point along the stem; otherwise there is no depth, and the reason says
+        the stem's depth is too thin to trust. None (the paper) takes D1 as it is.
+    min_trusted : int
+        See ``trust_px``.
 
     Returns
     -------
@@ -320,7 +408,7 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     n1 = z[ok].astype(np.float32)
     rows_n1, cols_n1 = rows[ok], cols[ok]
     s_px = None
-    if d1_statistic == "surface" and n1.size:
+    if (d1_statistic in ("surface", "along_stem") or trust_px is not None) and n1.size:
         du_px, dv_px = cols_n1 - u, rows_n1 - v
         tx, ty = principal_axis(du_px, dv_px) if n1.size >= 3 else direction
         s_px = du_px * tx + dv_px * ty
@@ -330,7 +418,22 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     res = secondary_extraction(float(depth_roi_mm[v, u]), n1, k_mm=k_mm, window_mm=window_mm,
                                d1_statistic=d1_statistic, s_px=s_px, trim_mm=trim_mm,
                                d_behind_mm=d_behind_mm, near_mm=near_mm)
-    return replace(res, n_mask_px=int(rows.size))
+    res = replace(res, n_mask_px=int(rows.size))
+    if trust_px is not None and res.source == "D1":
+        return _trusted(res, n1, s_px, trim_mm, trust_px, min_trusted)
+    return res
+
+
+def _trusted(res: DepthResult, n1: np.ndarray, s_px: np.ndarray, trim_mm: float, trust_px: float,
+             min_trusted: int) -> DepthResult:
+    """``res``, or no depth when too few of the stem's own depths lie near the point (point_depth)."""
+    _, kept = along_stem_depth(n1, s_px, trim_mm=trim_mm)
+    near = int(np.count_nonzero(kept & (np.abs(s_px) <= trust_px)))
+    if near >= min_trusted:
+        return res
+    return replace(res, depth_mm=None, source=None,
+                   reason=f"{TOO_THIN} ({near} of the stem's own depths within {trust_px:g} px of the point, "
+                          f"{min_trusted} needed)")
 
 
 def calibrate_k(d_mm, d1_mm, *, rule: str = "mean") -> dict[str, float]:

@@ -159,3 +159,26 @@ def test_docs_results_is_generated_from_the_results_folder():
     page = results_doc.render(results_doc.load_results([root / "results"]))
     assert (root / "docs" / "results.md").read_text(encoding="utf-8") == page, (
         "docs/results.md is stale: run `python -m tomato_edge_tools.results_doc results/ --out docs/results.md`")
+
+
+def test_eval_picking_scores_conditions_apart_for_each_variant(capsys):
+    assert main(["eval", "picking", "--count", "2", "--seed", "4000", "--json", "--no-progress",
+                 "--condition", "hps_cast", "--condition", "thin_stems", "--condition", "hps_cast",
+                 "--variant", "kmeans: stem_map=null"]) == 0
+    d = last_json(capsys.readouterr().out)
+    rows = d["conditions"]
+    assert [(r["variant"], r["condition"]) for r in rows] == [
+        ("config", "hps_cast"), ("config", "thin_stems"), ("kmeans", "hps_cast"), ("kmeans", "thin_stems")]
+    assert [r["segmenter"] for r in rows] == ["stem map", "stem map", "K-means, ranker", "K-means, ranker"]
+    assert all(r["n_stems"] == 2 and sum(r["status_counts"].values()) == 2 for r in rows)
+    assert d["variants"] == {"kmeans": ["stem_map=null"]} and d["count_per_condition"] == 2
+    # The top-level figures are the first row's, so the summary reads as a plain eval.
+    assert d["pick_success"] == rows[0]["pick_success"] and d["n_stems"] == 2
+
+
+def test_eval_picking_condition_errors(capsys):
+    assert main(["eval", "picking", "--count", "1", "--condition", "moonlight", "--no-progress"]) == 64
+    assert "backlit" in capsys.readouterr().err          # the known names are listed
+    assert main(["eval", "picking", "--count", "1", "--condition", "backlit", "--variant", "stem_map=null",
+                 "--no-progress"]) == 64
+    assert "LABEL: KEY=VALUE" in capsys.readouterr().err

@@ -6,8 +6,11 @@ import numpy as np
 import pytest
 
 from edge.picking.depth import (
+    TOO_THIN,
+    along_stem_depth,
     calibrate_k,
     d1_estimate,
+    point_depth,
     secondary_extraction,
     surface_depth,
     valid_depths,
@@ -128,3 +131,59 @@ def test_depths_near_the_point_can_keep_d_against_an_unsupported_d1():
     assert secondary_extraction(600.0, n1, near_mm=np.array([600.0, 601.0]), **kw).source == "D1"
     # Without d_behind_mm the support is never asked.
     assert secondary_extraction(600.0, n1, k_mm=215.68, window_mm=WINDOW, near_mm=near_d).source == "D"
+
+
+def test_along_stem_depth_follows_a_curving_stem_where_one_line_cannot():
+    # A stem bending away in depth on one side of the point: one global line is
+    # pulled by the far end, the local fit is not.
+    s = np.arange(-30.0, 31.0)
+    z = 600.0 + np.where(s > 0, 0.03 * s * s, 0.0)
+    z[::4] += 120.0                                   # the background read through
+    local, kept = along_stem_depth(z, s)
+    assert abs(local - 600.0) < 0.6
+    assert abs(surface_depth(z, s) - 600.0) > abs(local - 600.0)
+    stem = np.arange(s.size) % 4 != 0
+    assert not kept[::4].any() and kept[stem & (s <= 0)].all()
+
+
+def test_along_stem_depth_clips_to_the_depths_it_kept():
+    s = np.array([10.0, 11.0, 12.0, 13.0])
+    z = np.array([610.0, 611.0, 612.0, 613.0])       # only far from the point: no extrapolation
+    local, kept = along_stem_depth(z, s)
+    assert 610.0 <= local <= 613.0 and kept.all()
+
+
+def _stem_roi(valid_rows):
+    depth = np.zeros((41, 9), np.uint16)
+    mask = np.zeros((41, 9), bool)
+    mask[:, 3:6] = True
+    for r in valid_rows:
+        depth[r, 3:6] = 640
+    return depth, mask
+
+
+def test_trust_says_when_the_stem_depth_near_the_point_is_too_thin():
+    # The point (row 20) is a hole; the stem has depth only at its top end.
+    depth, mask = _stem_roi(range(0, 6))
+    kw = dict(direction=(0.0, 1.0), k_mm=215.68, window_mm=(400, 1000), d1_statistic="surface")
+    plain = point_depth(depth, mask, 4, 20, **kw)
+    assert plain.source == "D1" and plain.depth_mm == 640.0       # the paper's rule takes it
+    flagged = point_depth(depth, mask, 4, 20, trust_px=8, **kw)
+    assert flagged.depth_mm is None and flagged.source is None
+    assert flagged.reason.startswith(TOO_THIN) and flagged.d1_mm == 640.0
+    # Depth on both sides of the point, within reach: trusted.
+    depth, mask = _stem_roi([14, 15, 16, 24, 25, 26])
+    ok = point_depth(depth, mask, 4, 20, trust_px=8, **kw)
+    assert ok.source == "D1" and ok.depth_mm == 640.0
+    # A valid D at the point needs no trust: the check is on D1 only.
+    depth, mask = _stem_roi([20])
+    assert point_depth(depth, mask, 4, 20, trust_px=8, **kw).source == "D"
+
+
+def test_along_stem_is_a_d1_statistic():
+    depth, mask = _stem_roi([14, 15, 16, 24, 25, 26])
+    r = point_depth(depth, mask, 4, 20, direction=(0.0, 1.0), k_mm=215.68, window_mm=(400, 1000),
+                    d1_statistic="along_stem")
+    assert r.source == "D1" and r.depth_mm == 640.0
+    with pytest.raises(ValueError, match="along_stem"):
+        d1_estimate(np.array([600.0]), statistic="along_stem")
