@@ -231,3 +231,26 @@ def xywhn_to_xyxy(xywhn: np.ndarray, width: int, height: int) -> np.ndarray:
     out[:, 2] = (xywhn[:, 0] + xywhn[:, 2] / 2) * width
     out[:, 3] = (xywhn[:, 1] + xywhn[:, 3] / 2) * height
     return out
+
+
+def scene_labels(scene) -> tuple[np.ndarray, np.ndarray]:
+    """Classes and normalised (cx, cy, w, h) boxes of a rendered scene's labelled stems.
+
+    The same rows ``tomato-edge synth`` writes for the scene (class 0, ``stem``), so a
+    condition's scenes can be scored without writing them out.
+
+    Parameters
+    ----------
+    scene : edge.sim.scene.Scene
+
+    Returns
+    -------
+    cls : ndarray, shape (M,), int64
+    xywhn : ndarray, shape (M, 4), float64
+    """
+    intr = scene.frame.intrinsics
+    w, h = intr.width_px, intr.height_px
+    boxes = np.asarray([s.box_xyxy_px for s in scene.labelled], np.float64).reshape(-1, 4)
+    xywhn = np.stack([(boxes[:, 0] + boxes[:, 2]) / 2 / w, (boxes[:, 1] + boxes[:, 3]) / 2 / h,
+                      (boxes[:, 2] - boxes[:, 0]) / w, (boxes[:, 3] - boxes[:, 1]) / h], axis=1)
+    return np.zeros(len(boxes), np.int64), xywhn

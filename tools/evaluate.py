@@ -22,6 +22,12 @@ Where boxes are compared (``--boxes``):
 
 The last stdout line is one JSON object with ``precision``, ``recall``, ``mAP50``,
 ``mAP50_95``, ``images``, ``backend``, ``model`` and ``split``. Needs no torch.
+
+Held-out conditions (``--condition NAME``, repeatable, or ``--conditions all``; the
+names of :data:`edge.sim.conditions.CONDITIONS`, plus ``default``) need no data
+set: ``--scenes`` scenes of each condition are rendered on the fly from
+``--scene-seed`` and scored apart, one row each under ``conditions`` in the JSON
+(the top-level figures are the first row's).
 """
 
 from __future__ import annotations
@@ -57,7 +63,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Add this command's options to ``parser`` (the CLI's ``model eval`` subparser)."""
     parser.add_argument("--model", required=True, type=Path,
                         help="the .onnx or OpenVINO .xml artefact, with its card beside it")
-    parser.add_argument("--data", required=True, type=Path, help="data set YAML (YOLO format)")
+    parser.add_argument("--data", type=Path, default=None,
+                        help="data set YAML (YOLO format); not needed with --condition")
     parser.add_argument("--split", default="val", help="split to evaluate on (default: val)")
     parser.add_argument("--backend", default="auto", choices=["auto", "onnxruntime", "openvino"],
                         help="runtime backend; auto: onnxruntime for .onnx, openvino for .xml")
@@ -74,6 +81,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "in frame pixels as the appliance reports them")
     parser.add_argument("--limit", type=int, default=None,
                         help="evaluate only the first N images of the split (quick checks)")
+    parser.add_argument("--condition", action="append", default=[], metavar="NAME",
+                        help="score synthetic scenes of this held-out condition apart, rendered on the fly "
+                             "(repeatable; 'default' is the default scenes; names: edge.sim.conditions)")
+    parser.add_argument("--conditions", choices=["all"], default=None,
+                        help="'all': the default scenes and every held-out condition")
+    parser.add_argument("--scenes", type=int, default=30, help="scenes per condition (default: 30)")
+    parser.add_argument("--scene-seed", type=int, default=20000,
+                        help="seed of each condition's first scene (default: 20000)")
     parser.add_argument("--json", action="store_true", help="print only the JSON result")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
@@ -287,6 +302,10 @@ def main(args: argparse.Namespace) -> int:
         raise ConfigError(f"--model {str(model)!r}: no such file")
     _check_thresholds(args.conf, args.iou, args.max_det, args.threads)
     resolve_backend(model, args.backend)
+    if args.condition or args.conditions:
+        return _main_conditions(args)
+    if args.data is None:
+        raise ConfigError("--data is needed (or --condition NAME to score synthetic conditions)")
     data = load_data_yaml(args.data)
     result = evaluate_model(model, data, split=args.split, backend=args.backend,
                             threads=args.threads, device=args.device, conf=args.conf,
@@ -304,3 +323,99 @@ def metrics_for_card(result: dict) -> dict[str, float]:
     """The evaluation figures a model card keeps (``ModelCard.metrics``)."""
     keys = ("precision", "recall", "mAP50", "mAP50_95", "images")
     return {k: round(float(result[k]), 6) for k in keys if k in result and np.isfinite(result[k])}
+
+
+def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30, seed: int = 20000,
+                        backend: str = "auto", threads: int = 2, device: str = "CPU", conf: float = EVAL_CONF,
+                        iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET, boxes: str = "input",
+                        progress: bool = True) -> list[dict]:
+    """Score ``model`` on ``scenes`` rendered scenes of each condition, apart.
+
+    Parameters
+    ----------
+    model : path
+        .onnx or .xml artefact with its card; one class.
+    names : list of str
+        Conditions of :mod:`edge.sim.conditions` ("default" for the default scenes).
+    scenes, seed : int
+        Scenes per condition, from seed ``seed`` upwards (the same scenes' layout for
+        every condition).
+    backend, threads, device, conf, iou, max_det, boxes
+        As :func:`evaluate_model`.
+    progress : bool
+        Show a progress bar on stderr.
+
+    Returns
+    -------
+    list of dict
+        One per condition: ``condition`` and the figures of :func:`evaluate_model`'s
+        summary (``precision``, ``recall``, ``mAP50``, ``mAP50_95``, ``images``, ``labels``).
+    """
+    from tqdm import tqdm
+
+    from edge.sim.conditions import condition
+    from edge.sim.scene import render_scene
+    from tomato_edge_tools._eval_data import scene_labels
+
+    if scenes < 1:
+        raise ConfigError(f"--scenes must be at least 1, got {scenes}")
+    _check_thresholds(conf, iou, max_det, threads)
+    options = {n: condition(n) for n in names}
+    detector = open_detector(Path(model), resolve_backend(Path(model), backend), threads=threads, device=device,
+                             conf=conf, iou=iou, max_det=max_det)
+    nc = len(detector.card.class_names)
+    rows = []
+    bar = tqdm(total=scenes * len(names), desc=f"eval {Path(model).name} conditions", unit="img",
+               file=sys.stderr, disable=not progress)
+    for name in names:
+        stats = DetectionStats()
+        for i in range(scenes):
+            scene = render_scene(seed + i, options[name], seq=i)
+            cls, xywhn = scene_labels(scene)
+            geometry = detector.preprocess(scene.frame.bgr)
+            raw = detector.infer()
+            if boxes == "image":
+                dets = detector.postprocess(raw, geometry)
+                h, w = scene.frame.bgr.shape[:2]
+                stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
+            else:
+                stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
+                          labels_in_input(xywhn, geometry), cls)
+            bar.update()
+        rows.append({"condition": name, **stats.summary()})
+    bar.close()
+    return rows
+
+
+def _main_conditions(args: argparse.Namespace) -> int:
+    from edge.sim.conditions import condition_names
+
+    try:
+        names = list(dict.fromkeys((["default"] if args.conditions else [])
+                                   + condition_names(args.condition, all_=bool(args.conditions))))
+    except ValueError as e:
+        raise ConfigError(f"--condition: {e}") from None
+    t0 = time.perf_counter()
+    rows = evaluate_conditions(args.model, names, scenes=args.scenes, seed=args.scene_seed, backend=args.backend,
+                               threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,
+                               max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress)
+    out = {k: rows[0][k] for k in ("precision", "recall", "mAP50", "mAP50_95", "images", "labels")}
+    out.update(model=str(args.model), backend=resolve_backend(Path(args.model), args.backend),
+               scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes, conditions=rows,
+               seconds=round(time.perf_counter() - t0, 2))
+    if not args.json:
+        for r in rows:
+            print(f"{r['condition']:<18} {r['images']:>4} images {r['labels']:>4} labels | P {r['precision']:.4f}  "
+                  f"R {r['recall']:.4f}  mAP50 {r['mAP50']:.4f}  mAP50-95 {r['mAP50_95']:.4f}")
+    print(json.dumps(_rounded(out)))
+    return 0
+
+
+def _rounded(v):
+    if isinstance(v, float):
+        return round(v, 6)
+    if isinstance(v, dict):
+        return {k: _rounded(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_rounded(x) for x in v]
+    return v

@@ -257,3 +257,45 @@ def test_data_yaml_forms(tmp_path, monkeypatch):
         data.write_text(text)
         with pytest.raises(ConfigError, match=message):
             load_data_yaml(data)
+
+
+# --- held-out conditions, rendered on the fly ---------------------------------------------
+
+SHIPPED_DETECTOR = Path(__file__).resolve().parents[2] / "models" / "stem_fastmlca_n_fp32.onnx"
+
+
+def test_scene_labels_are_the_rows_synth_writes():
+    from edge.sim.dataset import yolo_label_lines
+    from edge.sim.scene import render_scene
+    from tomato_edge_tools._eval_data import scene_labels
+
+    scene = render_scene(3)
+    cls, xywhn = scene_labels(scene)
+    rows = [[float(v) for v in line.split()] for line in yolo_label_lines(scene)]
+    assert len(rows) == len(cls) > 0 and not cls.any()
+    assert np.allclose(xywhn, np.asarray(rows)[:, 1:], atol=1e-6)
+
+
+@pytest.mark.skipif(not SHIPPED_DETECTOR.is_file(), reason="no shipped detector")
+def test_eval_conditions_scores_each_condition_apart(capsys, last_json):
+    assert cli.main(["model", "eval", "--model", str(SHIPPED_DETECTOR), "--condition", "default",
+                     "--condition", "hps_cast", "--scenes", "1", "--threads", "1", "--json",
+                     "--no-progress"]) == 0
+    out = last_json(capsys.readouterr().out)
+    rows = out["conditions"]
+    assert [r["condition"] for r in rows] == ["default", "hps_cast"]
+    # A colour cast moves no stem: the same labels, scored apart.
+    assert rows[0]["labels"] == rows[1]["labels"] > 0 and all(r["images"] == 1 for r in rows)
+    assert out["mAP50"] == rows[0]["mAP50"] and out["scenes_per_condition"] == 1
+
+
+@pytest.mark.parametrize("extra, message", [
+    ([], "--data is needed"),
+    (["--condition", "moonlight"], "backlit"),     # the known names are listed
+    (["--condition", "backlit", "--scenes", "0"], "--scenes"),
+])
+def test_eval_conditions_bad_arguments_exit_78(tmp_path, capsys, extra, message):
+    model = tmp_path / "m.onnx"
+    model.write_bytes(b"\x08" * 100)
+    assert cli.main(["model", "eval", "--model", str(model), *extra]) == EX_CONFIG
+    assert message in capsys.readouterr().err
