@@ -118,7 +118,8 @@ def _copy_check_record(src: Path, files: list[Path], model_id: str, detector: De
         try:
             check = check_model(copied, detector, deploy)
         except TomatoEdgeError as e:     # the same family, said of the file the user gave
-            raise type(e)(f"{src} failed install's check, nothing installed: "
+            raise type(e)(f"{src} failed install's check on detector.backend {detector.backend!r}, "
+                          f"nothing installed: "
                           f"{str(e).replace(str(staging), '<store>')}") from None
         record = ModelRecord(id=model_id, artefact=src.name, sha256=card.sha256, card=card.model_dump(),
                              source=str(src.resolve()), installed_at=utc_now(), installed_by=invoking_user(),

@@ -111,12 +111,17 @@ class StoreDetectorSource:
         if target == self.running_id and self.running is not None:
             logger.info("reload: %s is already running", _label(target))
             return self.running
-        logger.info("reload: loading %s", _label(target))
-        try:
-            detector = CountingDetector(self.build(self._config_of(target)))
-        except TomatoEdgeError as exc:
-            self._reject(target, f"failed to load in the service: {exc}")
-            raise
+        if self._previous is not None and self._previous[0] == target:
+            # A rollback inside the window: the previous detector is still loaded and warm.
+            logger.info("reload: back to %s, still loaded", _label(target))
+            detector = self._previous[1]
+        else:
+            logger.info("reload: loading %s", _label(target))
+            try:
+                detector = CountingDetector(self.build(self._config_of(target)))
+            except TomatoEdgeError as exc:
+                self._reject(target, f"failed to load in the service: {exc}")
+                raise
         self._previous = (self.running_id, self.running) if self.running is not None else None
         self.running_id, self.running = target, detector
         self._window_from_s = None          # set by the next watch, on the loop's own clock

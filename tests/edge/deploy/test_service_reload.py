@@ -123,7 +123,7 @@ def test_activate_reload_rollback_and_automatic_rollback_of_a_model_too_slow_for
         # rollback, reload: back on A
         assert main(["model", "rollback", "--config", str(cfg)]) == 0
         os.kill(service.proc.pid, signal.SIGHUP)
-        at = service.wait_log(f"reload: loading {a}", after=at)
+        at = service.wait_log(f"reload: back to {a}, still loaded", after=at)
         at = service.wait_log("reload: detector switched", after=at)
 
         # the slow model: it loads, misses its deadlines, faults, and the service goes back by itself

@@ -165,6 +165,16 @@ def test_a_reload_that_raises_marks_the_model_bad_and_restores_the_active_one(st
     assert store.active().current == "aaaaaaaaaaaa" and store.read_record("bbbbbbbbbbbb").bad
 
 
+def test_a_rollback_inside_the_window_reuses_the_loaded_detector(store):
+    src = _source(store)
+    first = src.running
+    _switch(store, src, "bbbbbbbbbbbb")
+    src.watch(State.RUNNING, 0, 1.0)
+    src.build = _build_or_fail({"aaaaaaaaaaaa"})     # building it again would raise
+    store.set_active("aaaaaaaaaaaa", "bbbbbbbbbbbb", by="tester", reason="rollback")
+    assert src.reload() is first and src.running_id == "aaaaaaaaaaaa"
+
+
 def test_a_reload_of_the_running_model_builds_nothing(store):
     src = _source(store, fail={"aaaaaaaaaaaa"})      # building it again would raise
     assert src.reload() is src.running
