@@ -109,10 +109,14 @@ def _describe(cfg: AppConfig) -> tuple[str, str]:
 def evaluate(args: argparse.Namespace, cfg: AppConfig, work: Path) -> tuple[dict, dict]:
     """Run the source through the detector and the picking path; (meta, summary)."""
     from edge.operator.detect_cmd import DetectRun
+    from edge.picking import warm_up
 
     description, total, samples = _source(args, cfg)
     current: list = [None]
     detector = _detector(cfg, args.synthetic is not None, current)
+    # As the appliance does before its first frame, so that frame's pick time is not the load's.
+    warm_up(cfg.picking.feature_space, stem_map=cfg.picking.stem_map,
+            stem_ranker=cfg.picking.stem_ranker if cfg.picking.stem_map is None else None)
     run = DetectRun(cfg, detector, work, figures=False)   # its pick keeps the images the gallery draws
     ev = report_data.Evaluation(detector, lambda frame, dets: run.pick(frame, dets, None),
                                 (cfg.detector.conf_threshold, cfg.detector.iou_threshold,
