@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.detect.openvino_telemetry import disable_openvino_telemetry
+from edge.errors import ModelError
 
 logger = logging.getLogger(__name__)
 
@@ -221,7 +222,7 @@ def card_for(yolo, path: Path, *, imgsz: int, precision: str):
 def _head_prefix(names: list[str]) -> str:
     idx = [int(m.group(1)) for n in names if (m := re.search(r"/model\.(\d+)/", n))]
     if not idx:
-        raise SystemExit("bench detector: cannot find the detection head in the graph (not an ultralytics export?)")
+        raise ModelError("bench detector: cannot find the detection head in the graph (not an ultralytics export?)")
     return f"/model.{max(idx)}/"
 
 

@@ -34,6 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
+from edge.errors import ModelError
+
 logger = logging.getLogger(__name__)
 
 
@@ -263,12 +265,15 @@ def export(net, out: Path, card_fields: dict) -> Path:
     """Write the ONNX model and its card; returns the card's path."""
     import torch
 
+    from edge.detect.card import write_card
     from edge.picking.ranker import FEATURES_VERSION, IN_CHANNELS, N_SCALARS, PATCH_PX, RankerCard
     from tomato_edge_tools._learned_export import export_with_card
 
     dummy = (torch.zeros(2, IN_CHANNELS, PATCH_PX, PATCH_PX), torch.zeros(2, N_SCALARS))
-    return export_with_card(net, dummy, out, ["patches", "scalars"], "scores", RankerCard,
+    card = export_with_card(net, dummy, out, ["patches", "scalars"], "scores", RankerCard,
                             features_version=FEATURES_VERSION, patch_px=PATCH_PX, **card_fields)
+    # Sealed by the writer the runtime checks against, or StemRanker refuses the card.
+    return write_card(out, RankerCard.model_validate_json(card.read_text(encoding="utf-8")))
 
 
 def main(args) -> int:
@@ -309,7 +314,7 @@ def main(args) -> int:
                         for i in range(m)])
         diff = float(np.max(np.abs(got - val_scores[:m, :n])))
         if diff > 1e-3:
-            raise SystemExit(f"the exported model disagrees with torch by {diff:.2e}")
+            raise ModelError(f"the exported model disagrees with torch by {diff:.2e}")
         metrics["onnx_max_abs_diff"] = diff
     summary = {"out": str(out), "card": str(card), **metrics, "data_s": round(t_data, 1), "train_s": round(t_train, 1)}
     if not args.json:

@@ -37,6 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
+from edge.errors import ModelError, TomatoEdgeError
+
 logger = logging.getLogger(__name__)
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -216,15 +218,18 @@ def export(net, out: Path, card_fields: dict) -> Path:
     """Write the ONNX model (probabilities out) and its card; returns the card's path."""
     import torch
 
+    from edge.detect.card import write_card
     from edge.picking.learned import PATCH_PX
     from edge.picking.stem_map import FEATURES_VERSION, IN_CHANNELS, StemMapCard
     from tomato_edge_tools._learned_export import export_with_card
 
     # The sigmoid goes into the graph, so that the appliance reads probabilities.
-    return export_with_card(torch.nn.Sequential(net, torch.nn.Sigmoid()).eval(),
+    card = export_with_card(torch.nn.Sequential(net, torch.nn.Sigmoid()).eval(),
                             (torch.zeros(1, IN_CHANNELS, PATCH_PX, PATCH_PX),), out, ["patches"],
                             "stem_probability", StemMapCard, features_version=FEATURES_VERSION, patch_px=PATCH_PX,
                             **card_fields)
+    # Sealed by the writer the runtime checks against, or StemMap refuses the card.
+    return write_card(out, StemMapCard.model_validate_json(card.read_text(encoding="utf-8")))
 
 
 def main(args) -> int:
@@ -240,7 +245,7 @@ def main(args) -> int:
                    box_jitter=args.box_jitter)
     val = collect(args.val_count, args.val_seed, config, progress=progress, desc="validation stems")
     if len(data["patches"]) == 0:
-        raise SystemExit("no training stem had a ROI the picking path would take; raise --count")
+        raise TomatoEdgeError("no training stem had a ROI the picking path would take; raise --count")
     t_data = time.perf_counter() - t0
     net = train(data, args, progress=progress)
     t_train = time.perf_counter() - t0 - t_data
@@ -262,7 +267,7 @@ def main(args) -> int:
         got = model.probabilities(val["patches"][:m].astype(np.float32))
         diff = float(np.max(np.abs(got - val_prob[:m])))
         if diff > 1e-4:
-            raise SystemExit(f"the exported model disagrees with torch by {diff:.2e}")
+            raise ModelError(f"the exported model disagrees with torch by {diff:.2e}")
         metrics["onnx_max_abs_diff"] = diff
     summary = {"out": str(out), "card": str(card), **metrics, "data_s": round(t_data, 1), "train_s": round(t_train, 1)}
     if not args.json:

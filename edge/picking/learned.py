@@ -14,22 +14,26 @@ square:
 
 Every channel is area-averaged (``cv2.INTER_AREA``). Each model ships as an ONNX
 file with a JSON card beside it (``<model>.card.json``) that records its features'
-version and the file's sha256; :func:`open_checked` refuses a file its card does
-not describe and runs it in ONNX Runtime on one thread.
+version and the file's sha256. The fields the runtime reads are sealed by the
+card's ``fields_sha256``, the detector card's mechanism
+(:func:`edge.detect.card.write_card`, :func:`edge.detect.card.check_seal`), so an
+edited card is refused rather than obeyed. :func:`open_checked` refuses a file its
+card does not describe and runs it in ONNX Runtime on one thread.
 """
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal
 
 import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from edge.artefacts import card_path, open_onnx_session, sha256_of, shipped_artefact
-from edge.errors import ModelConfigError
+from edge.detect.card import check_seal
+from edge.errors import ModelConfigError, short_repr, validation_summary
 
 PATCH_PX = 24
 LAB_SCALE = 32.0
@@ -42,6 +46,11 @@ class LearnedCard(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
+    #: Fields the runtime never reads; editing them by hand is allowed. The
+    #: others (and a subclass's own fields) are under ``fields_sha256``.
+    DESCRIPTIVE_FIELDS: ClassVar[frozenset[str]] = frozenset(
+        {"name", "training_data", "training_command", "metrics", "notes"})
+
     name: str = Field(description="Model name.")
     format: Literal["onnx"] = Field("onnx", description="Artefact format.")
     features_version: int = Field(description="Version of the inputs the model was trained on.")
@@ -51,6 +60,8 @@ class LearnedCard(BaseModel):
     training_command: str = Field("", description="The command that trained the model.")
     metrics: dict[str, float] = Field(default_factory=dict, description="Validation figures.")
     notes: str = Field("", description="Anything a user of the model must know.")
+    fields_sha256: str = Field("", description="sha256 of the sealed fields (every field the runtime reads, "
+                                               "sha256 included) as canonical JSON; stamped by write_card.")
 
 
 def box_colour(roi_bgr: np.ndarray, box: tuple[int, int, int, int]) -> np.ndarray:
@@ -127,9 +138,10 @@ def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, featur
     Raises
     ------
     ModelConfigError
-        The file or its card is missing or unreadable, the hash disagrees with the
-        card, the card's features are not this code's, or the graph's inputs are not
-        ``input_names``: the setting that names the model is to fix.
+        The file or its card is missing or unreadable, the card is of another kind
+        of model, the hash disagrees with the card, a sealed field of the card was
+        edited, the card's features are not this code's, or the graph's inputs are
+        not ``input_names``: the setting that names the model is to fix.
     ModelError
         ONNX Runtime cannot load the file.
     """
@@ -137,16 +149,22 @@ def open_checked(path: Path, card_model: type[LearnedCard], *, what: str, featur
         raise ModelConfigError(f"{what} {path} does not exist ({make_hint})")
     cpath = card_path(path)
     try:
-        card = card_model.model_validate(json.loads(cpath.read_text(encoding="utf-8")))
+        raw = json.loads(cpath.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise ModelConfigError(f"{what} {path} has no card {cpath.name}") from None
-    except (OSError, ValueError, ValidationError) as e:
-        raise ModelConfigError(f"{what} card {cpath} is invalid: {e}") from None
+    except (OSError, ValueError) as e:
+        raise ModelConfigError(f"{what} card {cpath} is unreadable: {short_repr(str(e), 200)}") from None
+    try:
+        card = card_model.model_validate(raw)
+    except ValidationError as e:
+        # One line: a card of another kind (the detector's) fails on a dozen fields.
+        raise ModelConfigError(f"{what} card {cpath} is invalid: {validation_summary(e)}") from None
     if sha256_of(path) != card.sha256:
         raise ModelConfigError(f"{what} {path} does not match its card's sha256 (file changed or corrupt)")
+    check_seal(card, cpath, what=what, again=make_hint)
     if card.features_version != features_version or card.patch_px != PATCH_PX:
         raise ModelConfigError(f"{what} {path} was trained on features v{card.features_version} at {card.patch_px} px; "
-                         f"this code makes v{features_version} at {PATCH_PX} px ({make_hint})")
+                               f"this code makes v{features_version} at {PATCH_PX} px ({make_hint})")
     session = open_onnx_session(path, what=what)
     names = [i.name for i in session.get_inputs()]
     if names != input_names:

@@ -18,11 +18,9 @@ os.environ.setdefault("YOLO_OFFLINE", "1")
 
 from edge import cli  # noqa: E402
 from edge.detect.card import card_path, load_card, make_card, write_card  # noqa: E402
-from edge.errors import ModelError  # noqa: E402
+from edge.errors import EX_CONFIG, EX_DATAERR, ModelError  # noqa: E402
 
 pytestmark = [pytest.mark.train, pytest.mark.slow]
-
-EX_CONFIG, EX_SOFTWARE = 78, 70
 
 
 def _paths(tiny_export) -> tuple[Path, Path]:
@@ -136,7 +134,7 @@ def test_export_refuses_a_diverging_model(tiny_export, tiny_weights, tmp_path, m
     out = tmp_path / "out"
     rc = cli.main(["model", "export", "--weights", str(tiny_weights), "--out", str(out),
                    "--formats", "onnx", "--no-eval", "--threads", "1"])
-    assert rc == EX_SOFTWARE
+    assert rc == EX_DATAERR              # the artefact is wrong, not the command line
     err = capsys.readouterr().err
     assert re.search(r"diverges on 4 images: max \|diff\| 0\.50\d* px in boxes \(limit 0\.05\)", err)
     assert not list(out.glob("*.onnx")) and not list(out.glob("*.card.json"))
@@ -155,12 +153,12 @@ def test_tampered_card_hash_is_refused(tiny_export, tiny_data, tmp_path, copy_ar
         load_card(copy)
     with pytest.raises(ModelError, match="does not match its card"):
         build_detector(DetectorConfig(backend="onnxruntime", model_path=str(copy)))
-    # and the commands that read artefacts refuse it too
-    assert cli.main(["model", "eval", "--model", str(copy), "--data", str(tiny_data)]) == EX_SOFTWARE
+    # and the commands that read artefacts refuse it too, as a file the command line names
+    assert cli.main(["model", "eval", "--model", str(copy), "--data", str(tiny_data)]) == EX_CONFIG
     assert "does not match its card" in capsys.readouterr().err
     rc = cli.main(["model", "quantise", "--model", str(copy), "--data", str(tiny_data),
                    "--backend", "onnxruntime", "--out", str(tmp_path / "q")])
-    assert rc == EX_SOFTWARE and not (tmp_path / "q").exists()
+    assert rc == EX_CONFIG and not (tmp_path / "q").exists()
 
 
 @pytest.mark.parametrize("which", ["onnx", "openvino"])
@@ -231,3 +229,55 @@ def test_training_command_names_the_weights_a_run_started_from():
     base = {"model": "/x/models/yamls/fastmlca-yolov8n.yaml", "data": "/d/data.yaml", "imgsz": 640}
     assert "--init-weights /w/best.pt" in training_command({**base, "pretrained": "/w/best.pt"})
     assert "--init-weights" not in training_command({**base, "pretrained": False})
+
+
+# --- the picking models' trainers, and the benchmark's export: what a refusal exits ------
+
+TINY_STEM_MAP = ["model", "train-stem-map", "--count", "24", "--val-count", "12", "--epochs", "1", "--width", "4",
+                 "--threads", "1", "--json", "--no-progress"]
+TINY_RANKER = ["model", "train-ranker", "--count", "24", "--val-count", "12", "--epochs", "1", "--channels", "4",
+               "--candidates", "6", "--top-n", "4", "--threads", "1", "--json", "--no-progress"]
+
+
+def test_a_stem_map_export_that_disagrees_with_torch_exits_65(tmp_path, monkeypatch, capsys):
+    pytest.importorskip("onnx")
+    from tomato_edge_tools import train_stem_map
+
+    real_predict = train_stem_map.predict
+    # As if the export had lost half a probability on every pixel.
+    monkeypatch.setattr(train_stem_map, "predict", lambda net, patches: real_predict(net, patches) + 0.5)
+    assert cli.main([*TINY_STEM_MAP, "--out", str(tmp_path / "m.onnx")]) == EX_DATAERR
+    assert "the exported model disagrees with torch by 5.00e-01" in capsys.readouterr().err
+
+
+def test_a_ranker_export_that_disagrees_with_torch_exits_65(tmp_path, monkeypatch, capsys):
+    pytest.importorskip("onnx")
+    from tomato_edge_tools import train_ranker
+
+    real_train = train_ranker.train
+
+    def shifted(*args, **kwargs):  # as if the export had lost 1 on every score
+        net, val_scores = real_train(*args, **kwargs)
+        return net, val_scores + 1.0
+
+    monkeypatch.setattr(train_ranker, "train", shifted)
+    assert cli.main([*TINY_RANKER, "--out", str(tmp_path / "r.onnx")]) == EX_DATAERR
+    assert "the exported model disagrees with torch by 1.00e+00" in capsys.readouterr().err
+
+
+def test_a_stem_map_run_with_no_training_stem_exits_70(tmp_path, monkeypatch, capsys):
+    from tomato_edge_tools import train_stem_map
+
+    monkeypatch.setattr(train_stem_map, "collect", lambda *a, **k: {"patches": np.zeros((0, 5, 24, 24), np.float32)})
+    assert cli.main([*TINY_STEM_MAP, "--out", str(tmp_path / "m.onnx")]) == 70
+    assert "no training stem had a ROI the picking path would take; raise --count" in capsys.readouterr().err
+    assert not (tmp_path / "m.onnx").exists()
+
+
+def test_a_graph_without_the_detection_head_is_a_model_error():
+    from edge.errors import exit_status_of
+    from tomato_edge_tools._bench_models import decode_node_names
+
+    with pytest.raises(ModelError, match="cannot find the detection head in the graph") as err:
+        decode_node_names(["/backbone/conv/Conv", "images"])
+    assert exit_status_of(err.value) == EX_DATAERR

@@ -158,28 +158,66 @@ def test_a_changed_ranker_file_is_refused(ranker_copy):
         StemRanker(ranker_copy)
 
 
+def _write_card(model, **changes):
+    """Write the card beside ``model`` again with ``changes``, sealed by the project's writer."""
+    from edge.detect.card import write_card
+    from edge.picking.ranker import RankerCard
+
+    card = RankerCard.model_validate_json(model.with_name(model.stem + ".card.json").read_text())
+    write_card(model, card.model_copy(update=changes))
+
+
+def _edit_card_by_hand(model, **changes):
+    card_file = model.with_name(model.stem + ".card.json")
+    raw = json.loads(card_file.read_text())
+    raw.update(changes)
+    card_file.write_text(json.dumps(raw, indent=2))
+
+
 @pytest.mark.parametrize(("field", "value", "match"), [
     ("features_version", 99, "features v99"),
     ("patch_px", 32, "at 32 px"),
-    ("top_n", 0, "card .* is invalid"),
 ])
 def test_a_card_for_other_features_is_refused(ranker_copy, field, value, match):
-    card_file = ranker_copy.with_name("r.card.json")
-    card = json.loads(card_file.read_text())
-    card[field] = value
-    card_file.write_text(json.dumps(card))
+    _write_card(ranker_copy, **{field: value})
     with pytest.raises(ModelError, match=match):
         StemRanker(ranker_copy)
 
 
+def test_an_invalid_card_is_refused_in_one_line(ranker_copy):
+    _edit_card_by_hand(ranker_copy, top_n=0)
+    with pytest.raises(ModelError, match="card .* is invalid: top_n: ") as err:
+        StemRanker(ranker_copy)
+    assert "\n" not in str(err.value)
+
+
+# (field, value written by hand): each would change what the ranker does
+EDITS = [
+    ("top_n", 3),                 # pieces scored per stem
+    ("features_version", 99),     # the inputs it was trained on
+    ("patch_px", 32),             # the side of the patch it sees
+]
+
+
+@pytest.mark.parametrize("field,value", EDITS, ids=[f for f, _ in EDITS])
+def test_a_card_edited_by_hand_is_refused_naming_the_field(ranker_copy, field, value):
+    from edge.errors import ModelConfigError
+
+    _edit_card_by_hand(ranker_copy, **{field: value})
+    with pytest.raises(ModelConfigError, match=f"was edited after it was written: .*{field}.*train-ranker"):
+        StemRanker(ranker_copy)
+
+
+def test_a_card_written_again_by_the_project_s_writer_is_obeyed(ranker_copy):
+    _write_card(ranker_copy, top_n=3)
+    assert StemRanker(ranker_copy).top_n == 3
+
+
 def test_a_file_that_is_not_a_model_is_refused(ranker_copy):
-    from edge.detect.card import sha256_of
+    from edge.artefacts import sha256_of
 
     ranker_copy.write_bytes(b"not an onnx model")
-    card_file = ranker_copy.with_name("r.card.json")
-    card = json.loads(card_file.read_text())
-    card["sha256"] = sha256_of(ranker_copy)
-    card_file.write_text(json.dumps(card))
+    _write_card(ranker_copy, sha256=sha256_of(ranker_copy))
     with pytest.raises(ModelError, match="cannot be loaded"):
         StemRanker(ranker_copy)
 
@@ -221,7 +259,7 @@ def test_a_model_giving_non_finite_scores_is_an_error(tmp_path):
     onnx = pytest.importorskip("onnx")
     from onnx import TensorProto, helper
 
-    from edge.detect.card import sha256_of
+    from edge.detect.card import sha256_of, write_card
     from edge.picking.ranker import FEATURES_VERSION, RankerCard
 
     # scores = log(-1) * sum(scalars): NaN for every piece.
@@ -237,8 +275,8 @@ def test_a_model_giving_non_finite_scores_is_an_error(tmp_path):
          helper.make_tensor("minus_one", TensorProto.FLOAT, [], [-1.0])])
     path = tmp_path / "nan.onnx"
     onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
-    card = RankerCard(name="nan", features_version=FEATURES_VERSION, patch_px=PATCH_PX, top_n=6, sha256=sha256_of(path))
-    (tmp_path / "nan.card.json").write_text(card.model_dump_json())
+    write_card(path, RankerCard(name="nan", features_version=FEATURES_VERSION, patch_px=PATCH_PX, top_n=6,
+                                sha256=sha256_of(path)))
     ranker = StemRanker(path)
     with pytest.raises(ModelError, match="finite"):
         ranker.scores(np.zeros((2, IN_CHANNELS, PATCH_PX, PATCH_PX), np.float32), np.ones((2, N_SCALARS), np.float32))

@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from edge.errors import ModelError
+from edge.errors import ModelConfigError, ModelError
 from edge.picking.learned import PATCH_PX
 from edge.picking.stem_map import (
     IN_CHANNELS,
@@ -113,30 +113,98 @@ def test_a_changed_map_file_is_refused(map_copy):
         StemMap(map_copy)
 
 
+def _write_card(model, **changes):
+    """Write the card beside ``model`` again with ``changes``, sealed by the project's writer."""
+    from edge.detect.card import write_card
+    from edge.picking.stem_map import StemMapCard
+
+    card = StemMapCard.model_validate_json(model.with_name(model.stem + ".card.json").read_text())
+    write_card(model, card.model_copy(update=changes))
+
+
+def _edit_card_by_hand(model, **changes):
+    card_file = model.with_name(model.stem + ".card.json")
+    raw = json.loads(card_file.read_text())
+    raw.update(changes)
+    card_file.write_text(json.dumps(raw, indent=2))
+
+
 @pytest.mark.parametrize(("field", "value", "match"), [
     ("features_version", 99, "features v99"),
     ("patch_px", 32, "at 32 px"),
-    ("top_n", 6, "card .* is invalid"),            # a ranker's card is not a stem map's
 ])
 def test_a_card_for_other_features_is_refused(map_copy, field, value, match):
-    card_file = map_copy.with_name("m.card.json")
-    card = json.loads(card_file.read_text())
-    card[field] = value
-    card_file.write_text(json.dumps(card))
+    _write_card(map_copy, **{field: value})
     with pytest.raises(ModelError, match=match):
         StemMap(map_copy)
 
 
+def test_a_ranker_card_is_not_a_stem_maps(map_copy):
+    _edit_card_by_hand(map_copy, top_n=6)
+    with pytest.raises(ModelError, match="card .* is invalid: top_n: Extra inputs are not permitted"):
+        StemMap(map_copy)
+
+
+# --- the fields the runtime reads are under the card's fields_sha256 ---------------------
+
+# (field, value written by hand): each would change what the runtime trusts the model to be
+EDITS = [
+    ("features_version", 99),     # the inputs it was trained on
+    ("patch_px", 32),             # the side of the patch it sees
+]
+
+
+@pytest.mark.parametrize("field,value", EDITS, ids=[f for f, _ in EDITS])
+def test_a_card_edited_by_hand_is_refused_naming_the_field(map_copy, field, value):
+    _edit_card_by_hand(map_copy, **{field: value})
+    with pytest.raises(ModelConfigError, match=f"was edited after it was written: .*{field}.*train-stem-map"):
+        StemMap(map_copy)
+
+
+def test_a_card_written_before_the_seal_is_refused(map_copy):
+    card_file = map_copy.with_name("m.card.json")
+    raw = json.loads(card_file.read_text())
+    del raw["fields_sha256"]
+    card_file.write_text(json.dumps(raw))
+    with pytest.raises(ModelConfigError, match="has no fields_sha256"):
+        StemMap(map_copy)
+
+
+@pytest.mark.parametrize("field,value", [("notes", "re-checked by hand"), ("metrics", {"val_iou_median": 0.5}),
+                                         ("training_data", "elsewhere"), ("name", "renamed")])
+def test_descriptive_fields_may_be_edited(map_copy, field, value):
+    _edit_card_by_hand(map_copy, **{field: value})
+    assert getattr(StemMap(map_copy).card, field) == value
+
+
+def test_every_card_field_is_sealed_or_descriptive():
+    from edge.detect.card import sealed_fields
+    from edge.picking.ranker import RankerCard
+    from edge.picking.stem_map import StemMapCard
+
+    for card in (StemMapCard, RankerCard):
+        assert set(sealed_fields(card)) | card.DESCRIPTIVE_FIELDS | {"fields_sha256"} == set(card.model_fields)
+    assert {"format", "features_version", "patch_px", "sha256"} <= set(sealed_fields(StemMapCard))
+    assert "top_n" in sealed_fields(RankerCard)
+
+
+def test_the_shipped_cards_are_sealed():
+    from edge.picking.ranker import load_ranker
+
+    assert len(load_stem_map("shipped").card.fields_sha256) == 64
+    assert len(load_ranker("shipped").card.fields_sha256) == 64
+
+
 def test_a_ranker_file_is_refused_as_a_map(tmp_path):
-    from edge.detect.card import sha256_of
+    from edge.detect.card import sha256_of, write_card
     from edge.picking.ranker import load_ranker
     from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
 
     ranker = load_ranker("shipped")
     path = tmp_path / "r.onnx"
     shutil.copy(ranker.path, path)
-    card = StemMapCard(name="r", features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
-    (tmp_path / "r.card.json").write_text(card.model_dump_json())
+    write_card(path, StemMapCard(name="r", features_version=FEATURES_VERSION, patch_px=PATCH_PX,
+                                 sha256=sha256_of(path)))
     with pytest.raises(ModelError, match="has inputs"):
         StemMap(path)
 
@@ -190,7 +258,7 @@ def _map_model(tmp_path, name: str, nodes: list, scalars: dict[str, float]):
     onnx = pytest.importorskip("onnx")
     from onnx import TensorProto, helper
 
-    from edge.detect.card import sha256_of
+    from edge.detect.card import sha256_of, write_card
     from edge.picking.stem_map import FEATURES_VERSION, StemMapCard
 
     ints = [helper.make_tensor(k, TensorProto.INT64, [1], [v]) for k, v in (("starts", 0), ("ends", 1), ("axes", 1))]
@@ -202,8 +270,8 @@ def _map_model(tmp_path, name: str, nodes: list, scalars: dict[str, float]):
         ints + floats)
     path = tmp_path / f"{name}.onnx"
     onnx.save(helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)], ir_version=8), path)
-    card = StemMapCard(name=name, features_version=FEATURES_VERSION, patch_px=PATCH_PX, sha256=sha256_of(path))
-    (tmp_path / f"{name}.card.json").write_text(card.model_dump_json())
+    write_card(path, StemMapCard(name=name, features_version=FEATURES_VERSION, patch_px=PATCH_PX,
+                                 sha256=sha256_of(path)))
     return path
 
 
@@ -228,3 +296,52 @@ def test_a_map_with_no_stem_pixel_gives_no_target_and_says_why(tmp_path, sim_sce
                  check_rigid(cfg.geometry.T_base_cam))
     assert r.status is PickStatus.NO_STEM_PIXELS and "stem_map_threshold=0.5" in r.reason
     assert r.xyz_base_mm is None and r.debug["segmenter"] == "stem_map"
+
+
+# --- a file of the wrong kind named by the config exits 78, in one line ------------------
+
+def _shipped(name):
+    from edge.artefacts import shipped_models_dir
+
+    return shipped_models_dir() / name
+
+
+def _picking_damage(tmp_path, damage):
+    """The model file to name in the config, after ``damage``."""
+    if damage == "detector model":
+        return _shipped("stem_fastmlca_n_fp32.onnx")
+    if damage == "missing":
+        return tmp_path / "missing.onnx"
+    model = tmp_path / "m.onnx"
+    shutil.copy(_shipped("stem_map.onnx"), model)
+    shutil.copy(_shipped("stem_map.card.json"), tmp_path / "m.card.json")
+    if damage == "detector card":
+        shutil.copy(_shipped("stem_fastmlca_n_fp32.card.json"), tmp_path / "m.card.json")
+    elif damage == "hash":
+        model.write_bytes(model.read_bytes()[:-1])
+    elif damage == "edited":
+        _edit_card_by_hand(model, patch_px=32)
+    return model
+
+
+@pytest.mark.parametrize("setting,damage,message", [
+    ("stem_map", "detector model", "stem map card .* is invalid: features_version: Field required"),  # its card beside
+    ("stem_map", "detector card", "stem map card .* is invalid: "),     # the stem map with the detector's card
+    ("stem_map", "missing", "does not exist"),
+    ("stem_map", "hash", "does not match its card"),
+    ("stem_map", "edited", "was edited after it was written"),
+    ("stem_ranker", "detector model", "stem ranker card .* is invalid: features_version: Field required"),
+])
+def test_a_picking_model_named_by_the_config_exits_78_in_one_line(tmp_path, capsys, setting, damage, message):
+    import re
+
+    from edge import cli
+
+    model = _picking_damage(tmp_path, damage)
+    picking = {"stem_map": None, setting: str(model)} if setting == "stem_ranker" else {setting: str(model)}
+    config = tmp_path / "config.yaml"
+    config.write_text(json.dumps({"detector": {"backend": "oracle"}, "picking": picking}))
+    assert cli.main(["run", "--demo", "--frames", "1", "--config", str(config)]) == 78
+    said = [line for line in capsys.readouterr().err.splitlines() if not re.match(r"\d{4}-\d\d-\d\d ", line)]
+    assert len(said) == 1 and said[0].startswith("tomato-edge: ") and re.search(message, said[0]), said
+    assert len(said[0]) < 500, said[0]
