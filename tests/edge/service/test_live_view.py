@@ -115,6 +115,7 @@ def test_endpoints_serve_the_latest_frame_and_state_and_refuse_all_but_get():
     port = _free_port()
     base = f"http://127.0.0.1:{port}/"
     with running(f"127.0.0.1:{port}") as app:
+        published = app.totals.targets_published   # before asking: the loop goes on meanwhile
         status, headers, body = _get(base + "status.json")
         assert status == 200 and headers["Content-Type"] == "application/json"
         s = json.loads(body)
@@ -123,7 +124,7 @@ def test_endpoints_serve_the_latest_frame_and_state_and_refuse_all_but_get():
         assert set(s["stage_ms"]) == {"capture", "detect", "pick", "publish"}
         assert s["fps"] is None or s["fps"] >= 0
         sent = s["targets_sent"]
-        if app.totals.targets_published:   # nothing is published in fault, which a loaded machine can reach
+        if published:   # nothing is published in fault, which a loaded machine can reach
             assert sent is not None, "targets were published, and none were reported sent"
             assert sent["seq"] <= s["seq"] and all(len(t["xyz_base_mm"]) == 3 for t in sent["targets"])
         status, headers, body = _get(base + "frame.jpg")
@@ -153,6 +154,7 @@ def test_page_in_chromium_shows_the_frame_and_the_state(tmp_path):
     url = f"http://127.0.0.1:{port}/"
     with running(f"127.0.0.1:{port}") as app:
         h, w = app.current_frame.bgr.shape[:2]
+        published = app.totals.targets_published
         dom = _chromium(tmp_path, "--virtual-time-budget=5000", "--dump-dom", url)
         shot = tmp_path / "live.png"
         _chromium(tmp_path, "--virtual-time-budget=5000", "--run-all-compositor-stages-before-draw",
@@ -163,7 +165,8 @@ def test_page_in_chromium_shows_the_frame_and_the_state(tmp_path):
     assert f'<span id="size">{w} x {h} px</span>' in dom.stdout
     state = re.search(r'<span id="state" class="(\w+)">(\w+)</span>', dom.stdout)
     assert state and state.group(1) == state.group(2) and state.group(1) in STATES, "no state on the page"
-    assert "<td>detect</td>" in dom.stdout and "target(s) of frame" in dom.stdout
+    assert "<td>detect</td>" in dom.stdout
+    assert ("target(s) of frame" in dom.stdout) if published else ('<p id="sent">' in dom.stdout)
     img = cv2.imread(str(shot), cv2.IMREAD_COLOR)
     assert img is not None, "no screenshot"
     assert float(img.std()) > 10.0, "the screenshot is blank"
