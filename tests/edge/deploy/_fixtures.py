@@ -94,7 +94,9 @@ def write_config(path: Path, *, state_dir: Path, backend: str = "openvino", serv
         "link": {"protocol": "none"},
         "service": {"stage_deadline_s": 30.0, "detect_deadline_s": 30.0, "frame_age_deadline_s": 30.0,
                     "summary_period_s": 3600.0, **(service or {})},
-        "deploy": {"state_dir": str(state_dir), **(deploy or {})},
+        # A budget no model misses on a loaded test machine: timings decide no test but the
+        # one that sets a budget nothing can meet.
+        "deploy": {"state_dir": str(state_dir), "latency_budget_ms": 60000, "check_runs": 2, **(deploy or {})},
     }
     path.write_text(yaml.safe_dump(data), encoding="utf-8")
     return path

@@ -25,8 +25,10 @@ from ._fixtures import ORT_INT8, OV_INT8, copy_artefact, snapshot, with_card, wr
 @pytest.fixture(scope="module")
 def installed(tmp_path_factory) -> Path:
     """A store with the shipped OpenVINO INT8 model installed and active (one real check)."""
-    state = tmp_path_factory.mktemp("store") / "state"
-    assert main(["model", "install", str(OV_INT8), "--activate", "--state-dir", str(state)]) == 0
+    base = tmp_path_factory.mktemp("store")
+    state = base / "state"
+    cfg = write_config(base / "c.yaml", state_dir=state)
+    assert main(["model", "install", str(OV_INT8), "--activate", "--config", str(cfg)]) == 0
     return state
 
 
@@ -51,7 +53,7 @@ def test_install_copies_verifies_checks_and_records_with_provenance(installed, c
         ["index.json", OV_INT8.name, OV_INT8.with_suffix(".bin").name, f"{OV_INT8.stem}.card.json"])
     assert load_card(folder / OV_INT8.name).sha256 == card.sha256   # the copy is whole
     assert record.ran_ok and not record.bad
-    assert record.check["backend"] == "openvino" and record.check["runs"] == 5
+    assert record.check["backend"] == "openvino" and record.check["runs"] == 2
     assert record.check["median_ms"] > 0
     assert record.installed_by and record.installed_at.endswith("Z")
     assert store.active().current == record.id and store.active().previous is None
@@ -64,7 +66,8 @@ def test_install_copies_verifies_checks_and_records_with_provenance(installed, c
 
 def test_installing_the_same_model_again_overwrites_nothing(store_copy, capsys):
     before = snapshot(store_copy)
-    assert main(["model", "install", str(OV_INT8), "--state-dir", str(store_copy)]) == 0
+    cfg = write_config(store_copy.parent / "c.yaml", state_dir=store_copy)
+    assert main(["model", "install", str(OV_INT8), "--config", str(cfg)]) == 0
     assert snapshot(store_copy) == before
 
 
