@@ -23,6 +23,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    """Switch ``active.json`` to ``args.id``; UsageError (64) for an unknown or bad model."""
     _cfg, _deploy, store = open_store(args)
     store.ensure_writable()
     state = activate_model(store, args.id, force=args.force, reason="activate")

@@ -27,6 +27,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    """Install ``args.artefact`` into the store and print its listing (stdout).
+
+    Refusals raise: ConfigError or ModelConfigError (exit 78) for the files, the
+    config or the state directory, ModelError (65) for a model that does not run here.
+    """
     cfg, deploy, store = open_store(args)
     record, new = install_model(args.artefact, cfg.detector, deploy, store, activate=args.activate)
     print(format_record(record, store.active()))

@@ -53,6 +53,7 @@ def format_record(record: ModelRecord, active: ActiveState) -> str:
 
 
 def main(args: argparse.Namespace) -> int:
+    """Print the store's models (text, or ``--json``) on stdout."""
     _cfg, _deploy, store = open_store(args)
     records = store.records()
     active = store.active()

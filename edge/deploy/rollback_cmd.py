@@ -21,6 +21,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
+    """Swap the active and the previous model in ``active.json``."""
     _cfg, _deploy, store = open_store(args)
     store.ensure_writable()
     state = rollback_model(store, force=args.force)

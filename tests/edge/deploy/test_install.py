@@ -19,7 +19,7 @@ from edge.cli import main
 from edge.deploy.store import ModelStore
 from edge.detect.card import load_card, write_card
 
-from ._fixtures import ORT_INT8, OV_INT8, copy_artefact, snapshot, with_card, write_config
+from ._fixtures import ORT_FP32, ORT_INT8, OV_INT8, copy_artefact, snapshot, with_card, write_config
 
 
 @pytest.fixture(scope="module")
@@ -226,3 +226,23 @@ def test_a_real_full_disk_is_refused_before_anything_is_copied(tmp_path, capsys)
         assert [p.name for p in (state / "models").iterdir()] == [] and not (state / "active.json").exists()
     finally:
         subprocess.run(["umount", str(state)], check=True)
+
+
+def test_a_full_store_keeps_the_active_the_previous_and_the_newest(store_copy, capsys):
+    """max_models 1: the active and the newest model stay, the one in between goes."""
+    cfg = write_config(store_copy.parent / "c.yaml", state_dir=store_copy, backend="onnxruntime",
+                       deploy={"max_models": 1})
+    ov_id = ModelStore(store_copy).active().current
+    ort_id = _install_id(ORT_INT8, cfg)
+    assert _ids(store_copy) == sorted([ov_id, ort_id]), "the active one and the newest are both kept"
+    fp32_id = _install_id(ORT_FP32, cfg)
+    assert _ids(store_copy) == sorted([ov_id, fp32_id])
+    assert main(["model", "activate", fp32_id, "--config", str(cfg)]) == 0
+    again = _install_id(with_card(ORT_INT8, store_copy.parent / "in", "again", notes="same bytes"), cfg)
+    assert again == ort_id and _ids(store_copy) == sorted([ov_id, fp32_id, ort_id]), (
+        "the previous (ov) and the active (fp32) stay beside the newest")
+
+
+def _install_id(artefact: Path, cfg: Path) -> str:
+    assert main(["model", "install", str(artefact), "--config", str(cfg)]) == 0
+    return load_card(artefact).sha256[:12]
