@@ -28,7 +28,7 @@ stem beyond its first, a merge each true stem of a track beyond its first; all p
 100 stem-frames (labelled stems over frames).
 Sequences are a gap of more than ``tracking.max_age_s`` apart in capture time, so
 one tracker runs over all of them. ``tracker_ms_p50`` is the median CPU time
-(``time.process_time``) of one ``update`` of the posed tracker. The last stdout
+(``time.thread_time``) of one ``update`` of the posed tracker. The last stdout
 line is one JSON object; a progress bar goes to stderr.
 """
 
@@ -189,10 +189,11 @@ class _Variant:
         self.by_result: dict = {}
 
     def update(self, seq: int, t_s: float, results, T_k) -> float:
-        # CPU time, not wall time: on a shared machine the wall clock also counts other processes.
-        t0 = time.process_time()
+        # This thread's CPU time: the wall clock of a shared machine counts other processes, and
+        # the process's CPU time counts the picking path's runtime threads still spinning.
+        t0 = time.thread_time()
         out = self.tracker.update(seq, t_s, results, T_base_cam=T_k if self.posed else None)
-        dt_ms = (time.process_time() - t0) * 1e3
+        dt_ms = (time.thread_time() - t0) * 1e3
         self.targets = {t.track_id: t for t in out}
         self.by_result = {t.result_index: t.track_id for t in out if t.result_index is not None}
         return dt_ms
