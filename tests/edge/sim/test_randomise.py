@@ -126,3 +126,30 @@ def test_thin_patches_lose_depth_in_stretches():
     # Stretches, not single pixels: far fewer runs than lost pixels.
     runs = int(np.count_nonzero(np.diff(lost.astype(int)) == 1)) + int(lost[0])
     assert runs < lost.sum() / 3
+
+
+def test_bench_synth_reports_its_condition_and_cpu_time(capsys):
+    import json
+
+    from edge.cli import main
+
+    assert main(["bench", "synth", "--count", "1", "--condition", "hps_cast", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert d["condition"] == "hps_cast" and d["scenes"] == 1
+    assert d["cpu_ms_p50"] > 0 and d["cpu_scenes_per_s"] > 0
+    assert main(["bench", "synth", "--count", "1", "--condition", "moonlight"]) != 0
+    assert "moonlight" in capsys.readouterr().err
+
+
+def test_synth_writes_a_conditions_scenes(tmp_path, capsys):
+    import json
+
+    from edge.cli import main
+    from edge.sim.dataset import scene_seed
+
+    assert main(["synth", "--out", str(tmp_path), "--count", "1", "--seed", "5", "--condition", "thin_stems",
+                 "--preview", "1"]) == 0
+    gt = json.loads((tmp_path / "gt" / "train" / "scene_000000.json").read_text())
+    truth = render_scene(scene_seed(5, 0), CONDITIONS["thin_stems"])
+    assert [s["radius_mm"] for s in gt["stems"]] == [s.radius_mm for s in truth.stems]
+    assert (tmp_path / "preview" / "scene_000000.png").is_file()
