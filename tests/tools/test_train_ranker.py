@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
+
+from edge.errors import EX_USAGE
 
 pytest.importorskip("torch")
 pytest.importorskip("onnx")
@@ -51,9 +54,9 @@ def test_collect_labels_a_piece_right_only_when_its_point_is_on_the_stem():
     (["--epochs", "0"], "--epochs must be >= 1"),
     (["--lr", "0"], "--lr must be > 0"),
 ])
-def test_bad_arguments_are_refused(argv, message, tmp_path):
-    with pytest.raises(SystemExit, match=message):
-        cli.main(["model", "train-ranker", "--out", str(tmp_path / "r.onnx"), *argv])
+def test_bad_arguments_are_refused(argv, message, tmp_path, capsys):
+    assert cli.main(["model", "train-ranker", "--out", str(tmp_path / "r.onnx"), *argv]) == EX_USAGE
+    assert re.search(message, capsys.readouterr().err)
 
 
 def test_the_listwise_loss_favours_the_right_piece():

@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
+
+from edge.errors import EX_USAGE
 
 pytest.importorskip("torch")
 pytest.importorskip("onnx")
@@ -90,6 +93,6 @@ def test_a_jittered_collection_differs_from_the_true_boxes_one():
     (["--lr", "0"], "--lr must be > 0"),
     (["--threads", "0"], "--threads must be >= 1"),
 ])
-def test_bad_arguments_are_refused(argv, message, tmp_path):
-    with pytest.raises(SystemExit, match=message):
-        cli.main(["model", "train-stem-map", "--out", str(tmp_path / "m.onnx"), *argv])
+def test_bad_arguments_are_refused(argv, message, tmp_path, capsys):
+    assert cli.main(["model", "train-stem-map", "--out", str(tmp_path / "m.onnx"), *argv]) == EX_USAGE
+    assert re.search(message, capsys.readouterr().err)
