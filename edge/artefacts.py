@@ -15,8 +15,11 @@ from __future__ import annotations
 
 import hashlib
 import importlib.resources
+import json
 import logging
 from pathlib import Path
+
+from pydantic import BaseModel
 
 from edge.errors import ModelConfigError, ModelError
 
@@ -130,3 +133,69 @@ def open_onnx_session(path: str | Path, *, what: str):
         return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
     except Exception as e:   # ORT raises its own exception types for bad graphs
         raise ModelError(f"{what} {path} cannot be loaded by ONNX Runtime: {e}") from None
+
+
+# -- cards sealed over the fields the runtime reads ------------------------------------
+def sealed_fields(card_model: type[BaseModel]) -> tuple[str, ...]:
+    """The fields of a card class under its ``fields_sha256``: all but its ``DESCRIPTIVE_FIELDS``.
+
+    Parameters
+    ----------
+    card_model : type
+        A pydantic card class with a ``fields_sha256`` field and a
+        ``DESCRIPTIVE_FIELDS`` class attribute.
+
+    Returns
+    -------
+    tuple of str
+        In the class's field order; ``fields_sha256`` itself is never among them.
+    """
+    free = card_model.DESCRIPTIVE_FIELDS | {"fields_sha256"}
+    return tuple(f for f in card_model.model_fields if f not in free)
+
+
+def fields_sha256(card: BaseModel) -> str:
+    """sha256 of the card's :func:`sealed_fields` as canonical JSON (sorted keys, no spaces)."""
+    sealed = card.model_dump(include=set(sealed_fields(type(card))))
+    text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
+    return hashlib.sha256(text.encode("ascii")).hexdigest()
+
+
+def write_card(artefact: str | Path, card: BaseModel) -> Path:
+    """Write ``card`` beside ``artefact``, stamped with its :func:`fields_sha256`; the card's path.
+
+    ``card`` is a :class:`ModelCard` or any card class :func:`sealed_fields` accepts.
+    """
+    path = card_path(artefact)
+    sealed = card.model_copy(update={"fields_sha256": fields_sha256(card)})
+    path.write_text(json.dumps(sealed.model_dump(), indent=2) + "\n", encoding="utf-8")
+    return path
+
+
+def check_seal(card: BaseModel, cpath: Path, *, what: str, again: str) -> None:
+    """Refuse a card whose sealed fields are not the ones :func:`write_card` stamped.
+
+    Parameters
+    ----------
+    card : BaseModel
+        A card read from ``cpath``.
+    cpath : path
+        The card file, named in the error.
+    what : str
+        What the card describes ("model", "stem map", ...), first word of the error.
+    again : str
+        How to write the card again, the end of the error.
+
+    Raises
+    ------
+    ModelConfigError
+        The card has no ``fields_sha256``, or a sealed field was edited after it
+        was written.
+    """
+    if not card.fields_sha256:
+        raise ModelConfigError(f"{what} card {cpath} has no fields_sha256 (written before the fields the "
+                               f"runtime reads were sealed); {again}")
+    if card.fields_sha256 != fields_sha256(card):
+        raise ModelConfigError(f"{what} card {cpath} was edited after it was written: its fields_sha256 does "
+                               f"not cover the values of {', '.join(sealed_fields(type(card)))} as they are "
+                               f"now; {again}")

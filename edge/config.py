@@ -32,6 +32,7 @@ from pydantic import (
 )
 
 from edge.camera.settings import CameraConfig
+from edge.deploy.settings import DeployConfig
 from edge.detect.settings import DetectorConfig
 from edge.errors import ConfigError, PickingError, short_repr
 from edge.picking.geometry import check_rigid
@@ -94,6 +95,7 @@ class AppConfig(_Section):
     geometry: GeometryConfig = Field(default_factory=GeometryConfig, description="Hand-eye transform and work envelope.")
     link: LinkConfig = Field(default_factory=LinkConfig, description="Link to the arm controller.")
     service: ServiceConfig = Field(default_factory=ServiceConfig, description="Service loop and watchdog.")
+    deploy: DeployConfig = Field(default_factory=DeployConfig, description="Model store, active model and automatic rollback.")
 
     @model_validator(mode="after")
     def _finite(self) -> AppConfig:

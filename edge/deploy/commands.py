@@ -16,7 +16,7 @@ def add_store_arguments(p: argparse.ArgumentParser) -> None:
 
 def deploy_config(cfg: AppConfig) -> DeployConfig:
     """The config's ``deploy:`` section."""
-    return getattr(cfg, "deploy", DeployConfig())
+    return cfg.deploy
 
 
 def open_store(args: argparse.Namespace) -> tuple[AppConfig, DeployConfig, ModelStore]:

@@ -16,7 +16,6 @@ beyond that class attribute: the picking path's learned models
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import math
@@ -25,7 +24,16 @@ from typing import ClassVar, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from edge.artefacts import CARD_SUFFIX, artefact_files, card_path, sha256_of
+from edge.artefacts import (  # noqa: F401 - re-exported: the detector's card API in one place
+    CARD_SUFFIX,
+    artefact_files,
+    card_path,
+    check_seal,
+    fields_sha256,
+    sealed_fields,
+    sha256_of,
+    write_card,
+)
 from edge.errors import ModelConfigError, ModelError, short_repr, validation_summary
 
 logger = logging.getLogger(__name__)
@@ -67,75 +75,10 @@ class ModelCard(BaseModel):
                                                "sha256 included) as canonical JSON; stamped by write_card.")
 
 
-def sealed_fields(card_model: type[BaseModel]) -> tuple[str, ...]:
-    """The fields of a card class under its ``fields_sha256``: all but its ``DESCRIPTIVE_FIELDS``.
-
-    Parameters
-    ----------
-    card_model : type
-        A pydantic card class with a ``fields_sha256`` field and a
-        ``DESCRIPTIVE_FIELDS`` class attribute.
-
-    Returns
-    -------
-    tuple of str
-        In the class's field order; ``fields_sha256`` itself is never among them.
-    """
-    free = card_model.DESCRIPTIVE_FIELDS | {"fields_sha256"}
-    return tuple(f for f in card_model.model_fields if f not in free)
-
-
 #: The detector card's descriptive fields, free to edit.
 DESCRIPTIVE_FIELDS = ModelCard.DESCRIPTIVE_FIELDS
 #: Fields under the detector card's ``fields_sha256``: all the others.
 SEALED_FIELDS = sealed_fields(ModelCard)
-
-
-def fields_sha256(card: BaseModel) -> str:
-    """sha256 of the card's :func:`sealed_fields` as canonical JSON (sorted keys, no spaces)."""
-    sealed = card.model_dump(include=set(sealed_fields(type(card))))
-    text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
-    return hashlib.sha256(text.encode("ascii")).hexdigest()
-
-
-def write_card(artefact: str | Path, card: BaseModel) -> Path:
-    """Write ``card`` beside ``artefact``, stamped with its :func:`fields_sha256`; the card's path.
-
-    ``card`` is a :class:`ModelCard` or any card class :func:`sealed_fields` accepts.
-    """
-    path = card_path(artefact)
-    sealed = card.model_copy(update={"fields_sha256": fields_sha256(card)})
-    path.write_text(json.dumps(sealed.model_dump(), indent=2) + "\n", encoding="utf-8")
-    return path
-
-
-def check_seal(card: BaseModel, cpath: Path, *, what: str, again: str) -> None:
-    """Refuse a card whose sealed fields are not the ones :func:`write_card` stamped.
-
-    Parameters
-    ----------
-    card : BaseModel
-        A card read from ``cpath``.
-    cpath : path
-        The card file, named in the error.
-    what : str
-        What the card describes ("model", "stem map", ...), first word of the error.
-    again : str
-        How to write the card again, the end of the error.
-
-    Raises
-    ------
-    ModelConfigError
-        The card has no ``fields_sha256``, or a sealed field was edited after it
-        was written.
-    """
-    if not card.fields_sha256:
-        raise ModelConfigError(f"{what} card {cpath} has no fields_sha256 (written before the fields the "
-                               f"runtime reads were sealed); {again}")
-    if card.fields_sha256 != fields_sha256(card):
-        raise ModelConfigError(f"{what} card {cpath} was edited after it was written: its fields_sha256 does "
-                               f"not cover the values of {', '.join(sealed_fields(type(card)))} as they are "
-                               f"now; {again}")
 
 
 def load_card(artefact: str | Path, *, verify_hash: bool = True) -> ModelCard:

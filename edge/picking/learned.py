@@ -16,7 +16,7 @@ Every channel is area-averaged (``cv2.INTER_AREA``). Each model ships as an ONNX
 file with a JSON card beside it (``<model>.card.json``) that records its features'
 version and the file's sha256. The fields the runtime reads are sealed by the
 card's ``fields_sha256``, the detector card's mechanism
-(:func:`edge.detect.card.write_card`, :func:`edge.detect.card.check_seal`), so an
+(:func:`edge.artefacts.write_card`, :func:`edge.artefacts.check_seal`), so an
 edited card is refused rather than obeyed. :func:`open_checked` refuses a file its
 card does not describe and runs it in ONNX Runtime on one thread.
 """
@@ -31,8 +31,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from edge.artefacts import card_path, open_onnx_session, sha256_of, shipped_artefact
-from edge.detect.card import check_seal
+from edge.artefacts import card_path, check_seal, open_onnx_session, sha256_of, shipped_artefact
 from edge.errors import ModelConfigError, short_repr, validation_summary
 
 PATCH_PX = 24

@@ -128,6 +128,11 @@ class Health:
         return int(bits), "; ".join(reasons)
 
     @property
+    def hard_fault_bits(self) -> int:
+        """The fault bits without the slow-detector marker: what is failing, not merely slow."""
+        return self.fault_bits & ~_DETECT_SLOW
+
+    @property
     def wire_fault_bits(self) -> int:
         """The fault bits as the link carries them (the slow-detector marker folded in)."""
         bits = self.fault_bits

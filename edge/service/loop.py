@@ -296,7 +296,7 @@ class Appliance:
         if self.notifier is not None and self.notifier.watchdog_due(now) and not self.health.hung_stages(now):
             self.notifier.watchdog(now)
         if self.detector_source is not None:
-            back = self.detector_source.watch(self.health.state, self.health.wire_fault_bits, now)
+            back = self.detector_source.watch(self.health.state, self.health.hard_fault_bits, now)
             if back is not None:
                 logger.error("the new model keeps failing: back to the previous one")
                 self.detector = back

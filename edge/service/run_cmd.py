@@ -148,10 +148,9 @@ def build_appliance(cfg: AppConfig, *, demo: bool, on_frame, stack: contextlib.E
     camera = open_camera(cfg.camera)
     source = None
     if not demo:   # the demo runs the shipped model; a service the store's active one
-        from edge.deploy.settings import DeployConfig
         from edge.deploy.source import StoreDetectorSource
 
-        source = StoreDetectorSource(cfg.detector, getattr(cfg, "deploy", DeployConfig()))
+        source = StoreDetectorSource(cfg.detector, cfg.deploy)
         cfg = cfg.model_copy(update={"detector": source.active_detector_config()})
     cfg, detector = _detector(cfg, camera, holder, demo)
     detector = source.track(detector) if source is not None else detector
