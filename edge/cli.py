@@ -28,7 +28,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     (None, "synth"): ("edge.sim.synth_cmd", "Write a synthetic YOLO data set with depth and ground truth."),
     (None, "calibrate-k"): ("tomato_edge_tools.calibrate_k", "Compute the secondary-extraction reference k from stems with complete depth."),
     (None, "detect"): ("edge.operator.detect_cmd", "Run the detector and the picking path on photos (optionally with depth) or a recording; annotated images, CSV and JSON."),
-    (None, "report"): ("edge.operator.report_cmd", "One self-contained HTML page: detection and picking figures, worst misses, latency."),
+    (None, "report"): ("tomato_edge_tools.report_cmd", "One self-contained HTML page: detection and picking figures, worst misses, latency."),
     (None, "doctor"): ("edge.operator.doctor", "Check this machine before the season: camera, USB, serial port, model, runtime, watchdog, disk, config."),
     ("calibrate", "extrinsic"): ("edge.operator.calibrate_extrinsic", "Camera-to-base transform (T_base_cam) from point pairs measured in both frames."),
     (None, "config"): ("edge.config_cmd", "Check a config file, or print the defaults or the config reference."),

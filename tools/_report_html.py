@@ -1,6 +1,6 @@
 """The page of ``tomato-edge report``: one self-contained HTML file from the figures.
 
-Everything is inline: plots are SVG (:mod:`edge.operator.svg`), pictures are
+Everything is inline: plots are SVG (:mod:`tomato_edge_tools._svg`), pictures are
 ``data:`` URIs, the style is one ``<style>`` block, and there is no script, so the
 page opens from a USB stick on a machine with no network. Sections, each a
 ``<section>`` with a stable id: ``overview``, ``paper`` (the paper's figures beside
@@ -16,7 +16,7 @@ from html import escape
 
 import numpy as np
 
-from edge.operator import svg
+from tomato_edge_tools import _svg as svg
 
 logger = logging.getLogger(__name__)
 

@@ -13,7 +13,7 @@ Source, one of:
 URIs, nothing fetched from a network) and ``report.json`` (the same figures, no
 pictures), each written whole and then moved into place. A progress bar goes to
 stderr and one JSON line to stdout. What is measured and how: :mod:`edge.operator.
-report_data`; the page: :mod:`edge.operator.report_html`.
+report_data`; the page: :mod:`tomato_edge_tools._report_html`.
 """
 
 from __future__ import annotations
@@ -32,8 +32,9 @@ from tqdm import tqdm
 
 from edge.config import AppConfig, load_config
 from edge.errors import UsageError
-from edge.operator import report_data, report_html
 from edge.types import Detections
+from tomato_edge_tools import _report_data as report_data
+from tomato_edge_tools import _report_html as report_html
 
 logger = logging.getLogger(__name__)
 

@@ -8,9 +8,9 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from edge.operator import svg
-from edge.operator.report_data import TruthStem, match_labels, runtime_subset, stem_outcome
 from edge.types import Detections, PickResult, PickStatus
+from tomato_edge_tools import _svg as svg
+from tomato_edge_tools._report_data import TruthStem, match_labels, runtime_subset, stem_outcome
 
 NS = "{http://www.w3.org/2000/svg}"
 

@@ -1,6 +1,6 @@
 """Plots as plain inline SVG text, for pages that must carry everything in one file.
 
-The report (:mod:`edge.operator.report_cmd`) draws a few simple plots: curves, a
+The report (:mod:`tomato_edge_tools.report_cmd`) draws a few simple plots: curves, a
 histogram, horizontal and grouped bars. Writing the SVG here keeps matplotlib out
 of the appliance's dependencies, and the output is small, sharp at any size, and
 testable as text. Every plot is one ``<svg>`` element with a ``<title>``, axes with
