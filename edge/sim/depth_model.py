@@ -68,24 +68,17 @@ def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStruc
                       extra_rng: np.random.Generator | None = None) -> np.ndarray:
     """Turn true depth (float32 mm, 0 = nothing) into a D455-like uint16 depth image.
 
-    The base artefacts draw from ``rng`` exactly as they always have, whichever of the
-    further ones (:mod:`edge.sim.d455`) are on; those draw from ``extra_rng`` (``rng``
-    when it is None), so switching one on changes nothing else in the scene.
+    The base artefacts draw from ``rng`` exactly as they always have; the further ones
+    (:mod:`edge.sim.d455`), when on, act on the base model's result and draw from
+    ``extra_rng`` (``rng`` when it is None), so switching one on changes nothing else
+    in the scene.
     """
-    extra = rng if extra_rng is None else extra_rng
     z = true_mm.copy()
     if model.thin_structures:
-        field = d455.patch_field(extra, z.shape) if model.thin_patches else None
         for t in thin:
-            _lose_thin(z, ids, t, model, rng, field, extra)
+            _lose_thin(z, ids, t, model, rng)
     if model.flying_pixels:
         _flying(z, model, rng)
-    if model.edge_fattening:
-        d455.edge_fattening(z, extra)
-    if model.stereo_occlusion:
-        d455.stereo_occlusion(z, true_mm, model.focal_px, model.baseline_mm)
-    if model.correlated_noise:
-        d455.correlated_noise(z, model.subpixel_px / (model.focal_px * model.baseline_mm), extra)
     if model.noise:
         from edge.sim.photometry import bank_crop
 
@@ -95,41 +88,69 @@ def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStruc
         unit *= np.float32(model.subpixel_px / (model.focal_px * model.baseline_mm) / 16.0)
         z += unit * z * z
     z[(z < model.min_z_mm) | (z > model.max_z_mm)] = 0.0
+    if _has_extras(model):
+        _extras(z, true_mm, ids, thin, model, rng if extra_rng is None else extra_rng)
+        z[(z < model.min_z_mm) | (z > model.max_z_mm)] = 0.0
     return np.clip(np.round(z), 0, 65535).astype(np.uint16)
 
 
-def _lose_thin(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,
-               rng: np.random.Generator, field: np.ndarray | None = None,
-               extra: np.random.Generator | None = None) -> None:
-    # How likely the object is lost grows as it gets thinner than the matcher's window.
-    p_lost = float(np.clip((model.thin_width_px - t.width_px) / model.thin_width_px, 0.0, 1.0))
-    p_lost = 0.15 + 0.8 * p_lost
-    lost = rng.random() <= p_lost
-    if model.thin_loss_probability is not None:
-        lost_here = (extra or rng).random() < model.thin_loss_probability
-    else:
-        lost_here = lost
-    if not (lost or lost_here):
+def _has_extras(model: DepthModel) -> bool:
+    return bool(model.correlated_noise or model.stereo_occlusion or model.edge_fattening
+                or model.thin_patches or model.thin_loss_probability is not None)
+
+
+def _extras(z: np.ndarray, true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStructure],
+            model: DepthModel, rng: np.random.Generator) -> None:
+    """The further D455 artefacts, on top of the base model's depth, in place."""
+    if model.thin_patches or model.thin_loss_probability is not None:
+        field = d455.patch_field(rng, z.shape) if model.thin_patches else None
+        for t in thin:
+            _lose_more(z, ids, t, model, rng, field)
+    if model.edge_fattening:
+        d455.edge_fattening(z, rng)
+    if model.stereo_occlusion:
+        d455.stereo_occlusion(z, true_mm, model.focal_px, model.baseline_mm)
+    if model.correlated_noise:
+        d455.correlated_noise(z, model.subpixel_px / (model.focal_px * model.baseline_mm), rng)
+
+
+def _lose_more(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,
+               rng: np.random.Generator, field: np.ndarray | None) -> None:
+    """A thin structure's further loss: at a fixed chance, and in stretches when ``field`` is given."""
+    p = model.thin_loss_probability
+    if p is None:
+        p = 0.15 + 0.8 * float(np.clip((model.thin_width_px - t.width_px) / model.thin_width_px, 0.0, 1.0))
+    if rng.random() >= p:
         return
     r0, r1, c0, c1 = t.window
     rows, cols = np.nonzero(ids[r0:r1, c0:c1] == t.obj_id)
     if rows.size == 0:
         return
-    # The base model's draws are made whenever it would have made them, used or not.
-    frac = rng.uniform(0.4, 1.0) if lost else float((extra or rng).uniform(0.4, 1.0))
-    hit = rng.random(rows.size) < frac if lost else None
-    hole = rng.random() < 0.5 if lost else None
-    if not lost_here:
-        return
+    frac = rng.uniform(0.4, 1.0)
     patch = z[r0:r1, c0:c1]
     if field is not None:
-        _lose_in_patches(patch, t, rows, cols, field[r0:r1, c0:c1], frac, extra or rng)
+        _lose_in_patches(patch, t, rows, cols, field[r0:r1, c0:c1], frac, rng)
         return
-    if hit is None:
-        hit = (extra or rng).random(rows.size) < frac
-        hole = (extra or rng).random() < 0.5
+    hit = rng.random(rows.size) < frac
+    patch[rows[hit], cols[hit]] = np.where(rng.random() < 0.5, np.float32(0.0), t.behind_mm[rows[hit], cols[hit]])
+
+
+def _lose_thin(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,
+               rng: np.random.Generator) -> None:
+    # How likely the object is lost grows as it gets thinner than the matcher's window.
+    p_lost = float(np.clip((model.thin_width_px - t.width_px) / model.thin_width_px, 0.0, 1.0))
+    p_lost = 0.15 + 0.8 * p_lost
+    if rng.random() > p_lost:
+        return
+    r0, r1, c0, c1 = t.window
+    rows, cols = np.nonzero(ids[r0:r1, c0:c1] == t.obj_id)
+    if rows.size == 0:
+        return
+    frac = rng.uniform(0.4, 1.0)            # share of the object's pixels affected
+    hit = rng.random(rows.size) < frac
     r, c = rows[hit], cols[hit]
-    if hole:
+    patch = z[r0:r1, c0:c1]
+    if rng.random() < 0.5:
         patch[r, c] = 0.0                    # a hole
     else:
         patch[r, c] = t.behind_mm[r, c]      # the background read through

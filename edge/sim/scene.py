@@ -22,7 +22,6 @@ picked: at least ``min_visible_fraction`` of it visible, at least
 
 from __future__ import annotations
 
-import copy
 from dataclasses import dataclass, field, replace
 
 import cv2
@@ -380,22 +379,9 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
 
 def _depth(depth_true, ids, thin, opts: SceneOptions, rng: np.random.Generator, seed: int,
            noise_seed: int | None) -> np.ndarray:
-    """The sensor's depth; with the further D455 artefacts on, ``rng`` still ends where the default leaves it.
-
-    Depth loss changes which pixels are depth edges, and so how many draws the flying
-    pixels take; the lighting drawn after the depth would then differ from the default
-    scene's. So the extended model runs on a copy of ``rng``, and the base model once
-    more on ``rng`` itself, only to advance it.
-    """
-    model = opts.depth_model()
-    base = replace(model, correlated_noise=False, stereo_occlusion=False, edge_fattening=False,
-                   thin_patches=False, thin_loss_probability=None)
-    if model == base:
-        return apply_depth_model(depth_true, ids, thin, model, rng)
+    """The sensor's depth: the base model from ``rng``, the further D455 artefacts from a generator of their own."""
     extra = np.random.default_rng([int(seed), 0xDE] + ([] if noise_seed is None else [int(noise_seed)]))
-    depth = apply_depth_model(depth_true, ids, thin, model, copy.deepcopy(rng), extra)
-    apply_depth_model(depth_true, ids, thin, base, rng)
-    return depth
+    return apply_depth_model(depth_true, ids, thin, opts.depth_model(), rng, extra)
 
 
 def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float):
