@@ -38,6 +38,7 @@ from edge.errors import ConfigError, PickingError, short_repr
 from edge.picking.geometry import check_rigid
 from edge.picking.settings import PickingConfig
 from edge.service.settings import ServiceConfig
+from edge.track.settings import TrackingConfig
 from firmware_link.settings import LinkConfig
 
 logger = logging.getLogger(__name__)
@@ -93,6 +94,7 @@ class AppConfig(_Section):
     detector: DetectorConfig = Field(default_factory=DetectorConfig, description="Stem detector.")
     picking: PickingConfig = Field(default_factory=PickingConfig, description="Picking-point path.")
     geometry: GeometryConfig = Field(default_factory=GeometryConfig, description="Hand-eye transform and work envelope.")
+    tracking: TrackingConfig = Field(default_factory=TrackingConfig, description="Stem tracks across frames: stable ids and depth fused over frames.")
     link: LinkConfig = Field(default_factory=LinkConfig, description="Link to the arm controller.")
     service: ServiceConfig = Field(default_factory=ServiceConfig, description="Service loop and watchdog.")
     deploy: DeployConfig = Field(default_factory=DeployConfig, description="Model store, active model and automatic rollback.")

@@ -170,6 +170,8 @@ class Target:
     xyz_base_mm: tuple[float, float, float]
     score: float
     flags: int = 0
+    track_id: int | None = None       # the stem's track across frames, when tracked
+    frames_fused: int = 1             # measurements the point rests on
 
     def __post_init__(self) -> None:
         _check(len(self.xyz_base_mm) == 3 and bool(np.all(np.isfinite(self.xyz_base_mm))),

@@ -31,6 +31,7 @@ from edge.service.commands import CommandState
 from edge.service.health import Health
 from edge.service.slot import LatestSlot
 from edge.service.stats import RollingStats
+from edge.track.tracker import Tracker, as_targets
 from edge.types import Frame, PickResult, PickStatus, Target
 from firmware_link.api import Link
 from firmware_link.errors import TargetValueError
@@ -63,6 +64,7 @@ class RunTotals:
 
     frames: int = 0
     detections: int = 0
+    measured: int = 0              # picking results with a measured point
     targets: int = 0
     targets_published: int = 0
     frames_not_published: dict[str, int] = field(default_factory=dict)
@@ -71,12 +73,6 @@ class RunTotals:
 
     def count(self, table: dict[str, int], key: str) -> None:
         table[key] = table.get(key, 0) + 1
-
-
-def targets_of(results: list[PickResult], frame: Frame) -> list[Target]:
-    """Targets from measured picking points only (safety rule: nothing unmeasured)."""
-    return [Target(frame.seq, frame.t_capture_s, r.xyz_base_mm, float(min(max(r.score, 0.0), 1.0)))
-            for r in results if r.status is PickStatus.OK]
 
 
 class DetectorSource(Protocol):
@@ -136,6 +132,8 @@ class Appliance:
         self.stats = RollingStats(self.svc.stats_window)
         self.totals = RunTotals()
         self.commands = CommandState()
+        # Tracks give stable ids; tracking.mode "off" publishes each frame's own point (the paper's way).
+        self.tracker = Tracker(config.tracking)
         self.current_frame: Frame | None = None
         self.capture = CaptureThread(camera, self.slot, self.health, timeout_s=self.svc.camera_timeout_s,
                                      backoff_s=(config.camera.reconnect_backoff_s, config.camera.reconnect_backoff_max_s),
@@ -238,8 +236,8 @@ class Appliance:
         self.health.detect_took(t1 - t0)
         self.health.beat("main", self.clock())
         results = self.pick_fn(frame, dets)
+        targets = self._targets(frame, results)
         t2 = time.perf_counter()
-        targets = targets_of(results, frame)
         published = self._publish(frame, t_arrived_s, targets)
         t3 = time.perf_counter()
         stage_ms = {"capture": (t_take - frame.t_capture_s) * 1e3, "detect": (t1 - t0) * 1e3,
@@ -251,6 +249,9 @@ class Appliance:
             self.on_frame(FrameRecord(frame.seq, frame.t_capture_s, len(dets), results, targets,
                                       published is None, stage_ms, latency_ms,
                                       self.health.state.name.lower()))
+
+    def _targets(self, frame: Frame, results: list[PickResult]) -> list[Target]:
+        return as_targets(self.tracker.update(frame.seq, frame.t_capture_s, results))
 
     def _publish(self, frame: Frame, t_arrived_s: float, targets: list[Target]) -> str | None:
         """Hand the frame's targets to the link; return why not, or None when sent."""
@@ -277,7 +278,9 @@ class Appliance:
         t.detections += len(dets)
         t.targets += len(targets)
         for r in results:
-            if r.status is not PickStatus.OK:
+            if r.status is PickStatus.OK:
+                t.measured += 1
+            else:
                 t.count(t.no_target_reasons, r.status.value)
         if published is None:
             t.targets_published += min(len(targets), self.svc.max_targets_per_frame)
@@ -310,6 +313,7 @@ class Appliance:
         self._not_before_s = now
         self.slot.discard()
         self.link.clear()
+        self.tracker.reset()
 
     def _send_status(self, now: float) -> None:
         self._next_status_s = now + 1.0

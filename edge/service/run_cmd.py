@@ -51,14 +51,16 @@ class _Printer:
 
 def _frame_line(rec: FrameRecord) -> dict:
     return {"seq": rec.seq, "detections": rec.detections, "state": rec.state, "published": rec.published,
-            "targets": [{"xyz_base_mm": [round(c, 1) for c in t.xyz_base_mm], "score": round(t.score, 3)}
-                        for t in rec.targets],
+            "targets": [{"id": t.track_id, "xyz_base_mm": [round(c, 1) for c in t.xyz_base_mm],
+                         "score": round(t.score, 3), "frames_fused": t.frames_fused} for t in rec.targets],
             "ms": round(rec.latency_ms, 1)}
 
 
 def _demo_config(cfg: AppConfig, port: str) -> AppConfig:
-    """The demo's parts: the synthetic camera and a framed link to the simulated controller."""
-    camera = cfg.camera.model_copy(update={"source": "synthetic"})
+    """The demo's parts: the synthetic camera (each scene held for 10 frames, as the arm
+    approaches, so tracks confirm) and a framed link to the simulated controller."""
+    camera = cfg.camera.model_copy(update={"source": "synthetic", "synthetic_sequence_frames": 10,
+                                           "synthetic_approach_mm_per_frame": 1.0})
     link = cfg.link.model_copy(update={"protocol": "framed", "port": port})
     return cfg.model_copy(update={"camera": camera, "link": link})
 
@@ -93,7 +95,7 @@ def _install_signals(app: Appliance) -> None:
 def _summary(app: Appliance, cfg: AppConfig, controller) -> dict:
     t = app.totals
     counters = app.link.counters()
-    out = {"summary": {"frames": t.frames, "detections": t.detections, "targets": t.targets,
+    out = {"summary": {"frames": t.frames, "detections": t.detections, "measured": t.measured, "targets": t.targets,
                        "targets_published": t.targets_published, "faults": t.faults,
                        "frames_not_published": t.frames_not_published},
            "no_target_reasons": t.no_target_reasons, "backend": cfg.detector.backend,

@@ -425,5 +425,6 @@ def as_targets(tracked: list[TrackedTarget]) -> list[Target]:
     A target's point may rest on earlier frames only (``depth_fresh`` False, within
     ``max_age_s``); a caller that wants this frame's measurements alone filters on it.
     """
-    return [Target(t.frame_seq, t.t_capture_s, t.xyz_base_mm, float(min(max(t.score, 0.0), 1.0)))
+    return [Target(t.frame_seq, t.t_capture_s, t.xyz_base_mm, float(min(max(t.score, 0.0), 1.0)),
+                   track_id=t.track_id, frames_fused=t.frames_fused)
             for t in tracked if t.xyz_base_mm is not None]

@@ -25,9 +25,11 @@ FAST_LINK = dict(heartbeat_period_s=0.05, link_down_timeout_s=0.5, retry_timeout
 
 
 def config(*, backend: str = "oracle", link: dict | None = None, camera: dict | None = None,
-           service: dict | None = None) -> AppConfig:
-    """A config for the tests: synthetic camera in bank mode, short deadlines."""
+           service: dict | None = None, tracking: dict | None = None) -> AppConfig:
+    """A config for the tests: synthetic camera in bank mode (a new scene each frame, so
+    tracking is off: each frame's own points), short deadlines."""
     return parse_config({
+        "tracking": {"mode": "off", **(tracking or {})},
         "camera": {"source": "synthetic", "fps": 15, "synthetic_bank": 6, "seed": 100, **(camera or {})},
         "detector": {"backend": backend},
         "link": {"protocol": "none", **(link or {})},

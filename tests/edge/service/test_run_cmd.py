@@ -21,18 +21,21 @@ def _lines(out: str) -> list[dict]:
 
 
 def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(capsys):
-    assert main(["run", "--demo", "--frames", "4"]) == 0
+    assert main(["run", "--demo", "--frames", "6"]) == 0
     lines = _lines(capsys.readouterr().out)
     frames = [x for x in lines if "seq" in x]
     received = [x["controller_received"] for x in lines if "controller_received" in x]
     summary = lines[-1]
     assert summary["backend"] == "openvino", "the demo must run the shipped model, not a fallback"
-    assert [f["seq"] for f in frames] == [0, 1, 2, 3]
-    assert summary["summary"]["frames"] == 4
+    assert len(frames) == 6 and summary["summary"]["frames"] == 6
     assert summary["summary"]["detections"] == sum(f["detections"] for f in frames)
-    # No detection is lost: each one is a target or a counted reason.
-    assert summary["summary"]["detections"] == summary["summary"]["targets"] + sum(
+    # No detection is lost: each one is measured or a counted reason.
+    assert summary["summary"]["detections"] == summary["summary"]["measured"] + sum(
         summary["no_target_reasons"].values())
+    # The demo holds each scene for several frames, so stems keep their track ids.
+    ids = [t["id"] for f in frames for t in f["targets"]]
+    assert ids and all(isinstance(i, int) for i in ids)
+    assert len(set(ids)) < len(ids), f"no track id came back on a later frame: {ids}"
     # What the simulated controller decoded is what the loop published, to the wire's 0.1 mm.
     by_seq = {f["seq"]: f["targets"] for f in frames}
     non_empty = [r for r in received if r["targets_mm"]]
