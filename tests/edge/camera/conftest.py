@@ -30,7 +30,11 @@ class Recorded:
     t_ms: list[float]            # device timestamps written
 
 
+RS_REASON = "pyrealsense2 does not import here; it needs libusb-1.0 (apt-get install libusb-1.0-0)"
+
+
 def record_synthetic(path: Path, cfg: CameraConfig, n: int) -> Recorded:
+    pytest.importorskip("pyrealsense2", reason=RS_REASON)
     cam = SyntheticCamera(cfg, pace=False)
     cam.open()
     frames = [cam.read() for _ in range(n)]

@@ -13,6 +13,8 @@ from edge.camera.settings import CameraConfig
 from edge.sim.scene import SceneOptions, render_scene
 from edge.types import Intrinsics
 
+pytest.importorskip("pyrealsense2", reason="pyrealsense2 does not import here; it needs libusb-1.0 (apt-get install libusb-1.0-0)")
+
 pytestmark = pytest.mark.timeout(60)
 
 # Pinhole colour (so the test's own warp is exact) and a smaller depth camera 59 mm

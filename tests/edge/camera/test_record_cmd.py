@@ -5,12 +5,13 @@ from __future__ import annotations
 import json
 
 import numpy as np
-import pyrealsense2 as rs
 import pytest
 
 from edge.camera import EndOfRecording, open_camera
 from edge.cli import main
 from edge.config import load_config
+
+rs = pytest.importorskip("pyrealsense2", reason="pyrealsense2 does not import here; it needs libusb-1.0 (apt-get install libusb-1.0-0)")
 
 pytestmark = pytest.mark.timeout(90)
 
