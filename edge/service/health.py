@@ -42,6 +42,7 @@ class Health:
         self._detect_misses = 0
         self._camera_error = ""
         self._link_up = True
+        self._link_why = ""
         self._ended = False
         self.paused = False
         self.started = False
@@ -75,9 +76,11 @@ class Health:
         with self._lock:
             self._detect_misses = self._detect_misses + 1 if seconds > self.config.detect_deadline_s else 0
 
-    def link_seen(self, up: bool) -> None:
+    def link_seen(self, up: bool, why: str = "") -> None:
+        """Whether the controller is heard; ``why`` says what is wrong when it is not."""
         with self._lock:
             self._link_up = up
+            self._link_why = why
 
     # -- what the loop asks ------------------------------------------------------------
     def hung_stages(self, now_s: float) -> list[str]:
@@ -121,7 +124,7 @@ class Health:
                 reasons.append("detector slower than its deadline")
             if cfg.link_down_degrades and not self._link_up:
                 bits |= FaultBits.LINK
-                reasons.append("controller not heard")
+                reasons.append("controller not heard" + (f" ({self._link_why})" if self._link_why else ""))
         for stage in self.hung_stages(now_s):
             bits |= FaultBits.WATCHDOG
             reasons.append(f"stage {stage} hung")

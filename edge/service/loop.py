@@ -289,7 +289,7 @@ class Appliance:
 
     # -- health, status, watchdog ----------------------------------------------------
     def _tick(self, now: float) -> None:
-        self.health.link_seen(self.link.is_up or self.config.link.protocol == "none")
+        self._see_link()
         was_fault = self.health.state is State.FAULT
         changed = self.health.evaluate(now)
         if self.health.state is State.FAULT and not was_fault:
@@ -306,6 +306,14 @@ class Appliance:
         if now >= self._next_summary_s:
             self._next_summary_s = now + self.svc.summary_period_s
             logger.info("summary: %s", self.summary())
+
+    def _see_link(self) -> None:
+        if self.config.link.protocol == "none":
+            self.health.link_seen(True)
+            return
+        counters = self.link.counters()
+        why = "" if counters.port_open else f"port {self.config.link.port} not open: {counters.last_port_error or 'opening'}"
+        self.health.link_seen(self.link.is_up, why)
 
     def _enter_fault(self, now: float) -> None:
         """Clear at once, and publish nothing captured before the fault."""

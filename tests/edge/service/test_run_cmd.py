@@ -91,3 +91,15 @@ def test_sigterm_mid_run_stops_within_two_seconds_with_a_last_status():
     summary = _lines(out)[-1]
     assert summary["stop"] == "signal SIGTERM"
     assert summary["controller"]["last_status_state"] == "paused"
+
+
+def test_a_missing_serial_port_is_retried_and_reported(tmp_path, capsys):
+    cfg = tmp_path / "noport.yaml"
+    cfg.write_text(f"detector: {{backend: oracle}}\nlink: {{protocol: framed, port: {tmp_path / 'nope'}}}\n")
+    assert main(["run", "--config", str(cfg), "--frames", "3"]) == 0
+    out, err = capsys.readouterr()
+    summary = _lines(out)[-1]
+    assert summary["link"]["port_open"] is False and summary["link"]["port_open_failures"] >= 1
+    assert "No such file" in summary["link"]["last_port_error"]
+    assert summary["loop"]["state"] == "degraded"
+    assert f"port {tmp_path / 'nope'} not open" in err
