@@ -47,6 +47,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     ("bench", "picking"): ("tomato_edge_tools.bench_picking", "Per-ROI time of the lean picking path against the reference path."),
     ("bench", "detector"): ("tomato_edge_tools.bench_detector", "Detector latency per backend and precision."),
     ("bench", "camera"): ("edge.camera.bench_cmd", "Frames per second of each camera source and the cost of alignment and each depth filter."),
+    ("bench", "openvino-async"): ("tomato_edge_tools.bench_openvino_async", "The shipped IR's throughput: one synchronous request against two asynchronous ones."),
     ("bench", "loop"): ("edge.service.bench_loop", "The appliance loop end to end: fps, latency per stage, CPU and memory."),
     ("bench", "synth"): ("edge.sim.bench", "Synthetic scenes per second on one core."),
     ("bench", "link"): ("firmware_link.bench", "Encode/decode time and wire size of the arm-controller protocol."),
