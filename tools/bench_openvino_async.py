@@ -30,10 +30,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _compiled(threads: int):
+    # The backend module first: it turns OpenVINO's usage telemetry off before openvino loads.
+    from edge.detect.openvino_backend import compile_properties  # noqa: I001
+
     import openvino as ov
 
     from edge.artefacts import shipped_artefact
-    from edge.detect.openvino_backend import compile_properties
     from edge.detect.settings import DetectorConfig
 
     core = ov.Core()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 
 import pytest
@@ -10,7 +11,8 @@ from edge.cli import main
 
 
 def test_prints_both_rates_and_their_ratio(capsys):
-    pytest.importorskip("openvino")
+    if importlib.util.find_spec("openvino") is None:   # importing it here would start its telemetry
+        pytest.skip("openvino is not installed (the appliance extra)")
     assert main(["bench", "openvino-async", "--frames", "2", "--rounds", "1", "--json"]) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert out["sync_fps_median"] > 0 and out["async2_fps_median"] > 0
