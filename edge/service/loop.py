@@ -3,15 +3,15 @@
 The only module that knows every stage (STYLE.md: layers that only look down).
 
 Threads: the capture thread keeps the latest frame in a one-place slot; the main
-loop (this module) takes it, runs the detector and the picking path, and hands the
-targets to the link, whose own thread does the serial I/O. Only the main loop talks
+loop (this module) takes it, runs the detector, the picking path and the tracker,
+and hands the targets to the link, whose own thread does the serial I/O. Only the main loop talks
 to systemd, and it sends ``WATCHDOG=1`` only while every stage has beaten within its
 deadline.
 
 Safety rules kept here (ARCHITECTURE.md): only measured points become targets; each
 target carries its frame's sequence number and capture time; entering fault clears
-the published targets at once, and no frame captured before a fault is published
-after it; while paused nothing is published.
+the published targets at once (and the tracks), and no frame that arrived before a
+fault is published after it; while paused nothing is published.
 """
 
 from __future__ import annotations
@@ -266,7 +266,8 @@ class Appliance:
         best = sorted(targets, key=lambda t: -t.score)[: self.svc.max_targets_per_frame]
         try:
             self.link.publish(frame.seq, int(frame.t_capture_s * 1e6),
-                              [(*t.xyz_base_mm, t.score, t.flags) for t in best])
+                              [(*t.xyz_base_mm, t.score, t.flags, t.track_id or 0, t.frames_fused)
+                               for t in best])
         except TargetValueError as exc:   # a value the wire cannot carry: never wrap it, refuse the frame
             logger.error("link refused frame %d's targets: %s", frame.seq, exc)
             return "refused_by_link"
