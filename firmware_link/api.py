@@ -114,7 +114,11 @@ class Link(Protocol):
     def publish(
         self, frame_seq: int, t_capture_us: int, targets: Iterable[Sequence[float]]
     ) -> None:
-        """Queue one frame's targets: (x_mm, y_mm, z_mm, score[, flags]), robot base frame."""
+        """Queue one frame's targets, robot base frame.
+
+        Each is (x_mm, y_mm, z_mm, score[, flags[, track_id[, frames_fused]]]);
+        omitted trailing fields default to 0, 0 (untracked) and 1.
+        """
 
     def set_status(
         self, state: State | int | str, fault_bits: int, fps: float, latency_ms: float

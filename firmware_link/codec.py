@@ -18,12 +18,13 @@ Frame layout (all integers little-endian)::
     |<------------- crc16 covers these bytes ----------------->|
       crc16 = CRC-16/CCITT-FALSE (poly 0x1021, init 0xFFFF)
 
-    TARGETS payload (141 bytes with 8 targets)
-    +-----------+--------------+-------+------------------------------+
-    | frame_seq | t_capture_us | count | count x target (16 bytes)    |
-    |   u32     |     u64      |  u8   | x,y,z i32 0.1 mm, score u16, |
-    |           |              | <= 8  | flags u16                    |
-    +-----------+--------------+-------+------------------------------+
+    TARGETS payload (181 bytes with 8 targets)
+    +-----------+--------------+-------+-----------------------------------+
+    | frame_seq | t_capture_us | count | count x target (21 bytes)         |
+    |   u32     |     u64      |  u8   | x,y,z i32 0.1 mm, score u16,      |
+    |           |              | <= 8  | flags u16, track_id u32 (0: none),|
+    |           |              |       | frames_fused u8                   |
+    +-----------+--------------+-------+-----------------------------------+
 
 The decoder takes bytes in any slicing and returns, for each block between two
 0x00, either a :class:`Frame` or a :class:`BadFrame` naming why it was refused.
@@ -36,7 +37,9 @@ sides count a damaged stream the same way:
     cobs       a code byte points past the end of the block (truncated frame)
     short      fewer bytes than header + CRC
     crc        checksum mismatch
-    version    header version is not ``protocol_version``
+    version    header version is not ``protocol_version`` (but a HELLO, whose
+               layout every version keeps, is decoded whatever its version, so
+               the receiver can name the peer's schema and refuse it)
     type       unknown ``msg_type``
     length     payload length does not match the type (or its ``count``)
     value      an enum, a ``max`` limit or ``count`` out of range
@@ -81,6 +84,7 @@ _MIN_RAW = _HEADER.size + _CRC.size
 # Spec properties are computed; read them once, not per frame.
 _MAX_BLOCK = SPEC.max_block
 _VERSION = SPEC.protocol_version
+_HELLO_ID = SPEC.message("hello").type_id
 
 
 @dataclass(frozen=True, slots=True)
@@ -332,14 +336,17 @@ def decode_block(block: bytes) -> Frame | BadFrame:
     if crc16_ccitt_false(body) != _CRC.unpack_from(raw, len(raw) - 2)[0]:
         return BadFrame("crc", block=head)
     version, msg_type, seq = _HEADER.unpack_from(body)
-    if version != _VERSION:
+    foreign = version != _VERSION
+    if foreign and msg_type != _HELLO_ID:
         return BadFrame("version", msg_type, seq, head)
     codec = _CODECS_BY_ID.get(msg_type)
     if codec is None:
         return BadFrame("type", msg_type, seq, head)
     result = codec.unpack(body[_HEADER.size :])
     if isinstance(result, str):
-        return BadFrame(result, msg_type, seq, head)
+        # A foreign-version block that is no HELLO of the fixed layout is still
+        # refused for its version, as it would have been before decoding.
+        return BadFrame("version" if foreign else result, msg_type, seq, head)
     return Frame(msg_type, seq, result, bytes(block))
 
 

@@ -93,8 +93,9 @@ class LinkCore:
             Camera frame sequence number (u32).
         t_capture_us : int
             Capture time in microseconds (u64).
-        targets : iterable of (x_mm, y_mm, z_mm, score[, flags])
-            At most 8 picking points in the robot base frame.
+        targets : iterable of (x_mm, y_mm, z_mm, score[, flags[, track_id[, frames_fused]]])
+            At most 8 picking points in the robot base frame; omitted trailing
+            fields default to flags 0, track_id 0 (untracked), frames_fused 1.
 
         Raises
         ------

@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from .codec import SPEC
-from .modbus_map import MAP_HASH, MAP_SIZE, render_markdown
+from .modbus_map import MAP_HASH, MAP_SIZE, MAX_READ_REGISTERS, READS_FOR_MAP, render_markdown
 from .settings import LinkConfig
 
 __all__ = ["README_PATH", "render_sections", "update_readme"]
@@ -58,7 +58,10 @@ def _messages() -> str:
 
 
 def _register_map() -> str:
-    return (f"{MAP_SIZE} registers, map hash `0x{MAP_HASH:08x}`.\n\n" + render_markdown())
+    reads = ("one FC03/FC04 request reads it all" if READS_FOR_MAP == 1
+             else f"{READS_FOR_MAP} FC03/FC04 requests read it all")
+    return (f"{MAP_SIZE} registers, map hash `0x{MAP_HASH:08x}`; {reads} (at most "
+            f"{MAX_READ_REGISTERS} registers each).\n\n" + render_markdown())
 
 
 def _config() -> str:

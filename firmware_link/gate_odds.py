@@ -45,7 +45,8 @@ _FRAME_US = 33_333
 def _targets(rng: random.Random, frame_seq: int) -> Targets:
     records = tuple(
         TargetRecord(rng.randint(-4000, 4000), rng.randint(-4000, 4000), rng.randint(3000, 9000),
-                     rng.randint(300, 1000), rng.choice((0, 1, 2)))
+                     rng.randint(300, 1000), rng.choice((0, 1, 2)), rng.randint(1, 5000),
+                     rng.randint(1, 8))
         for _ in range(rng.randint(1, 8))
     )
     return Targets(frame_seq, 1_000_000 + frame_seq * _FRAME_US, records)

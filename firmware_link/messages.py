@@ -114,7 +114,8 @@ class TargetRecord(NamedTuple):
     """One target as it travels: integers, 0.1 mm and permille.
 
     Build it with :func:`firmware_link.targets.target_from_mm`, which refuses
-    values that do not fit instead of wrapping them.
+    values that do not fit instead of wrapping them. ``track_id`` 0 means the
+    point is not tracked; ``frames_fused`` 1 is a one-frame point (protocol 2).
     """
 
     x_tenth_mm: int
@@ -122,6 +123,8 @@ class TargetRecord(NamedTuple):
     z_tenth_mm: int
     score_permille: int
     flags: int
+    track_id: int = 0
+    frames_fused: int = 1
 
 
 @dataclass(frozen=True, slots=True)

@@ -4,7 +4,7 @@
 # Every integer on the wire is little-endian. Changing anything here except a `doc`
 # changes the schema hash carried in HELLO, so a mismatched firmware is caught at once.
 
-protocol_version: 1
+protocol_version: 2
 
 # Fixed by the framing in codec.py; listed here so the header is part of the hash.
 header:
@@ -59,6 +59,10 @@ structs:
       - {name: z_tenth_mm, type: i32, doc: "z in the robot base frame, 0.1 mm"}
       - {name: score_permille, type: u16, max: 1000, doc: "detector confidence, 0..1000"}
       - {name: flags, type: u16, flags: target_flags, doc: "target_flags bits"}
+      # Added in protocol 2, after the version 1 record so every field stays at its
+      # natural alignment within the record (track_id at offset 16).
+      - {name: track_id, type: u32, doc: "the stem's track across frames; 0 = untracked"}
+      - {name: frames_fused, type: u8, doc: "camera frames the point was fused from; 1 for a one-frame point"}
 
 messages:
   - name: hello
@@ -67,6 +71,9 @@ messages:
     doc: >-
       Sent by the appliance until the controller answers with its own HELLO.
       The controller answers every appliance HELLO; the appliance never answers one.
+      Its layout is the same in every protocol version, and a HELLO is decoded
+      whatever its header version, so a peer built from another spec is named and
+      refused (NACK schema_mismatch) rather than ignored as line noise.
     fields:
       - {name: protocol_version, type: u8, doc: "protocol_version of the sender"}
       - {name: role, type: u8, enum: role, doc: "who is speaking"}

@@ -31,6 +31,8 @@ __all__ = [
     "MAP_HASH",
     "MAP_SIZE",
     "MAP_VERSION",
+    "MAX_READ_REGISTERS",
+    "READS_FOR_MAP",
     "REGISTER_MAP",
     "Register",
     "RegisterImage",
@@ -38,11 +40,13 @@ __all__ = [
     "render_markdown",
 ]
 
-MAP_VERSION = 1
+MAP_VERSION = 2
 TARGET_BASE = 16
-TARGET_STRIDE = 8
+TARGET_STRIDE = 11
 MAX_TARGETS = 8
 AGE_NONE = 0xFFFF
+#: Most registers one FC03/FC04 request may read (Modbus application protocol 6.3).
+MAX_READ_REGISTERS = 125
 
 
 @dataclass(frozen=True)
@@ -84,6 +88,10 @@ def _target_rows() -> list[Register]:
                      f"Target {i} detector confidence, 0..1000."),
             Register(base + 7, f"target{i}_flags", "u16", "R", "bits",
                      f"Target {i} flags: 0x1 depth from mask mean, 0x2 near envelope edge."),
+            Register(base + 8, f"target{i}_track_id", "u32", "R", "id",
+                     f"Target {i} track id, the same stem across frames; 0 when untracked."),
+            Register(base + 10, f"target{i}_frames_fused", "u16", "R", "count",
+                     f"Target {i} camera frames its point was fused from; 1 for a one-frame point."),
         ]
     return rows
 
@@ -117,6 +125,8 @@ REGISTER_MAP: tuple[Register, ...] = (
 )
 
 MAP_SIZE = max(r.address + r.size for r in REGISTER_MAP)
+#: FC03/FC04 requests a PLC needs to read the whole map.
+READS_FOR_MAP = -(-MAP_SIZE // MAX_READ_REGISTERS)
 _BY_NAME = {r.name: r for r in REGISTER_MAP}
 COMMAND_ADDRESS = _BY_NAME["command"].address
 
@@ -197,6 +207,8 @@ class RegisterImage:
             self.set(f"target{i}_z", t.z_tenth_mm)
             self.set(f"target{i}_score", t.score_permille)
             self.set(f"target{i}_flags", t.flags)
+            self.set(f"target{i}_track_id", t.track_id)
+            self.set(f"target{i}_frames_fused", t.frames_fused)
 
     def clear_targets(self) -> None:
         """Zero the target block (count 0, no age); frame_seq is kept."""

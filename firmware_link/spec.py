@@ -79,6 +79,11 @@ TYPES: dict[str, WireType] = {
 #: The frame header the codec implements; the spec must declare exactly this.
 EXPECTED_HEADER = (("version", "u8"), ("msg_type", "u8"), ("seq", "u16"))
 CRC_SIZE = 2
+#: HELLO's id and layout, the same in every protocol version: a HELLO is decoded
+#: whatever its header version, so a peer built from another spec can be named
+#: and refused by its schema hash instead of being dropped as line noise.
+EXPECTED_HELLO = (0x01, (("protocol_version", "u8"), ("role", "u8"), ("device_id", "u16"),
+                         ("schema_hash", "u32")))
 
 
 @dataclass(frozen=True)
@@ -329,6 +334,15 @@ def parse_spec(data: Any) -> Spec:
     _require(bool(messages), "messages", "at least one message is needed")
     _require(len({m.type_id for m in messages}) == len(messages), "messages", "duplicate ids")
     _require(len({m.name for m in messages}) == len(messages), "messages", "duplicate names")
+    hellos = [m for m in messages if m.name == "hello"]
+    _require(
+        len(hellos) == 1 and hellos[0].array is None
+        and (hellos[0].type_id, tuple((f.name, f.type.name) for f in hellos[0].fields))
+        == EXPECTED_HELLO,
+        "messages.hello",
+        f"must be id {EXPECTED_HELLO[0]:#04x} with fields {EXPECTED_HELLO[1]} in every protocol "
+        "version, the layout codec.py decodes across versions",
+    )
 
     spec_wo_hash = Spec(version, header, enums, enum_docs, flags, flag_docs, structs,
                         tuple(messages), 0)

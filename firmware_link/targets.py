@@ -33,6 +33,7 @@ __all__ = [
 
 INT32_MIN = -(1 << 31)
 INT32_MAX = (1 << 31) - 1
+U8_MAX = 0xFF
 U16_MAX = 0xFFFF
 U32_MAX = 0xFFFFFFFF
 U64_MAX = (1 << 64) - 1
@@ -47,6 +48,8 @@ class TargetMM(NamedTuple):
     z_mm: float
     score: float
     flags: int = 0
+    track_id: int = 0
+    frames_fused: int = 1
 
 
 class StatusValues(NamedTuple):
@@ -108,7 +111,8 @@ def mm_to_tenth_mm(name: str, value_mm: float) -> int:
 
 
 def target_from_mm(
-    x_mm: float, y_mm: float, z_mm: float, score: float, flags: int = 0
+    x_mm: float, y_mm: float, z_mm: float, score: float, flags: int = 0,
+    track_id: int = 0, frames_fused: int = 1,
 ) -> TargetRecord:
     """Convert one target to its wire record.
 
@@ -120,6 +124,10 @@ def target_from_mm(
         Detector confidence in [0, 1]; sent as permille.
     flags : int
         :class:`~firmware_link.messages.TargetFlags` bits, a u16.
+    track_id : int
+        The stem's track across frames, a u32; 0 when the point is not tracked.
+    frames_fused : int
+        Camera frames the point was fused from, a u8; 1 for a one-frame point.
 
     Returns
     -------
@@ -139,6 +147,8 @@ def target_from_mm(
         mm_to_tenth_mm("z_mm", z_mm),
         round(s * 1000.0),
         _check_int("flags", flags, 0, U16_MAX),
+        _check_int("track_id", track_id, 0, U32_MAX),
+        _check_int("frames_fused", frames_fused, 0, U8_MAX),
     )
 
 
@@ -153,8 +163,9 @@ def targets_message(
         Camera frame sequence number, u32.
     t_capture_us : int
         Capture time in microseconds (appliance clock), u64.
-    targets : iterable of (x_mm, y_mm, z_mm, score, flags)
-        At most 8; ``flags`` may be omitted.
+    targets : iterable of (x_mm, y_mm, z_mm, score[, flags[, track_id[, frames_fused]]])
+        At most 8. Trailing fields may be omitted: ``flags`` defaults to 0,
+        ``track_id`` to 0 (untracked), ``frames_fused`` to 1.
 
     Returns
     -------
@@ -174,9 +185,10 @@ def targets_message(
             raise TargetValueError(
                 f"more than {MAX_TARGETS} targets in frame {frame_seq}; rank them and send the best"
             )
-        if not 4 <= len(t) <= 5:
+        if not 4 <= len(t) <= 7:
             raise TargetValueError(
-                f"target {i}: expected (x_mm, y_mm, z_mm, score[, flags]), got {len(t)} values"
+                f"target {i}: expected (x_mm, y_mm, z_mm, score[, flags[, track_id"
+                f"[, frames_fused]]]), got {len(t)} values"
             )
         try:
             records.append(target_from_mm(*t))

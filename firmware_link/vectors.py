@@ -44,18 +44,20 @@ __all__ = ["SAMPLE_MESSAGES", "canonical", "decode_events", "main", "raw_frame",
 
 _I32_MIN, _I32_MAX = -(1 << 31), (1 << 31) - 1
 
-#: One of every message, with edge values (int32 extremes, u64 time, count 0 and 8).
+#: One of every message, with edge values (int32 and u32 extremes, u64 time, count 0 and 8).
 SAMPLE_MESSAGES: tuple[tuple[str, int, Message], ...] = (
     ("hello_appliance", 0, Hello(SPEC.protocol_version, Role.APPLIANCE, 1, SPEC.schema_hash)),
     ("hello_controller", 1, Hello(SPEC.protocol_version, Role.CONTROLLER, 0xBEEF,
                                   SPEC.schema_hash)),
-    ("targets_one", 2, Targets(17, 1_234_567, (TargetRecord(12345, -6789, 4000, 912, 1),))),
+    ("targets_one", 2, Targets(17, 1_234_567, (TargetRecord(12345, -6789, 4000, 912, 1, 7, 8),))),
+    ("targets_untracked", 4, Targets(19, 5, (TargetRecord(1, 2, 3, 4, 0, 0, 1),))),
     ("targets_none", 3, Targets(18, 0, ())),
     ("targets_eight", 0xFFFF, Targets(
         0xFFFFFFFF, (1 << 64) - 1,
-        tuple(TargetRecord(_I32_MIN + i, _I32_MAX - i, i * 1000 - 4000, 125 * i, i)
+        tuple(TargetRecord(_I32_MIN + i, _I32_MAX - i, i * 1000 - 4000, 125 * i, i,
+                           0xFFFFFFFF - i, 255 - i)
               for i in range(8)))),
-    ("targets_zeros", 256, Targets(0, 0, (TargetRecord(0, 0, 0, 0, 0),) * 3)),
+    ("targets_zeros", 256, Targets(0, 0, (TargetRecord(0, 0, 0, 0, 0, 0, 0),) * 3)),
     ("status_running", 7, Status(State.RUNNING, 0, 2987, 41_250, 65535)),
     ("status_fault", 8, Status(State.FAULT, 0x25, 0, 0xFFFFFFFF, 1)),
     ("heartbeat", 9, Heartbeat(42, 0xDEADBEEF)),

@@ -2,7 +2,8 @@
 
 The appliance's framed link opens the pty's slave end as if it were a UART; this
 controller sits on the master end, as a microcontroller would: it answers the
-appliance's HELLO, ACKs each TARGETS, sends HEARTBEATs, and reports what it decodes.
+appliance's HELLO, ACKs each TARGETS, sends HEARTBEATs, and reports what it decodes
+(each point with its track id and the number of frames fused into it).
 The pair comes from :func:`os.openpty`, so the demo needs no socat.
 """
 
@@ -21,8 +22,10 @@ from firmware_link.messages import Ack, Command, Heartbeat, Hello, Message, Role
 
 logger = logging.getLogger(__name__)
 
-#: Called with (frame_seq, t_capture_us, [(x_mm, y_mm, z_mm, score), ...], t_received_s).
-TargetsCallback = Callable[[int, int, list[tuple[float, float, float, float]], float], None]
+#: Called with (frame_seq, t_capture_us, [(x_mm, y_mm, z_mm, score, track_id, frames_fused), ...],
+#: t_received_s); track_id 0 is an untracked point. The new fields come last, so a
+#: callback that reads the first four keeps working.
+TargetsCallback = Callable[[int, int, list[tuple[float, float, float, float, int, int]], float], None]
 
 
 class SimulatedController:
@@ -140,7 +143,8 @@ class SimulatedController:
         if not msg.targets:
             self.clears += 1
         self.targets_frames += 1
-        points = [(t.x_tenth_mm / 10, t.y_tenth_mm / 10, t.z_tenth_mm / 10, t.score_permille / 1000)
+        points = [(t.x_tenth_mm / 10, t.y_tenth_mm / 10, t.z_tenth_mm / 10, t.score_permille / 1000,
+                   t.track_id, t.frames_fused)
                   for t in msg.targets]
         if self.on_targets is not None:
             self.on_targets(msg.frame_seq, msg.t_capture_us, points, t_received_s)

@@ -121,6 +121,7 @@ static tl_rx_t finish(tl_parser_t *p, tl_msg_t *out, tl_bad_reason_t *why)
     size_t body;
     uint16_t crc;
     tl_bad_reason_t r;
+    int foreign;
     if (p->raw_len < TL_HEADER_SIZE + TL_CRC_SIZE) {
         return refuse(p, TL_BAD_SHORT, why);
     }
@@ -129,13 +130,17 @@ static tl_rx_t finish(tl_parser_t *p, tl_msg_t *out, tl_bad_reason_t *why)
     if (tl_crc16(p->raw, body) != crc) {
         return refuse(p, TL_BAD_CRC, why);
     }
-    if (p->raw[0] != TL_PROTOCOL_VERSION) {
+    /* A HELLO keeps its layout in every protocol version: decode it whatever
+     * its version, so a peer built from another spec is named and refused by
+     * its schema hash; anything else from another version is refused here. */
+    foreign = p->raw[0] != TL_PROTOCOL_VERSION;
+    if (foreign && p->raw[1] != TL_MSG_HELLO) {
         return refuse(p, TL_BAD_VERSION, why);
     }
     out->seq = tl_get_u16(p->raw + 2);
     r = tl_unpack_any(p->raw[1], p->raw + TL_HEADER_SIZE, body - TL_HEADER_SIZE, out);
     if (r != TL_BAD_NONE) {
-        return refuse(p, r, why);
+        return refuse(p, foreign ? TL_BAD_VERSION : r, why);
     }
     p->frames++;
     return TL_RX_FRAME;

@@ -2,9 +2,10 @@
  *
  *   TL_UART=/dev/pts/3 ./tl_example_mcu
  *
- * stdout gets one line per event (READY, FRAME <canonical>, ARM ..., CLEAR, BAD
- * <reason>); stdin takes operator commands, one per line: pause, resume,
- * request_targets, clear_fault; end of input (or "quit") stops the loop. */
+ * stdout gets one line per event (READY, FRAME <canonical>, CLEAR, BAD <reason>,
+ * and ARM frame_seq=N count=K x,y,z,track_id ... with x,y,z in 0.1 mm); stdin
+ * takes operator commands, one per line: pause, resume, request_targets,
+ * clear_fault; end of input (or "quit") stops the loop. */
 #define _DEFAULT_SOURCE 1
 #define TL_WITH_STDIO 1
 #include "tl_bsp.h"
@@ -149,8 +150,8 @@ void bsp_arm_targets(const tl_targets_msg_t *t)
     uint8_t i;
     printf("ARM frame_seq=%" PRIu32 " count=%u", t->frame_seq, (unsigned)t->count);
     for (i = 0; i < t->count; ++i) {
-        printf(" %" PRIi32 ",%" PRIi32 ",%" PRIi32, t->targets[i].x_tenth_mm,
-               t->targets[i].y_tenth_mm, t->targets[i].z_tenth_mm);
+        printf(" %" PRIi32 ",%" PRIi32 ",%" PRIi32 ",%" PRIu32, t->targets[i].x_tenth_mm,
+               t->targets[i].y_tenth_mm, t->targets[i].z_tenth_mm, t->targets[i].track_id);
     }
     printf("\n");
 }

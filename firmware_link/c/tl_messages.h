@@ -9,13 +9,13 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define TL_PROTOCOL_VERSION 1u
-#define TL_SCHEMA_HASH 0x9fec3ac4ul
+#define TL_PROTOCOL_VERSION 2u
+#define TL_SCHEMA_HASH 0xfb2c1cbcul
 #define TL_HEADER_SIZE 4u
 #define TL_CRC_SIZE 2u
-#define TL_MAX_PAYLOAD 141u
-#define TL_MAX_RAW 147u     /* header + payload + crc, before COBS */
-#define TL_MAX_BLOCK 148u   /* COBS block between two 0x00 */
+#define TL_MAX_PAYLOAD 181u
+#define TL_MAX_RAW 187u     /* header + payload + crc, before COBS */
+#define TL_MAX_BLOCK 188u   /* COBS block between two 0x00 */
 #define TL_MAX_WIRE (TL_MAX_BLOCK + 2u) /* with both delimiters */
 
 /* Why the parser refused a block, in the order its checks run. */
@@ -184,10 +184,12 @@ typedef struct {
     int32_t z_tenth_mm; /* z in the robot base frame, 0.1 mm */
     uint16_t score_permille; /* detector confidence, 0..1000 */
     uint16_t flags; /* target_flags bits */
+    uint32_t track_id; /* the stem's track across frames; 0 = untracked */
+    uint8_t frames_fused; /* camera frames the point was fused from; 1 for a one-frame point */
 } tl_target_t;
-#define TL_TARGET_SIZE 16u
+#define TL_TARGET_SIZE 21u
 
-/* HELLO (0x01, both): Sent by the appliance until the controller answers with its own HELLO. The controller answers every appliance HELLO; the appliance never answers one. */
+/* HELLO (0x01, both): Sent by the appliance until the controller answers with its own HELLO. The controller answers every appliance HELLO; the appliance never answers one. Its layout is the same in every protocol version, and a HELLO is decoded whatever its header version, so a peer built from another spec is named and refused (NACK schema_mismatch) rather than ignored as line noise. */
 typedef struct {
     uint8_t protocol_version; /* protocol_version of the sender */
     uint8_t role; /* who is speaking */
@@ -229,7 +231,7 @@ typedef struct {
     tl_target_t targets[8];
 } tl_targets_msg_t;
 #define TL_TARGETS_FIXED_SIZE 13u
-#define TL_TARGETS_MAX_SIZE 141u
+#define TL_TARGETS_MAX_SIZE 181u
 
 /* Write the payload of m to p (TL_TARGETS_MAX_SIZE bytes); return its length,
  * or 0 if a field breaks its limit (nothing is clipped). */
@@ -243,16 +245,18 @@ static inline size_t tl_pack_targets(const tl_targets_msg_t *m, uint8_t *p)
         size_t i;
         for (i = 0; i < m->count; ++i) {
             const tl_target_t *r = &m->targets[i];
-            uint8_t *q = p + 13 + i * 16u;
+            uint8_t *q = p + 13 + i * 21u;
             tl_put_u32(q + 0, (uint32_t)r->x_tenth_mm);
             tl_put_u32(q + 4, (uint32_t)r->y_tenth_mm);
             tl_put_u32(q + 8, (uint32_t)r->z_tenth_mm);
             if (r->score_permille > 1000u) return 0;
             tl_put_u16(q + 12, r->score_permille);
             tl_put_u16(q + 14, r->flags);
+            tl_put_u32(q + 16, r->track_id);
+            q[20] = (uint8_t)r->frames_fused;
         }
     }
-    return 13u + (size_t)m->count * 16u;
+    return 13u + (size_t)m->count * 21u;
 }
 
 /* Read a payload of n bytes into m; TL_BAD_NONE, TL_BAD_LENGTH or TL_BAD_VALUE. */
@@ -260,7 +264,7 @@ static inline tl_bad_reason_t tl_unpack_targets(const uint8_t *p, size_t n, tl_t
 {
     if (n < 13u) return TL_BAD_LENGTH;
     if (p[12] > 8u) return TL_BAD_VALUE;
-    if (n != 13u + (size_t)p[12] * 16u) return TL_BAD_LENGTH;
+    if (n != 13u + (size_t)p[12] * 21u) return TL_BAD_LENGTH;
     m->frame_seq = tl_get_u32(p + 0);
     m->t_capture_us = tl_get_u64(p + 4);
     m->count = p[12];
@@ -268,12 +272,14 @@ static inline tl_bad_reason_t tl_unpack_targets(const uint8_t *p, size_t n, tl_t
         size_t i;
         for (i = 0; i < m->count; ++i) {
             tl_target_t *r = &m->targets[i];
-            const uint8_t *q = p + 13 + i * 16u;
+            const uint8_t *q = p + 13 + i * 21u;
             r->x_tenth_mm = tl_get_i32(q + 0);
             r->y_tenth_mm = tl_get_i32(q + 4);
             r->z_tenth_mm = tl_get_i32(q + 8);
             r->score_permille = tl_get_u16(q + 12);
             r->flags = tl_get_u16(q + 14);
+            r->track_id = tl_get_u32(q + 16);
+            r->frames_fused = q[20];
             if (r->score_permille > 1000u) return TL_BAD_VALUE;
         }
     }
@@ -510,6 +516,10 @@ static inline void tl_print_msg(FILE *f, const tl_msg_t *m)
                 fprintf(f, "%" PRIu16, (uint16_t)r->score_permille);
                 fputc(',', f);
                 fprintf(f, "%" PRIu16, (uint16_t)r->flags);
+                fputc(',', f);
+                fprintf(f, "%" PRIu32, (uint32_t)r->track_id);
+                fputc(',', f);
+                fprintf(f, "%" PRIu8, (uint8_t)r->frames_fused);
             }
         }
         break;

@@ -121,9 +121,13 @@ static int emit_all(void)
     m.u.targets.targets[0].z_tenth_mm = INT32_MIN;
     m.u.targets.targets[0].score_permille = 1000;
     m.u.targets.targets[0].flags = 0xFFFFu;
+    m.u.targets.targets[0].track_id = UINT32_MAX;
+    m.u.targets.targets[0].frames_fused = UINT8_MAX;
     m.u.targets.targets[1].x_tenth_mm = 100;
     m.u.targets.targets[1].y_tenth_mm = -200;
     m.u.targets.targets[1].z_tenth_mm = 300;
+    m.u.targets.targets[1].track_id = 42u;
+    m.u.targets.targets[1].frames_fused = 8u;
     m.u.targets.targets[2].x_tenth_mm = 5;
     m.u.targets.targets[2].y_tenth_mm = 6;
     m.u.targets.targets[2].z_tenth_mm = 7;

@@ -20,13 +20,13 @@ def _run(argv: list[str], capsys) -> dict:
 def test_bench_reports_codec_and_wire_figures(capsys, pty_pair) -> None:
     # pty_pair only makes the test skip without socat; the bench starts its own.
     figures = _run(["--json", "--iterations", "300", "--modbus-reads", "5"], capsys)
-    assert figures["wire_bytes_targets8"] == 150
-    assert figures["wire_ms_115200"] == round(150 * 10 / 115200 * 1000, 3)
-    assert figures["wire_ms_921600"] == round(150 * 10 / 921600 * 1000, 3)
+    assert figures["wire_bytes_targets8"] == 190  # 8 targets of 21 bytes (protocol 2)
+    assert figures["wire_ms_115200"] == round(190 * 10 / 115200 * 1000, 3)
+    assert figures["wire_ms_921600"] == round(190 * 10 / 921600 * 1000, 3)
     for key in ("encode_targets8_us", "decode_targets8_us", "check_targets8_us"):
         assert figures[key] > 0
     assert figures["modbus_reads"] == 5 and figures["modbus_read_ms_median"] > 0
-    assert figures["modbus_registers"] == 80
+    assert figures["modbus_registers"] == 104
 
 
 def test_bench_runs_as_a_module() -> None:

@@ -48,9 +48,9 @@ def test_c_decodes_python_vectors_and_reencodes_them_byte_for_byte(c_tools, tmp_
 EXPECTED_FROM_C = {
     "c_hello": (0, Hello(SPEC.protocol_version, Role.CONTROLLER, 0x0102, SPEC.schema_hash)),
     "c_targets": (1, Targets(0xA5A5A5A5, 0x0123456789ABCDEF, (
-        TargetRecord(-1, 2**31 - 1, -(2**31), 1000, 0xFFFF),
-        TargetRecord(100, -200, 300, 0, 0),
-        TargetRecord(5, 6, 7, 8, TargetFlags.DEPTH_SECONDARY),
+        TargetRecord(-1, 2**31 - 1, -(2**31), 1000, 0xFFFF, 2**32 - 1, 255),
+        TargetRecord(100, -200, 300, 0, 0, 42, 8),
+        TargetRecord(5, 6, 7, 8, TargetFlags.DEPTH_SECONDARY, 0, 0),
     ))),
     "c_targets_empty": (2, Targets(99, 0, ())),
     "c_status": (3, Status(State.PAUSED, FaultBits.CAMERA | FaultBits.WATCHDOG, 1500, 70000, 3)),
@@ -104,6 +104,6 @@ def test_c_and_python_parsers_agree_on_random_streams(c_tools, tmp_path) -> None
 
 
 def test_canonical_form_names_every_field() -> None:
-    text = canonical(Frame(2, 1, Targets(3, 4, (TargetRecord(-5, 6, 7, 8, 9),))))
+    text = canonical(Frame(2, 1, Targets(3, 4, (TargetRecord(-5, 6, 7, 8, 9, 10, 11),))))
     assert text == ("FRAME targets seq=1 frame_seq=3 t_capture_us=4 count=1 "
-                    "targets=-5,6,7,8,9")
+                    "targets=-5,6,7,8,9,10,11")

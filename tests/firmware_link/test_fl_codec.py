@@ -34,15 +34,21 @@ from firmware_link.vectors import (
 
 
 def target_payload(count_field: int, records: int, score: int = 500) -> bytes:
-    rec = struct.pack("<iiiHH", 1, 2, 3, score, 0)
+    rec = struct.pack("<iiiHHIB", 1, 2, 3, score, 0, 9, 1)
     return struct.pack("<IQB", 5, 6, count_field) + rec * records
 
 
 CMD = encode(Command(CommandCode.PAUSE), 7)
 CMD_TEXT = "FRAME command seq=7 command=1"
-TGT_MSG = Targets(40, 123456, tuple(TargetRecord(1000 * i, -i, 7, 900, 0) for i in range(4)))
+TGT_MSG = Targets(40, 123456, tuple(TargetRecord(1000 * i, -i, 7, 900, 0, i + 1, 3) for i in range(4)))
 TGT = encode(TGT_MSG, 8)
 TGT_TEXT = canonical(Frame(2, 8, TGT_MSG))
+
+
+#: The schema hash of protocol version 1 (x, y, z, score, flags per target): what
+#: firmware built before the track id says in its HELLO.
+V1_SCHEMA_HASH = 0x9FEC3AC4
+OLD_HELLO_PAYLOAD = struct.pack("<BBHI", 1, 2, 9, V1_SCHEMA_HASH)
 
 
 def _bad_crc(type_id: int, seq: int, payload: bytes) -> bytes:
@@ -79,8 +85,21 @@ DAMAGED = [
     ("oversized_long", b"\x11" * 5000 + CMD, ["BAD oversized", CMD_TEXT]),
     # exactly max_block bytes is not oversized: it decodes (147 zeros) and fails the CRC
     ("max_block_exactly", b"\x00" + b"\x01" * SPEC.max_block + CMD, ["BAD crc", CMD_TEXT]),
-    # CRC good, protocol version wrong
-    ("wrong_version", raw_frame(5, 1, b"\x01", version=2) + CMD, ["BAD version", CMD_TEXT]),
+    # CRC good, protocol version wrong: a COMMAND from version 1 firmware
+    ("wrong_version", raw_frame(5, 1, b"\x01", version=1) + CMD, ["BAD version", CMD_TEXT]),
+    # a HELLO keeps its layout in every version: decoded whatever its version, so the
+    # receiver can name the old schema and refuse it (version 1's hash)
+    ("old_version_hello", raw_frame(1, 4, OLD_HELLO_PAYLOAD, version=1) + CMD,
+     [f"FRAME hello seq=4 protocol_version=1 role=2 device_id=9 schema_hash={V1_SCHEMA_HASH}",
+      CMD_TEXT]),
+    # ... but only a well-formed one: any other foreign-version block is refused for its version
+    ("old_version_hello_short", raw_frame(1, 4, OLD_HELLO_PAYLOAD[:-1], version=1) + CMD,
+     ["BAD version", CMD_TEXT]),
+    ("old_version_hello_bad_role", raw_frame(1, 4, b"\x01\x07" + OLD_HELLO_PAYLOAD[2:], version=1)
+     + CMD, ["BAD version", CMD_TEXT]),
+    # a HELLO of this version with a bad role is refused on its value, as before
+    ("hello_bad_role", raw_frame(1, 4, b"\x02\x07" + OLD_HELLO_PAYLOAD[2:]) + CMD,
+     ["BAD value", CMD_TEXT]),
     # CRC good, message type unknown
     ("unknown_type", raw_frame(0x42, 1, b"\x01\x02") + CMD, ["BAD type", CMD_TEXT]),
     # CRC good, COMMAND with two payload bytes
@@ -170,8 +189,9 @@ def test_reset_drops_partial_block_keeps_counters() -> None:
 
 def test_wire_size_of_eight_targets() -> None:
     full = next(m for n, _, m in SAMPLE_MESSAGES if n == "targets_eight")
-    # 4 header + 13 fixed + 8 * 16 + 2 CRC = 147 raw; +1 COBS code; +2 delimiters.
-    assert len(encode(full, 0)) == 150 == SPEC.max_block + 2
+    # 4 header + 13 fixed + 8 * 21 + 2 CRC = 187 raw; +1 COBS code; +2 delimiters.
+    assert SPEC.structs["target"].size == 21
+    assert len(encode(full, 0)) == 190 == SPEC.max_block + 2
 
 
 @pytest.mark.parametrize(
@@ -184,6 +204,9 @@ def test_wire_size_of_eight_targets() -> None:
         (lambda: encode(Targets(1, 1, (TargetRecord(0, 0, 0, 0, 0),) * 9), 0), "exceed"),
         # the score is at most 1000 permille
         (lambda: encode(Targets(1, 1, (TargetRecord(0, 0, 0, 1001, 0),)), 0), "score_permille"),
+        # track_id is a u32, frames_fused a u8 (protocol 2)
+        (lambda: encode(Targets(1, 1, (TargetRecord(0, 0, 0, 0, 0, 2**32, 1),)), 0), "track_id"),
+        (lambda: encode(Targets(1, 1, (TargetRecord(0, 0, 0, 0, 0, 1, 256),)), 0), "frames_fused"),
         # a coordinate beyond int32 must not wrap
         (lambda: encode(Targets(1, 1, (TargetRecord(2**31, 0, 0, 0, 0),)), 0), "x_tenth_mm"),
         # a float where an integer belongs
@@ -203,7 +226,8 @@ def test_encoder_refuses_out_of_range(build: Callable[[], bytes], match: str) ->
 
 
 def test_encoder_takes_the_extremes() -> None:
-    msg = Targets(2**32 - 1, 2**64 - 1, (TargetRecord(-(2**31), 2**31 - 1, 0, 1000, 0xFFFF),))
+    msg = Targets(2**32 - 1, 2**64 - 1, (TargetRecord(-(2**31), 2**31 - 1, 0, 1000, 0xFFFF,
+                                                      2**32 - 1, 255),))
     (frame,) = Decoder().feed(encode(msg, 0xFFFF))
     assert frame.message == msg and frame.seq == 0xFFFF
     assert Hello(1, Role.CONTROLLER, 0xFFFF, 0xFFFFFFFF) == Decoder().feed(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import logging
 import math
+import struct
 import time
 
 import pytest
@@ -18,6 +19,7 @@ from firmware_link.messages import (
     Hello,
     Nack,
     NackReason,
+    Role,
     State,
     Status,
     TargetRecord,
@@ -56,10 +58,10 @@ def test_handshake_then_targets_arrive_converted_and_acked(link_and_controller, 
     hello = ctrl.wait_for(lambda f: isinstance(f.message, Hello))
     assert (hello.message.schema_hash, hello.message.device_id) == (SPEC.schema_hash, 1)
     assert link.peer_hello.device_id == 9
-    link.publish(41, 1_700_000_123, [(123.45, -67.8, 612.0, 0.93, 1), (0, 0, 0, 0.5)])
+    link.publish(41, 1_700_000_123, [(123.45, -67.8, 612.0, 0.93, 1, 12, 4), (0, 0, 0, 0.5)])
     frame = ctrl.wait_for(is_targets(41))
     assert _targets(frame) == Targets(41, 1_700_000_123, (
-        TargetRecord(1234, -678, 6120, 930, 1), TargetRecord(0, 0, 0, 500, 0)))
+        TargetRecord(1234, -678, 6120, 930, 1, 12, 4), TargetRecord(0, 0, 0, 500, 0, 0, 1)))
     wait_until(lambda: link.counters().targets_acked == 1, what="ACK counted")
     c = link.counters()
     assert (c.targets_sent, c.targets_retried, c.bad_frames, c.reconnects) == (1, 0, 0, 0)
@@ -248,6 +250,44 @@ def test_schema_mismatch_blocks_targets(pty_pair, make_controller, caplog, frame
             link.close()
     assert "schema" in caplog.text and f"{SPEC.schema_hash:#010x}" in caplog.text
     assert caplog.text.count("no targets will be sent") == 1  # logged once, not per HELLO
+
+
+#: What firmware built from protocol 1 carries in its HELLO (test_fl_spec rebuilds it).
+V1_SCHEMA_HASH = 0x9FEC3AC4
+
+
+def test_protocol_1_firmware_is_refused_at_hello(pty_pair, make_controller, caplog,
+                                                 framed_config) -> None:
+    # Protocol 1 firmware sends its HELLO in a version 1 frame. HELLO keeps its layout
+    # in every version, so the appliance reads it, names the old schema and refuses it,
+    # rather than dropping it as a bad frame and leaving the operator to guess.
+    ctrl = make_controller(pty_pair.b, answer_hello=False)
+    ctrl.heartbeats.clear()  # its HEARTBEATs, version 1 too, would be refused as such
+
+    def old_hello(seq: int) -> bytes:
+        payload = struct.pack("<BBHI", 1, Role.CONTROLLER, 9, V1_SCHEMA_HASH)
+        return raw_frame(SPEC.message("hello").type_id, seq, payload, version=1)
+
+    link = FramedLink(framed_config(pty_pair.a))
+    with caplog.at_level(logging.ERROR, logger="firmware_link"):
+        link.start()
+        try:
+            for seq in (40, 41):  # old firmware answers every appliance HELLO
+                ctrl.wait_for(lambda f: isinstance(f.message, Hello), start=ctrl.mark())
+                mark = ctrl.mark()
+                ctrl.send_raw(old_hello(seq))
+                nack = ctrl.wait_for(lambda f: isinstance(f.message, Nack), start=mark).message
+                assert (nack.nacked_type, nack.nacked_seq, nack.reason) == (
+                    SPEC.message("hello").type_id, seq, NackReason.SCHEMA_MISMATCH)
+                link.publish(seq, seq, [(1.0, 2.0, 3.0, 0.5, 0, 7, 3)])
+            time.sleep(0.2)
+            assert not link.is_up and not ctrl.of_type(Targets)
+            c = link.counters()
+            assert c.hello_mismatches == 2 and c.bad_frames == 0  # read, not refused as noise
+        finally:
+            link.close()
+    assert f"protocol 1 schema {V1_SCHEMA_HASH:#010x}" in caplog.text
+    assert f"we speak {SPEC.protocol_version} schema {SPEC.schema_hash:#010x}" in caplog.text
 
 
 def test_link_down_drops_stale_targets_and_comes_back(link_and_controller, caplog, wait_until) -> None:

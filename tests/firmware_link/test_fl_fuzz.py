@@ -26,6 +26,8 @@ target_records = st.builds(
     st.integers(-(2**31), 2**31 - 1),
     st.integers(0, 1000),
     st.integers(0, 0xFFFF),
+    st.integers(0, 2**32 - 1),
+    st.integers(0, 0xFF),
 )
 targets_messages = st.builds(
     Targets,

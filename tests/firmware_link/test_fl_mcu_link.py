@@ -84,8 +84,12 @@ def test_python_appliance_drives_the_c_controller(mcu, pty_pair, framed_config, 
         assert link.wait_up(3.0), "the C loop did not answer HELLO"
         assert link.peer_hello.device_id == 0x2A
         mcu.expect("FRAME hello")
-        link.publish(77, 5_000_000, [(123.4, -56.7, 890.1, 0.9, 1), (-1.0, 2.0, -3.0, 0.25)])
-        assert mcu.expect("ARM") == "ARM frame_seq=77 count=2 1234,-567,8901 -10,20,-30"
+        link.publish(77, 5_000_000, [(123.4, -56.7, 890.1, 0.9, 1, 2**32 - 1, 5),
+                                     (-1.0, 2.0, -3.0, 0.25)])  # untracked: track id 0
+        # the C side decodes every field, frames_fused defaulting to 1 for the short tuple
+        assert mcu.expect("FRAME targets").endswith(
+            " count=2 targets=1234,-567,8901,900,1,4294967295,5;-10,20,-30,250,0,0,1")
+        assert mcu.expect("ARM") == "ARM frame_seq=77 count=2 1234,-567,8901,4294967295 -10,20,-30,0"
         wait_until(lambda: link.counters().targets_acked == 1, what="the C ACK")
 
         mcu.command("pause")  # the operator presses pause on the arm controller
@@ -128,7 +132,7 @@ def test_the_c_controller_refuses_implausible_targets(mcu, pty_pair, framed_conf
     try:
         assert link.wait_up(3.0)
         link.publish(100, 2_000_000, [(100.0, 200.0, 300.0, 0.9)])
-        assert mcu.expect("ARM") == "ARM frame_seq=100 count=1 1000,2000,3000"
+        assert mcu.expect("ARM") == "ARM frame_seq=100 count=1 1000,2000,3000,0"
         steps = [  # (frame_seq, t_capture_us, targets, taken)
             (101, 2_100_000, [(100.0, 2000.1, 300.0, 0.9)], False),  # y past the envelope
             (102, 2_200_000, [(1.0, 2.0, 3.0, 0.5), (0.0, 0.0, -2000.1, 0.5)], False),  # z below
@@ -150,7 +154,7 @@ def test_the_c_controller_refuses_implausible_targets(mcu, pty_pair, framed_conf
                 wait_until(lambda b=before: link.counters().targets_nacked == b.targets_nacked + 1,
                            what=f"the NACK of {seq}")
         link.publish(105, 2_600_000, [(-100.0, 2000.0, -2000.0, 0.5)])
-        assert mcu.expect("ARM") == "ARM frame_seq=105 count=1 -1000,20000,-20000"  # nothing between
+        assert mcu.expect("ARM") == "ARM frame_seq=105 count=1 -1000,20000,-20000,0"  # nothing between
         wait_until(lambda: link.counters().targets_acked == 4, what="the ACK of 105")
         link.clear()
         mcu.expect("CLEAR")  # a clear is taken whatever frame_seq it carries

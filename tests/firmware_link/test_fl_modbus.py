@@ -18,6 +18,8 @@ from firmware_link.modbus_map import (
     MAP_HASH,
     MAP_SIZE,
     MAP_VERSION,
+    MAX_READ_REGISTERS,
+    READS_FOR_MAP,
     REGISTER_MAP,
     decode_block,
 )
@@ -67,7 +69,8 @@ def read_map(plc, fc: int = 3) -> dict[str, int]:
 
 def test_plc_reads_the_whole_map(server, plc) -> None:
     server.set_status(State.RUNNING, 0x24, 29.87, 41.27)
-    server.publish(0x12345678, 99, [(-1.5, 250.0, 612.34, 0.93, 1), (1000.0, -2000.0, 0.0, 0.5)])
+    server.publish(0x12345678, 99, [(-1.5, 250.0, 612.34, 0.93, 1, 0x00ABCDEF, 6),
+                                    (1000.0, -2000.0, 0.0, 0.5)])
     values = read_map(plc)
     assert (values["state"], values["fault_bits"], values["fps_centi"],
             values["latency_tenth_ms"]) == (1, 0x24, 2987, 413)
@@ -75,18 +78,22 @@ def test_plc_reads_the_whole_map(server, plc) -> None:
     assert (values["frame_seq"], values["target_count"]) == (0x12345678, 2)
     assert (values["target0_x"], values["target0_y"], values["target0_z"]) == (-15, 2500, 6123)
     assert (values["target0_score"], values["target0_flags"]) == (930, 1)
+    assert (values["target0_track_id"], values["target0_frames_fused"]) == (0x00ABCDEF, 6)
     assert (values["target1_x"], values["target1_y"]) == (10000, -20000)
+    assert (values["target1_track_id"], values["target1_frames_fused"]) == (0, 1)  # the defaults
     assert all(values[f"target{i}_{k}"] == 0 for i in range(2, 8)
-               for k in ("x", "y", "z", "score", "flags"))
+               for k in ("x", "y", "z", "score", "flags", "track_id", "frames_fused"))
     assert 0 <= values["target_age_ms"] < 1000
     assert read_map(plc, fc=4)["target0_x"] == -15  # FC04 reads the same map
 
 
 def test_word_order_is_high_word_first(server, plc) -> None:
-    server.publish(0x00010002, 1, [(-0.1, 0, 0, 0.5)])
+    server.publish(0x00010002, 1, [(-0.1, 0, 0, 0.5), (0, 0, 0, 0.5, 0, 0x00030004, 9)])
     regs = plc.read_holding_registers(0, count=MAP_SIZE, device_id=UNIT).registers
     assert regs[4:6] == [0x0001, 0x0002]  # frame_seq
     assert regs[16:18] == [0xFFFF, 0xFFFF]  # target0_x = -1 (0.1 mm), two's complement
+    assert regs[24:27] == [0, 0, 1]  # target0: track_id 0 (untracked), frames_fused 1
+    assert regs[35:38] == [0x0003, 0x0004, 9]  # target1 (at +11): track_id, frames_fused
     assert regs[14:16] == [MAP_HASH >> 16, MAP_HASH & 0xFFFF]
 
 
@@ -237,7 +244,8 @@ def test_register_table_is_consistent() -> None:
     for r in REGISTER_MAP:
         assert r.address >= end, f"{r.name} overlaps"
         end = r.address + r.size
-    assert end == MAP_SIZE == 80 and MAP_SIZE <= 125  # one FC03 read takes it all
+    # 16 status registers, then 8 target blocks of 11 (protocol 2 added track_id, frames_fused)
+    assert end == MAP_SIZE == 104 and MAP_SIZE <= MAX_READ_REGISTERS and READS_FOR_MAP == 1
     assert sum(1 for r in REGISTER_MAP if r.access == "RW") == 1
 
 

@@ -133,7 +133,8 @@ def test_malformed_requests_get_no_reply_and_do_not_cost_the_next(server, line,
         (b"\x03\x00\x00\x00\x7e", 3),  # FC03, quantity 126
         (b"\x04\x00\x00\xff\xff", 3),  # FC04, quantity 65535
         (b"\x04\x00\x00\x00\x7e", 3),  # FC04, quantity 126
-        (b"\x03\x00\x50\x00\x01", 2),  # FC03, first register past the map
+        (b"\x03" + MAP_SIZE.to_bytes(2, "big") + b"\x00\x01", 2),  # FC03, first register past the map
+        (b"\x04" + (MAP_SIZE - 1).to_bytes(2, "big") + b"\x00\x02", 2),  # FC04, the last one and one past
         (b"\x10\x00\x0b\x00\x00\x00", 3),  # FC16, quantity 0
         (b"\x10\x00\x0b\x00\x01\x04\x00\x01\x00\x00", 3),  # FC16, byte count 4 for 1 register
         (b"\x06\x00\x0b\x00\x09", 3),  # FC06, an unknown command

@@ -28,7 +28,31 @@ def test_packaged_spec_loads_and_python_matches_it() -> None:
     assert {m.name for m in spec.messages} >= {"hello", "targets", "status", "command", "ack",
                                                 "nack"}
     assert spec.message("targets").array.max == 8
-    assert spec.max_block == 148
+    assert spec.protocol_version == 2
+    assert spec.max_block == 188  # 8 targets of 21 bytes
+
+
+def test_protocol_2_is_protocol_1_plus_the_track_fields() -> None:
+    # Rebuilt from today's file, protocol 1 must hash to what its firmware carries
+    # in HELLO (the README of protocol 1 and c/tl_messages.h said 0x9fec3ac4): so
+    # the old schema is known exactly, and the new one differs from it.
+    def to_v1(d: dict) -> None:
+        d["protocol_version"] = 1
+        fields = d["structs"]["target"]["fields"]
+        assert [f["name"] for f in fields[-2:]] == ["track_id", "frames_fused"]
+        del fields[-2:]
+
+    v1 = parse_spec(_mutate(to_v1))
+    assert v1.schema_hash == 0x9FEC3AC4 and v1.max_block == 148
+    current = load_spec()
+    assert current.schema_hash != v1.schema_hash
+    assert [(f.name, f.type.name) for f in current.structs["target"].fields[-2:]] == [
+        ("track_id", "u32"), ("frames_fused", "u8")]
+    # every field at its natural alignment within the record
+    offset = 0
+    for f in current.structs["target"].fields:
+        assert offset % f.type.size == 0, f.name
+        offset += f.type.size
 
 
 def test_c_header_is_generated_from_the_spec() -> None:
@@ -73,6 +97,9 @@ def test_doc_edit_keeps_hash_wire_edit_changes_it() -> None:
         (lambda d: d["messages"][0]["fields"][0].__setitem__("maxx", 3), "unknown keys"),
         # a field referring to an enum that does not exist
         (lambda d: d["messages"][4]["fields"][0].__setitem__("enum", "nope"), "unknown enum"),
+        # HELLO is decoded across versions, so its layout may never change
+        (lambda d: d["messages"][0]["fields"][2].__setitem__("type", "u32"), "messages.hello"),
+        (lambda d: d["messages"][0].__setitem__("id", 0x09), "messages.hello"),
     ],
 )
 def test_bad_spec_is_refused_with_a_clear_error(mutate, match: str) -> None:

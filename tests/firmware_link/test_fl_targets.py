@@ -59,6 +59,23 @@ def test_target_from_mm_and_numpy_scalars() -> None:
 
 
 @pytest.mark.parametrize(
+    ("target", "record"),
+    [
+        ((1, 2, 3, 0.5), TargetRecord(10, 20, 30, 500, 0, 0, 1)),  # no flags: untracked, one frame
+        ((1, 2, 3, 0.5, 2), TargetRecord(10, 20, 30, 500, 2, 0, 1)),  # flags only
+        ((1, 2, 3, 0.5, 2, 17), TargetRecord(10, 20, 30, 500, 2, 17, 1)),  # a track id
+        ((1, 2, 3, 0.5, 2, 17, 6), TargetRecord(10, 20, 30, 500, 2, 17, 6)),  # all seven
+        ((1, 2, 3, 0.5, 0, 2**32 - 1, 255), TargetRecord(10, 20, 30, 500, 0, 2**32 - 1, 255)),
+        ((1, 2, 3, 0.5, 0, np.uint32(9), np.int64(0)), TargetRecord(10, 20, 30, 500, 0, 9, 0)),
+    ],
+)
+def test_targets_message_takes_every_tuple_length(target: tuple, record: TargetRecord) -> None:
+    msg = targets_message(7, 0, [target])
+    assert msg.targets == (record,)
+    assert all(type(v) is int for v in msg.targets[0])  # numpy scalars become wire ints
+
+
+@pytest.mark.parametrize(
     ("target", "match"),
     [
         ((0, 0, 0, 1.5), "score=1.5"),  # confidence above 1
@@ -69,7 +86,15 @@ def test_target_from_mm_and_numpy_scalars() -> None:
         ((0, 0, 0, 0.5, True), "bool"),  # a bool is a mistake, not a flag set
         ((0, 0, 0, 0.5, 1.0), "flags"),  # a float is not a flag set
         ((0, math.nan, 0, 0.5), "y_mm=nan"),
+        ((0, 0, 0, 0.5, 0, -1), "track_id=-1"),
+        ((0, 0, 0, 0.5, 0, 2**32), "track_id=4294967296"),  # one past the u32
+        ((0, 0, 0, 0.5, 0, 7.0), "track_id"),  # a float is not an id
+        ((0, 0, 0, 0.5, 0, None), "track_id"),  # untracked is 0, not None
+        ((0, 0, 0, 0.5, 0, 1, 256), "frames_fused=256"),  # one past the u8
+        ((0, 0, 0, 0.5, 0, 1, -1), "frames_fused=-1"),
+        ((0, 0, 0, 0.5, 0, 1, False), "bool"),
         ((0, 0), "expected"),  # too few values
+        ((0, 0, 0, 0.5, 0, 1, 1, 0), "expected"),  # too many values
     ],
 )
 def test_targets_message_names_the_bad_value(target: tuple, match: str) -> None:

@@ -107,12 +107,16 @@ class McuProcess:
                 self.lines += [d.decode() for d in done]
 
     def targets(self) -> dict[int, list]:
+        """frame_seq -> [(x_mm, y_mm, z_mm), ...] from the MCU's ``ARM ... x,y,z,track_id`` lines."""
         out = {}
         for line in self.lines:
             if line.startswith("ARM frame_seq="):
                 _arm, head, _count, *pts = line.split()
                 seq = int(head.split("=")[1])
-                out[seq] = [tuple(int(v) / 10 for v in p.split(",")) for p in pts]
+                fields = [p.split(",") for p in pts]
+                # Every point the loop publishes comes from a track, so each carries its id (>= 1).
+                assert all(len(f) == 4 and int(f[3]) >= 1 for f in fields), f"a point without its track id: {line}"
+                out[seq] = [tuple(int(v) / 10 for v in f[:3]) for f in fields]
         return {s: p for s, p in out.items() if p}
 
     def stop(self) -> None:
@@ -169,7 +173,10 @@ def _read_block(client, unit: int) -> dict[str, int] | None:
 
 
 def _targets_of(block: dict[str, int]) -> list[tuple[float, float, float]]:
-    return [tuple(block[f"target{i}_{a}"] / 10 for a in "xyz") for i in range(block["target_count"])]
+    n = block["target_count"]
+    # Every point the loop publishes comes from a track, fused from at least one frame.
+    assert all(block[f"target{i}_track_id"] >= 1 and block[f"target{i}_frames_fused"] >= 1 for i in range(n)), block
+    return [tuple(block[f"target{i}_{a}"] / 10 for a in "xyz") for i in range(n)]
 
 
 def test_modbus_plc_polls_measured_targets_and_commands(pty_pair):
