@@ -9,7 +9,7 @@ The last line of stdout is one JSON object::
     wire_bytes_targets8      bytes on the wire, both delimiters included
     wire_ms_115200 / _921600 computed wire time, 8N1 (10 bits a byte)
     modbus_read_ms_median    median time for a real pymodbus client to read the
-                             whole map (80 registers) over a socat pty; null if
+                             whole map (modbus_registers) over a socat pty; null if
                              pymodbus or socat is missing (see modbus_error)
     modbus_wire_ms_115200    computed RTU wire time of that request + reply, 8N1
 
@@ -49,10 +49,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="Modbus reads of the full map (default 200; 0 skips)")
 
 
-def _sample_targets() -> list[tuple[float, float, float, float, int]]:
-    # Eight points spread over a 1 m work envelope, as the picker would see them.
-    return [(-412.3 + 101.7 * i, 250.05 - 33.3 * i, 640.0 + 12.5 * i, 0.5 + 0.06 * i, i & 1)
-            for i in range(8)]
+def _sample_targets() -> list[tuple[float, float, float, float, int, int, int]]:
+    # Eight tracked points spread over a 1 m work envelope, as the picker would see them.
+    return [(-412.3 + 101.7 * i, 250.05 - 33.3 * i, 640.0 + 12.5 * i, 0.5 + 0.06 * i, i & 1,
+             1000 + i, 1 + i) for i in range(8)]
 
 
 def _median_us(fn: Callable[[], object], iterations: int, batches: int = 15) -> float:
