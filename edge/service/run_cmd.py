@@ -128,7 +128,8 @@ def main(args: argparse.Namespace) -> int:
 
             controller = stack.enter_context(SimulatedController(
                 lambda seq, _t, pts, _r: printer({"controller_received": {
-                    "frame_seq": seq, "targets_mm": [[round(c, 1) for c in p[:3]] for p in pts]}})))
+                    "frame_seq": seq, "targets_mm": [[round(c, 1) for c in p[:3]] for p in pts],
+                    "track_ids": [p[4] for p in pts]}})))
             cfg = _demo_config(cfg, controller.port)
         on_frame = (lambda rec: printer(_frame_line(rec))) if args.demo or args.frame_lines else None
         app = build_appliance(cfg, demo=args.demo, on_frame=on_frame, stack=stack)

@@ -41,6 +41,7 @@ def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(
     non_empty = [r for r in received if r["targets_mm"]]
     assert non_empty, "the simulated controller received no target"
     for r in non_empty:
+        assert sorted(r["track_ids"]) == sorted(t["id"] for t in by_seq[r["frame_seq"]])
         sent = sorted(t["xyz_base_mm"] for t in by_seq[r["frame_seq"]])
         assert len(sent) == len(r["targets_mm"])
         for a, b in zip(sorted(r["targets_mm"]), sent, strict=True):
