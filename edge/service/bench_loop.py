@@ -39,7 +39,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="detector backend (default: the config's)")
     p.add_argument("--threads", type=int, default=None, help="detector runtime threads (default: the config's)")
     p.add_argument("--fps", type=int, default=30, help="synthetic camera rate")
-    p.add_argument("--bank", type=int, default=16, help="synthetic scenes rendered up front and cycled")
+    p.add_argument("--bank", type=int, default=4, help="synthetic scenes rendered up front and cycled")
     p.add_argument("--json", action="store_true", help="print only the JSON object")
 
 
@@ -55,7 +55,10 @@ def _config(args):
     cfg = load_config(args.config)
     det = {k: v for k, v in {"backend": args.backend, "threads": args.threads}.items() if v is not None}
     camera = cfg.camera.model_copy(update={"source": "synthetic", "fps": args.fps, "synthetic_bank": args.bank})
-    return cfg.model_copy(update={"camera": camera, "detector": cfg.detector.model_copy(update=det)})
+    # The stage statistics cover the whole run, as the latencies measured at the controller do.
+    service = cfg.service.model_copy(update={"stats_window": 100000})
+    return cfg.model_copy(update={"camera": camera, "service": service,
+                                  "detector": cfg.detector.model_copy(update=det)})
 
 
 class _Arrivals:
