@@ -114,7 +114,7 @@ def _depth(roi: Roi, th: _Thinned, stem_mask: np.ndarray, direction, picking: Pi
                        k_mm=picking.secondary_k_mm, window_mm=picking.depth_window_mm,
                        d1_statistic=picking.d1_statistic, trim_mm=picking.d1_trim_mm,
                        d_behind_mm=picking.d_behind_mm, support_px=picking.d1_support_px,
-                       half_rows_px=picking.d1_half_rows_px)
+                       half_rows_px=picking.d1_half_rows_px, trust_px=picking.d1_trust_px)
 
 
 def _camera_point(frame: Frame, uv_px, depth_mm: float, stem_mask: np.ndarray, th: _Thinned, direction,

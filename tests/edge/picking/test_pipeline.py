@@ -298,3 +298,28 @@ def test_d_is_kept_against_a_d1_pulled_forward_by_a_nearer_part_of_the_piece():
     assert kept.debug["D1_mm"] < 597.0                         # D is more than d_behind_mm behind D1
     paper = run(f, Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, d1_support_px=None))[0]
     assert paper.depth_source == "D1" and paper.depth_mm == pytest.approx(kept.debug["D1_mm"])
+
+
+def test_a_stem_whose_depth_is_too_thin_gets_a_status_not_a_guess_when_asked():
+    from dataclasses import replace
+
+    from edge.config import parse_config
+    from edge.picking import geometry
+    from edge.sim.scene import render_scene
+    from edge.types import PickStatus
+
+    scene = render_scene(3)
+    stem = scene.labelled[0]
+    x1, y1, x2, y2 = map(int, stem.box_xyxy_px)
+    depth = scene.frame.depth_mm.copy()
+    depth[y1 + (y2 - y1) // 5:y2 + 1, x1:x2 + 1] = 0     # only the top fifth of the stem keeps depth
+    frame = replace(scene.frame, depth_mm=depth)
+    statuses = {}
+    for trust in (None, 12):
+        cfg = parse_config({"picking": {"d1_trust_px": trust}})
+        r = pick_one(frame, stem.box_xyxy_px, 1.0, cfg.picking, cfg.geometry,
+                     geometry.check_rigid(cfg.geometry.T_base_cam))
+        statuses[trust] = (r.status, r.reason)
+    assert statuses[None][0] is PickStatus.OK                     # the default takes D1 from the top
+    assert statuses[12][0] is PickStatus.NO_VALID_DEPTH
+    assert statuses[12][1].startswith("stem depth too thin to trust")
