@@ -306,7 +306,7 @@ def encode(message: Message, seq: int) -> bytes:
     --------
     >>> from firmware_link.messages import Command, CommandCode
     >>> encode(Command(CommandCode.PAUSE), seq=7).hex()
-    '00040105070401a99200'
+    '000402050704017b7c00'
     """
     return b"\x00" + cobs_encode(encode_raw(message, seq)) + b"\x00"
 

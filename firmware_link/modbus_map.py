@@ -224,8 +224,8 @@ def decode_block(words: list[int] | tuple[int, ...], start: int = 0) -> dict[str
     Only values wholly inside the block are returned.
 
     >>> img = RegisterImage(); img.set("state", 1)
-    >>> decode_block(img.words)["state"], decode_block(img.words)["map_version"]
-    (1, 1)
+    >>> decode_block(img.words)["state"], decode_block(img.words)["map_version"] == MAP_VERSION
+    (1, True)
     """
     out = {}
     for r in REGISTER_MAP:

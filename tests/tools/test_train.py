@@ -6,7 +6,7 @@ import sys
 import pytest
 
 from edge import cli
-from edge.errors import ConfigError
+from edge.errors import EX_CONFIG, ConfigError
 from tomato_edge_tools import train
 
 
@@ -102,7 +102,7 @@ def test_bad_data_yaml(tmp_path, content, message):
 
 def test_cli_exits_with_config_status(tmp_path, capsys):
     rc = cli.main(["model", "train", "--data", str(tmp_path / "missing.yaml")])
-    assert rc == cli.EX_CONFIG
+    assert rc == EX_CONFIG
     assert "no such file" in capsys.readouterr().err
 
 
