@@ -94,18 +94,26 @@ def _install(artefact: Path, cfg: Path, *extra: str) -> str:
 
 def test_activate_reload_rollback_and_automatic_rollback_of_a_model_too_slow_for_its_deadline(tmp_path):
     state = tmp_path / "state"
-    # Deadline: met by the shipped INT8 model on a loaded 2-core machine, missed every
-    # time by the slow copy, which runs the same network behind far more work.
     cfg = write_config(tmp_path / "c.yaml", state_dir=state, backend="onnxruntime",
                        detector={"warmup_runs": 1},
                        service={"detect_deadline_s": 3.0, "detect_misses_to_fault": 2},
-                       deploy={"check_runs": 1, "latency_budget_ms": 60000, "rollback_window_s": 600,
+                       deploy={"check_runs": 3, "latency_budget_ms": 60000, "rollback_window_s": 600,
                                "ran_ok_frames": 2})
     a = _install(ORT_INT8, cfg, "--activate")
     b = _install(ORT_FP32, cfg)
     slow = _install(slow_onnx(ORT_INT8, tmp_path / "in", convs=24, channels=32), cfg)
     broken = _install(slow_onnx(ORT_INT8, tmp_path / "in", "stem_broken", convs=1, channels=4), cfg)
     store = ModelStore(state)
+    # The deadline sits between the two models as install's own check timed them on
+    # this machine (the geometric mean), so the slow copy misses it whatever the load.
+    median_ms = {r.id: r.check["median_ms"] for r in store.records()}
+    assert median_ms[slow] > 2 * median_ms[a], f"the slow copy is not slow here: {median_ms}"
+    deadline_s = (median_ms[a] * median_ms[slow]) ** 0.5 / 1000
+    cfg = write_config(tmp_path / "c.yaml", state_dir=state, backend="onnxruntime",
+                       detector={"warmup_runs": 1},
+                       service={"detect_deadline_s": round(deadline_s, 3), "detect_misses_to_fault": 2},
+                       deploy={"check_runs": 3, "latency_budget_ms": 60000, "rollback_window_s": 600,
+                               "ran_ok_frames": 2})
 
     service = Service(cfg)
     try:
