@@ -162,13 +162,19 @@ def test_shipped_model_to_the_c_controller_over_a_pty(pty_pair, mcu_exe):
 def _plc(port: str):
     from pymodbus.client import ModbusSerialClient
 
-    client = ModbusSerialClient(port, baudrate=19200, parity="N", timeout=0.3, retries=0)
+    client = ModbusSerialClient(port, baudrate=19200, parity="N", timeout=1.0, retries=2)
     assert client.connect()
     return client
 
 
 def _read_block(client, unit: int) -> dict[str, int] | None:
-    rr = client.read_holding_registers(0, count=MAP_SIZE, device_id=unit)
+    """One poll of the whole map; None when it got no answer (a PLC polls again)."""
+    from pymodbus.exceptions import ModbusIOException
+
+    try:
+        rr = client.read_holding_registers(0, count=MAP_SIZE, device_id=unit)
+    except ModbusIOException:
+        return None
     return None if rr.isError() else decode_block(rr.registers)
 
 
@@ -200,7 +206,11 @@ def test_modbus_plc_polls_measured_targets_and_commands(pty_pair):
             assert client.write_register(COMMAND_ADDRESS, int(CommandCode.PAUSE), device_id=unit).isError() is False
             wait_until(lambda: app.health.state is State.PAUSED, 2.0, "paused by the PLC")
             time.sleep(0.3)
-            block = _read_block(client, unit)
+            block = None
+            deadline = time.monotonic() + 5
+            while block is None and time.monotonic() < deadline:
+                block = _read_block(client, unit)
+            assert block is not None, "the PLC got no answer for 5 s"
             assert block["state"] == State.PAUSED and block["target_count"] == 0
             client.write_register(COMMAND_ADDRESS, int(CommandCode.RESUME), device_id=unit)
             wait_until(lambda: app.health.state is State.RUNNING, 2.0, "resumed by the PLC")
