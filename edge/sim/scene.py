@@ -321,6 +321,23 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
         items = _moved(items, offset)
     light_dir = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.8, -0.2), 0.6])
     light_dir /= np.linalg.norm(light_dir)
+    thin, stems, kind_of_id = _draw_items(cv, items, intr, light_dir)
+    truths = [t for t in (_truth(cv, oid, tube, win, opts) for oid, tube, win in stems) if t is not None]
+    if opts.textures and rr is not None:
+        randomise.texture(cv, kind_of_id, rr)
+    depth_true = cv.depth_mm
+    noise_rng = rng if noise_seed is None else np.random.default_rng([int(seed), int(noise_seed)])
+    depth = _depth(depth_true, cv.ids, thin, opts, noise_rng, seed, noise_seed)
+    # The scene's own rng still draws the lighting and its illumination field, so
+    # they stay the same over a sequence; the noise comes from noise_rng.
+    light = sample_lighting(rng, enabled=opts.photometry)
+    bgr, light, fx = _photometry(cv.bgr, depth_true, light, opts, rng, rr, noise_rng, noise_seed)
+    frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
+    return Scene(seed, frame, truths, depth_true, light if opts.photometry else None, fx)
+
+
+def _draw_items(cv: Canvas, items: list, intr: Intrinsics, light_dir: np.ndarray):
+    """Draw the scene's items far to near; the thin structures, the stems and each id's kind."""
     thin: list[ThinStructure] = []
     stems: list[tuple[int, plants.Tube, tuple[int, int, int, int]]] = []
     next_id = 1
@@ -349,32 +366,27 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
             draw_sphere(cv, g.centre_mm, g.radius_mm, g.bgr, oid, light_dir)
         else:
             draw_polygon(cv, g.poly_mm, g.bgr, oid, g.vein_bgr)
+    return thin, stems, kind_of_id
 
-    truths = [t for t in (_truth(cv, oid, tube, win, opts) for oid, tube, win in stems) if t is not None]
-    if opts.textures and rr is not None:
-        randomise.texture(cv, kind_of_id, rr)
-    depth_true = cv.depth_mm
-    noise_rng = rng if noise_seed is None else np.random.default_rng([int(seed), int(noise_seed)])
-    depth = _depth(depth_true, cv.ids, thin, opts, noise_rng, seed, noise_seed)
-    # The scene's own rng still draws the lighting and its illumination field, so
-    # they stay the same over a sequence; the noise comes from noise_rng.
-    light = sample_lighting(rng, enabled=opts.photometry)
+
+def _photometry(bgr_raw: np.ndarray, depth_true: np.ndarray, light: Lighting, opts: SceneOptions,
+                rng: np.random.Generator, rr, noise_rng: np.random.Generator, noise_seed: int | None):
+    """The colour image as the camera sees it: lighting, optics and sensor noise; (bgr, light, fx)."""
     fx = None
     if not opts.photometry:
-        bgr = cv.bgr
+        bgr = bgr_raw
     elif rr is not None:
         light, fx = relight(light, rr, light_kind=opts.light, cast=opts.colour_cast,
                             exposure_range=opts.exposure_range, optics=opts.optics)
         quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
-        lit = camera_effects(apply_lighting(cv.bgr, depth_true, quiet, rng), depth_true, fx, rr)
+        lit = camera_effects(apply_lighting(bgr_raw, depth_true, quiet, rng), depth_true, fx, rr)
         bgr = _sensor_noise(lit, light, noise_rng)
     elif noise_seed is None:
-        bgr = apply_lighting(cv.bgr, depth_true, light, rng)
+        bgr = apply_lighting(bgr_raw, depth_true, light, rng)
     else:
         quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
-        bgr = _sensor_noise(apply_lighting(cv.bgr, depth_true, quiet, rng), light, noise_rng)
-    frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
-    return Scene(seed, frame, truths, depth_true, light if opts.photometry else None, fx)
+        bgr = _sensor_noise(apply_lighting(bgr_raw, depth_true, quiet, rng), light, noise_rng)
+    return bgr, light, fx
 
 
 def _depth(depth_true, ids, thin, opts: SceneOptions, rng: np.random.Generator, seed: int,
