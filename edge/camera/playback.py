@@ -23,7 +23,7 @@ import logging
 import time
 from pathlib import Path
 
-from edge.camera.protocol import CameraCounters, EndOfRecording
+from edge.camera.protocol import CameraCounters, EndOfRecording, OpensAsContext
 from edge.camera.rsframes import FrameAssembler, import_rs
 from edge.camera.settings import CameraConfig
 from edge.errors import CameraError
@@ -52,7 +52,7 @@ def check_recording_path(path: str | Path | None) -> Path:
     return p
 
 
-class PlaybackCamera:
+class PlaybackCamera(OpensAsContext):
     """Frames from a recording, behind the :class:`~edge.camera.protocol.Camera` protocol.
 
     Parameters
@@ -128,17 +128,8 @@ class PlaybackCamera:
             self._pipe.stop()
         self._pipe = self._playback = None
 
-    def __enter__(self) -> PlaybackCamera:
-        self.open()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
     def counters(self) -> CameraCounters:
-        n = self._n
-        return CameraCounters(frames=n["frames"], timeouts=n["timeouts"], dropped=n["dropped"],
-                              hardware_timestamps=n["hardware"], host_timestamps=n["host"])
+        return CameraCounters.of(self._n)
 
     def read(self, timeout_s: float = 1.0) -> Frame:
         """The next recorded colour+depth pair; EndOfRecording after the last one."""

@@ -37,6 +37,25 @@ class CameraCounters:
     hardware_timestamps: int = 0  # frames whose time came from the device's clock
     host_timestamps: int = 0      # frames stamped with time.monotonic() on arrival
 
+    @classmethod
+    def of(cls, counts: dict[str, int]) -> CameraCounters:
+        """From a source's running counts (``frames``, ``timeouts``, ``reconnects``, ``dropped``,
+        ``hardware``, ``host``; a missing key is 0)."""
+        return cls(frames=counts.get("frames", 0), timeouts=counts.get("timeouts", 0),
+                   reconnects=counts.get("reconnects", 0), dropped=counts.get("dropped", 0),
+                   hardware_timestamps=counts.get("hardware", 0), host_timestamps=counts.get("host", 0))
+
+
+class OpensAsContext:
+    """``with source:`` opens the source and closes it however the block ends."""
+
+    def __enter__(self):
+        self.open()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
 
 class Camera(Protocol):
     """One RGB-D source: synthetic scenes, a live D455, or a recording."""

@@ -17,7 +17,7 @@ from __future__ import annotations
 import logging
 import time
 
-from edge.camera.protocol import CameraCounters
+from edge.camera.protocol import CameraCounters, OpensAsContext
 from edge.camera.rsframes import FrameAssembler, import_rs
 from edge.camera.settings import CameraConfig
 from edge.errors import CameraError
@@ -48,7 +48,7 @@ def stream_modes(rs, device) -> list[str]:
     return sorted(modes)
 
 
-class RealSenseCamera:
+class RealSenseCamera(OpensAsContext):
     """A live D455.
 
     Parameters
@@ -104,17 +104,8 @@ class RealSenseCamera:
         self._want_open = False
         self._stop()
 
-    def __enter__(self) -> RealSenseCamera:
-        self.open()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
-
     def counters(self) -> CameraCounters:
-        n = self._n
-        return CameraCounters(frames=n["frames"], timeouts=n["timeouts"], reconnects=n["reconnects"],
-                              dropped=n["dropped"], hardware_timestamps=n["hardware"], host_timestamps=n["host"])
+        return CameraCounters.of(self._n)
 
     def read(self, timeout_s: float = 1.0) -> Frame:
         if not self._want_open:

@@ -27,7 +27,7 @@ import time
 from collections import OrderedDict
 from dataclasses import replace
 
-from edge.camera.protocol import CameraCounters
+from edge.camera.protocol import CameraCounters, OpensAsContext
 from edge.camera.settings import CameraConfig
 from edge.errors import CameraError
 from edge.sim.camera_model import D455_COLOUR_1280x720
@@ -54,7 +54,7 @@ def _read_only(scene: Scene) -> Scene:
     return scene
 
 
-class SyntheticCamera:
+class SyntheticCamera(OpensAsContext):
     """Synthetic RGB-D frames with ground truth, behind the :class:`~edge.camera.protocol.Camera` protocol.
 
     Parameters
@@ -110,13 +110,6 @@ class SyntheticCamera:
 
     def close(self) -> None:
         self._open = False
-
-    def __enter__(self) -> SyntheticCamera:
-        self.open()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
     def read(self, timeout_s: float = 1.0) -> Frame:
         """The next frame, no sooner than one period after the last one.

@@ -140,7 +140,6 @@ class Appliance:
                                      open_timeout_s=config.camera.open_timeout_s, clock=clock)
         self._stop = threading.Event()
         self._reload = threading.Event()
-        self._fault_since_s: float | None = None
         self._not_before_s = 0.0          # frames that arrived before this are never published
         self._next_summary_s = clock() + self.svc.summary_period_s
         self._next_status_s = 0.0
@@ -341,7 +340,8 @@ class Appliance:
     def summary(self) -> dict:
         """The rolling summary: fps, latency and per-stage p50/p99, dropped frames, state."""
         return {**self.stats.summary(), "dropped_frames": self.slot.dropped,
-                "state": self.health.state.name.lower(), "camera_reopens": self.capture.reopens}
+                "state": self.health.state.name.lower(), "camera_reopens": self.capture.reopens,
+                "camera_read_errors": self.capture.read_errors, "model_reloads": self.reloads}
 
     # -- shutdown --------------------------------------------------------------------
     def _shutdown(self) -> None:
