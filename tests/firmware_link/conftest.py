@@ -311,6 +311,33 @@ def modbus_config() -> Callable[..., LinkConfig]:
 
 
 @pytest.fixture
+def server(pty_pair, request):
+    """A ModbusLink (unit 5) serving on ``pty_pair.a``; ``request.param`` overrides its config."""
+    from firmware_link.modbus_link import ModbusLink
+
+    link = ModbusLink(_modbus_config(pty_pair.a, **getattr(request, "param", {})))
+    link.start()
+    assert link.wait_serving(5.0), "the server did not open its pty"
+    try:
+        yield link
+    finally:
+        link.close()
+
+
+@pytest.fixture
+def plc(pty_pair):
+    """A pymodbus client on ``pty_pair.b``, the PLC."""
+    from pymodbus.client import ModbusSerialClient
+
+    client = ModbusSerialClient(pty_pair.b, baudrate=19200, parity="N", timeout=0.3, retries=0)
+    assert client.connect()
+    try:
+        yield client
+    finally:
+        client.close()
+
+
+@pytest.fixture
 def wait_until() -> Callable[..., None]:
     """``wait_until(pred, timeout=3.0, what=...)``: poll, fail the test on timeout."""
     return _wait_until

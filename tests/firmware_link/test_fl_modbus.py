@@ -28,38 +28,6 @@ from firmware_link.settings import LinkConfig
 UNIT = 5
 
 
-def modbus_config(port: str, **overrides: object) -> LinkConfig:
-    values: dict[str, object] = dict(
-        # parity N: the pymodbus client sets the line twice, and a Linux pty
-        # refuses the second tcsetattr with parity set.
-        protocol="modbus", port=port, unit_id=UNIT, baud=19200, parity="N",
-        heartbeat_period_s=0.05, link_down_timeout_s=0.3, targets_max_age_s=1.0,
-        reconnect_backoff_min_s=0.05, reconnect_backoff_max_s=0.2)
-    values.update(overrides)
-    return LinkConfig(**values)  # type: ignore[arg-type]
-
-
-@pytest.fixture
-def server(pty_pair, request):
-    link = ModbusLink(modbus_config(pty_pair.a, **getattr(request, "param", {})))
-    link.start()
-    assert link.wait_serving(5.0), "the server did not open its pty"
-    try:
-        yield link
-    finally:
-        link.close()
-
-
-@pytest.fixture
-def plc(pty_pair):
-    client = ModbusSerialClient(pty_pair.b, baudrate=19200, parity="N", timeout=0.3, retries=0)
-    assert client.connect()
-    try:
-        yield client
-    finally:
-        client.close()
-
-
 def read_map(plc, fc: int = 3) -> dict[str, int]:
     read = plc.read_holding_registers if fc == 3 else plc.read_input_registers
     rr = read(0, count=MAP_SIZE, device_id=UNIT)
@@ -214,7 +182,7 @@ def test_link_up_follows_polling(server, plc, wait_until) -> None:
     assert server.is_up
 
 
-def test_reopens_after_the_port_vanishes(make_pty_pair, tmp_path, wait_until) -> None:
+def test_reopens_after_the_port_vanishes(make_pty_pair, tmp_path, wait_until, modbus_config) -> None:
     links = (tmp_path / "plc-a", tmp_path / "plc-b")
     pair = make_pty_pair(links)
     link = ModbusLink(modbus_config(str(links[0])))
@@ -249,7 +217,7 @@ def test_register_table_is_consistent() -> None:
     assert sum(1 for r in REGISTER_MAP if r.access == "RW") == 1
 
 
-def test_line_settings_come_from_the_config(wait_until) -> None:
+def test_line_settings_come_from_the_config(wait_until, modbus_config) -> None:
     seen: list[LinkConfig] = []
 
     def factory(config: LinkConfig) -> serial.Serial:
@@ -265,7 +233,7 @@ def test_line_settings_come_from_the_config(wait_until) -> None:
         ("/dev/ttyS9", 38400, "E", 2, 42)}
 
 
-def test_even_parity_is_served(pty_pair) -> None:
+def test_even_parity_is_served(pty_pair, modbus_config) -> None:
     # pymodbus's server set the line twice and a pty refused the second setting
     # with parity on; the link opens the port once, as configured.
     link = ModbusLink(modbus_config(pty_pair.a, parity="E"))

@@ -25,31 +25,12 @@ OURS = rtu_frame(UNIT, b"\x03\x00\x0d\x00\x01")  # read map_version
 OUR_REPLY = rtu_frame(UNIT, b"\x03\x02" + struct.pack(">H", MAP_VERSION))
 
 
-@pytest.fixture
-def server(pty_pair, modbus_config, request):
-    link = ModbusLink(modbus_config(pty_pair.a, **getattr(request, "param", {})))
-    link.start()
-    assert link.wait_serving(5.0), "the server did not open its pty"
-    try:
-        yield link
-    finally:
-        link.close()
-
 
 @pytest.fixture
 def line(pty_pair):
     with serial.Serial(pty_pair.b, timeout=0.3) as ser:
         yield ser
 
-
-@pytest.fixture
-def plc(pty_pair):
-    client = ModbusSerialClient(pty_pair.b, baudrate=19200, parity="N", timeout=0.3, retries=0)
-    assert client.connect()
-    try:
-        yield client
-    finally:
-        client.close()
 
 
 def _exchange(line: serial.Serial, data: bytes, expect: int) -> bytes:
