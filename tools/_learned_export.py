@@ -30,3 +30,22 @@ def training_command(subcommand: str) -> str:
     if sys.argv[1:3] != ["model", subcommand]:
         return ""
     return f"tomato-edge model {subcommand} " + " ".join(shlex.quote(a) for a in sys.argv[3:])
+
+
+def add_scene_arguments(parser) -> None:
+    """The trainers' ``--condition`` and ``--val-condition``: which scenes they learn from and validate on."""
+    parser.add_argument("--condition", default="training", metavar="NAME",
+                        help="scene profile of the training stems: 'training' (default: randomised, with the "
+                             "held-out conditions of edge.sim.conditions left out), 'default', or a condition")
+    parser.add_argument("--val-condition", default=None, metavar="NAME",
+                        help="scene profile of the validation stems (default: the same as --condition)")
+
+
+def scene_options(args) -> tuple:
+    """(training options, validation options) of ``--condition`` and ``--val-condition``; a usage error if unknown."""
+    from edge.sim.conditions import condition
+
+    try:
+        return condition(args.condition), condition(args.val_condition or args.condition)
+    except ValueError as e:
+        raise SystemExit(f"--condition: {e}") from None

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.errors import ModelError
+from tomato_edge_tools._learned_export import add_scene_arguments, scene_options
 
 logger = logging.getLogger(__name__)
 
@@ -46,6 +47,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--val-seed", type=int, default=60000, help="seed of the first validation scene (default 60000)")
     parser.add_argument("--candidates", type=int, default=12, help="pieces per stem seen in training (default 12)")
     parser.add_argument("--top-n", type=int, default=6, help="pieces per stem the model scores at run time (default 6)")
+    add_scene_arguments(parser)
     parser.add_argument("--channels", type=int, default=16, help="width of the CNN's first layer (default 16)")
     parser.add_argument("--epochs", type=int, default=20, help="training epochs (default 20)")
     parser.add_argument("--batch", type=int, default=64, help="stems per batch (default 64)")
@@ -69,7 +71,8 @@ def _check_args(args) -> None:
         raise SystemExit(f"--out must name an .onnx file, got {args.out!r}")
 
 
-def collect(count: int, seed: int, config, candidates: int, *, progress: bool = True, desc: str = "stems") -> dict:
+def collect(count: int, seed: int, config, candidates: int, *, progress: bool = True, desc: str = "stems",
+            options=None) -> dict:
     """Inputs and right/wrong labels of the best ``candidates`` pieces of ``count`` labelled stems.
 
     Each piece is run through the rest of the picking path (thinning, point, depth,
@@ -127,7 +130,7 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
             return self.choice
 
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc=desc, unit="stem")
-    for scene, stems in iter_stems(count, seed, SceneOptions()):
+    for scene, stems in iter_stems(count, seed, options or SceneOptions()):
         for truth in stems:
             bar.update(1)
             cand = Candidate()
@@ -282,11 +285,14 @@ def main(args) -> int:
     from tomato_edge_tools._learned_export import training_command
 
     _check_args(args)
+    train_opts, val_opts = scene_options(args)
     config = load_config(args.config)
     progress = not args.no_progress
     t0 = time.perf_counter()
-    data = collect(args.count, args.seed, config, args.candidates, progress=progress, desc="training stems")
-    val = collect(args.val_count, args.val_seed, config, args.candidates, progress=progress, desc="validation stems")
+    data = collect(args.count, args.seed, config, args.candidates, progress=progress, desc="training stems",
+                   options=train_opts)
+    val = collect(args.val_count, args.val_seed, config, args.candidates, progress=progress, desc="validation stems",
+                  options=val_opts)
     t_data = time.perf_counter() - t0
     net, val_scores = train(data, val, args, progress=progress)
     t_train = time.perf_counter() - t0 - t_data
@@ -303,8 +309,9 @@ def main(args) -> int:
     command = training_command("train-ranker")
     card = export(net, out, {
         "name": f"stem-ranker-c{args.channels}", "top_n": n, "metrics": metrics, "training_command": command,
-        "training_data": f"synthetic scenes: {metrics['train_stems']} stems from seed {args.seed}, "
-                         f"validation {metrics['val_stems']} from seed {args.val_seed}",
+        "training_data": f"synthetic scenes ({args.condition}): {metrics['train_stems']} stems from seed {args.seed}, "
+                         f"validation {metrics['val_stems']} ({args.val_condition or args.condition}) "
+                         f"from seed {args.val_seed}",
         "notes": "Scores the top_n pieces by shape score of one stem box; the highest is the stem."})
     # Read it back the way the appliance will, and check it scores as torch did.
     ranker = StemRanker(out)

@@ -38,8 +38,10 @@ from pathlib import Path
 import numpy as np
 
 from edge.errors import ModelError, TomatoEdgeError
+from tomato_edge_tools._learned_export import add_scene_arguments, scene_options
 
 logger = logging.getLogger(__name__)
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--count", type=int, default=16000, help="training stems (default 16000)")
@@ -49,6 +51,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--box-jitter", type=float, default=0.15,
                         help="move each edge of a training box by up to this share of the box's size, at random, "
                              "as a detector's boxes differ from the true ones (default 0.15; 0: the true boxes)")
+    add_scene_arguments(parser)
+    parser.add_argument("--curve", default="", metavar="N,N,...",
+                        help="also train on the first N training stems for each N and report the held-out "
+                             "figures of each (a learning curve by data size; the full set is the last point)")
+    parser.add_argument("--curve-count", type=int, default=400,
+                        help="stems per held-out condition scored for the learning curve (default 400)")
     parser.add_argument("--width", type=int, default=16, help="channels of the network's first layers (default 16)")
     parser.add_argument("--epochs", type=int, default=20, help="training epochs (default 20)")
     parser.add_argument("--batch", type=int, default=64, help="boxes per batch (default 64)")
@@ -70,12 +78,26 @@ def _check_args(args) -> None:
         raise SystemExit(f"--box-jitter must be in [0, 0.5], got {args.box_jitter}")
     if args.threads is not None and args.threads < 1:
         raise SystemExit(f"--threads must be >= 1, got {args.threads}")
+    if args.curve_count < 1:
+        raise SystemExit(f"--curve-count must be >= 1, got {args.curve_count}")
+    curve_sizes(args)
     if Path(args.out).suffix != ".onnx":
         raise SystemExit(f"--out must name an .onnx file, got {args.out!r}")
 
 
+def curve_sizes(args) -> list[int]:
+    """The training-set sizes of ``--curve``, below ``--count``, ascending; a usage error if malformed."""
+    try:
+        sizes = sorted({int(t) for t in args.curve.split(",") if t.strip()})
+    except ValueError:
+        raise SystemExit(f"--curve must be stem counts separated by commas, got {args.curve!r}") from None
+    if any(n < 1 or n >= args.count for n in sizes):
+        raise SystemExit(f"--curve sizes must lie between 1 and --count ({args.count}) exclusive, got {args.curve!r}")
+    return sizes
+
+
 def collect(count: int, seed: int, config, *, progress: bool = True, desc: str = "stems",
-            box_jitter: float = 0.0) -> dict:
+            box_jitter: float = 0.0, options=None) -> dict:
     """Inputs and targets of ``count`` labelled stems, cropped as the picking path crops them.
 
     With ``box_jitter`` > 0 each box is first moved by :func:`jitter_box` (drawn from
@@ -85,7 +107,8 @@ def collect(count: int, seed: int, config, *, progress: bool = True, desc: str =
     (the stem's share of each patch pixel), and per stem its true mask in the box
     (``box_masks``, a list of bool arrays) and the box's centre row in box pixels
     (``centre_rows``), for the validation figures. Stems whose ROI the path would
-    refuse as too small are left out.
+    refuse as too small are left out. ``options`` are the scenes' (default: the
+    default scene).
     """
     import cv2
     from tqdm import tqdm
@@ -103,7 +126,7 @@ def collect(count: int, seed: int, config, *, progress: bool = True, desc: str =
     n = 0
     rng = np.random.default_rng(seed)
     bar = tqdm(total=count, file=sys.stderr, disable=not progress, desc=desc, unit="stem")
-    for scene, stems in iter_stems(count, seed, SceneOptions()):
+    for scene, stems in iter_stems(count, seed, options or SceneOptions()):
         frame = scene.frame
         for truth in stems:
             bar.update(1)
@@ -232,33 +255,67 @@ def export(net, out: Path, card_fields: dict) -> Path:
     return write_card(out, StemMapCard.model_validate_json(card.read_text(encoding="utf-8")))
 
 
+def _subset(data: dict, n: int) -> dict:
+    return {k: v[:n] for k, v in data.items()}
+
+
+def held_out_sets(args, config, *, progress: bool) -> dict[str, dict]:
+    """``--curve-count`` validation stems of each held-out condition (edge.sim.conditions.HELD_OUT)."""
+    from edge.sim.conditions import HELD_OUT, condition
+
+    return {name: collect(args.curve_count, args.val_seed + 5000 * (i + 1), config, progress=progress,
+                          desc=f"held-out {name}", options=condition(name))
+            for i, name in enumerate(HELD_OUT)}
+
+
+def held_out_metrics(net, sets: dict[str, dict], threshold: float) -> dict[str, dict]:
+    """The card's validation figures of ``net`` on each held-out set."""
+    return {name: validation_metrics(predict(net, v["patches"]), v, threshold) for name, v in sets.items()}
+
+
+def learning_curve(data: dict, sets: dict[str, dict], args, threshold: float, *, progress: bool) -> list[dict]:
+    """Held-out figures of a model trained on the first N training stems, for each ``--curve`` size."""
+    points = []
+    for n in curve_sizes(args):
+        net = train(_subset(data, n), args, progress=progress)
+        points.append({"train_stems": min(n, len(data["patches"])), "held_out": held_out_metrics(net, sets, threshold)})
+    return points
+
+
 def main(args) -> int:
     from edge.config import load_config
     from edge.picking.stem_map import StemMap
     from tomato_edge_tools._learned_export import training_command
 
     _check_args(args)
+    train_opts, val_opts = scene_options(args)
     config = load_config(args.config)
+    threshold = config.picking.stem_map_threshold
     progress = not args.no_progress
     t0 = time.perf_counter()
     data = collect(args.count, args.seed, config, progress=progress, desc="training stems",
-                   box_jitter=args.box_jitter)
-    val = collect(args.val_count, args.val_seed, config, progress=progress, desc="validation stems")
+                   box_jitter=args.box_jitter, options=train_opts)
+    val = collect(args.val_count, args.val_seed, config, progress=progress, desc="validation stems", options=val_opts)
+    sets = held_out_sets(args, config, progress=progress) if args.curve else {}
     if len(data["patches"]) == 0:
         raise TomatoEdgeError("no training stem had a ROI the picking path would take; raise --count")
     t_data = time.perf_counter() - t0
+    curve = learning_curve(data, sets, args, threshold, progress=progress) if args.curve else []
     net = train(data, args, progress=progress)
     t_train = time.perf_counter() - t0 - t_data
     val_prob = predict(net, val["patches"])
-    metrics = validation_metrics(val_prob, val, config.picking.stem_map_threshold)
+    metrics = validation_metrics(val_prob, val, threshold)
     metrics["train_stems"] = len(data["patches"])
+    if curve:
+        curve.append({"train_stems": metrics["train_stems"], "held_out": held_out_metrics(net, sets, threshold)})
     out = Path(args.out)
     command = training_command("train-stem-map")
     card = export(net, out, {
         "name": f"stem-map-w{args.width}", "metrics": metrics, "training_command": command,
-        "training_data": f"synthetic scenes: {metrics['train_stems']} stems from seed {args.seed}"
+        "training_data": f"synthetic scenes ({args.condition}): {metrics['train_stems']} stems from seed {args.seed}"
                          f"{f' (boxes jittered by up to {args.box_jitter:g})' if args.box_jitter else ''}, "
-                         f"validation {metrics['val_stems']} from seed {args.val_seed}",
+                         f"validation {metrics['val_stems']} ({args.val_condition or args.condition}) "
+                         f"from seed {args.val_seed}",
         "notes": "Per-pixel stem probability of one detection box's colour and depth patch."})
     # Read it back the way the appliance will, and check it maps as torch did.
     model = StemMap(out)
@@ -270,6 +327,8 @@ def main(args) -> int:
             raise ModelError(f"the exported model disagrees with torch by {diff:.2e}")
         metrics["onnx_max_abs_diff"] = diff
     summary = {"out": str(out), "card": str(card), **metrics, "data_s": round(t_data, 1), "train_s": round(t_train, 1)}
+    if curve:
+        summary["learning_curve"] = curve
     if not args.json:
         logger.info("stem map %s: validation IoU median %.3f, centre-row pixel on the stem %.4f", out,
                     metrics["val_iou_median"], metrics["val_centre_on_stem"])

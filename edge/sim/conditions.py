@@ -17,8 +17,11 @@ how the path generalises to that change alone, scored apart from the rest:
 ========================  ===============================================================
 
 A model trained on :meth:`SceneOptions.randomised` scenes has seen all of these
-factors; to keep one held out, train with that factor switched off
-(``SceneOptions.randomised(colour_cast=None)``, say) and evaluate on its condition.
+factors. The shipped models are trained on :data:`TRAINING` instead: every factor
+randomised except the families of :data:`HELD_OUT`, which no training scene shows,
+so their rows measure generalisation to a change never seen. The other conditions
+lie inside the training ranges (``thin_stems`` only in part: training radii start
+at 0.75 mm) and measure robustness to what was seen.
 """
 
 from __future__ import annotations
@@ -39,8 +42,20 @@ CONDITIONS: dict[str, SceneOptions] = {
 }
 
 
+#: The conditions no training scene of :data:`TRAINING` shows.
+HELD_OUT = ("backlit", "led_cast", "film_background")
+
+#: The shipped models' training profile: :meth:`SceneOptions.randomised` without the
+#: light, cast and background of :data:`HELD_OUT` (``tomato-edge synth --condition training``).
+TRAINING = SceneOptions.randomised(light=("overcast", "sun", "hard_sun"), colour_cast=(None, None, "hps"),
+                                   background=(None, "dense", "dark"))
+
+#: Profiles a command may name besides the conditions: scenes to train on, not to score.
+PROFILES: dict[str, SceneOptions] = {"training": TRAINING}
+
+
 def condition(name: str) -> SceneOptions:
-    """The scene options of condition ``name``; "default" is the default scene.
+    """The scene options of condition or profile ``name``; "default" is the default scene.
 
     Raises
     ------
@@ -54,8 +69,10 @@ def condition(name: str) -> SceneOptions:
     """
     if name == "default":
         return SceneOptions()
+    if name in PROFILES:
+        return PROFILES[name]
     if name not in CONDITIONS:
-        raise ValueError(f"no condition {name!r}; known: default, {', '.join(CONDITIONS)}")
+        raise ValueError(f"no condition {name!r}; known: default, {', '.join([*CONDITIONS, *PROFILES])}")
     return CONDITIONS[name]
 
 

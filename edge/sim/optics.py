@@ -40,15 +40,20 @@ def relight(light: Lighting, rng: np.random.Generator, *, light_kind: str | None
             exposure_range: tuple[float, float] | None, optics: bool) -> tuple[Lighting, Effects]:
     """A wider lighting than the base model draws, and the camera effects to apply with it.
 
-    ``light_kind`` is one of :data:`LIGHTS`, "random", or None (as drawn); ``cast`` a
-    key of :data:`CASTS`, "random" (none, HPS or LED) or None; ``exposure_range``
+    ``light_kind`` is one of :data:`LIGHTS`, "random", a tuple of them to draw from
+    evenly (a training set that holds one out), or None (as drawn); ``cast`` a key of
+    :data:`CASTS`, "random" (none, HPS or LED), a tuple of keys and None, or None; ``exposure_range``
     the gain's range (under- and over-exposure) or None (as drawn); ``optics``
     draws defocus, motion blur, chroma noise and a JPEG quality down to 35.
     """
+    if isinstance(light_kind, tuple):
+        light_kind = light_kind[int(rng.integers(0, len(light_kind)))]
     kind = str(rng.choice(LIGHTS, p=[0.3, 0.3, 0.2, 0.2])) if light_kind == "random" else light_kind
     if kind is not None and kind not in LIGHTS:
         raise ValueError(f"light must be one of {LIGHTS}, 'random' or None, got {light_kind!r}")
-    if cast == "random":
+    if isinstance(cast, tuple):
+        cast = cast[int(rng.integers(0, len(cast)))]
+    elif cast == "random":
         cast = [None, "hps", "led"][int(rng.choice(3, p=[0.6, 0.2, 0.2]))]
     if cast is not None and cast not in CASTS:
         raise ValueError(f"colour cast must be one of {sorted(CASTS)}, 'random' or None, got {cast!r}")

@@ -36,6 +36,10 @@ from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_m
 from edge.types import Frame, Intrinsics
 
 
+#: One choice, "random" over all of them, a tuple to draw from evenly, or None (off).
+Choice = str | tuple[str | None, ...] | None
+
+
 @dataclass(frozen=True)
 class SceneOptions:
     """Switches for everything random about a scene; the defaults are the realistic ones.
@@ -59,9 +63,11 @@ class SceneOptions:
     stem_colour: str | None = None               # "wide" (green to brown), "off_green" (yellow-green to brown)
     stem_radius_mm: tuple[float, float] | None = None   # peduncle radius range; None: the plant model's
     distractors: bool = False                    # petioles, knuckled pedicels, loose twine, truss clips
-    background: str | None = None                # "film", "dense", "dark", "random"; None: the default rows
-    light: str | None = None                     # "overcast", "sun", "hard_sun", "backlit", "random"
-    colour_cast: str | None = None               # "hps", "led", "random"
+    background: Choice = None                    # "film", "dense", "dark", "random"; None: the default rows
+    light: Choice = None                         # "overcast", "sun", "hard_sun", "backlit", "random"
+    colour_cast: Choice = None                   # "hps", "led", "random"
+    # (background, light and colour_cast also take a tuple of choices, None among
+    # them, drawn evenly: a training profile that holds some out, see conditions.py)
     exposure_range: tuple[float, float] | None = None   # global gain range (under- and over-exposure)
     camera_roll_deg: float = 0.0                 # roll drawn in +-this, about the optical axis
     optics: bool = False                         # defocus, motion blur, chroma noise, JPEG down to 35
@@ -410,6 +416,8 @@ def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: fl
 def _randomised_background(cv: Canvas, opts: SceneOptions, rr: np.random.Generator) -> None:
     if opts.background == "random":
         family = [None, *randomise.BACKGROUNDS][int(rr.integers(0, len(randomise.BACKGROUNDS) + 1))]
+    elif isinstance(opts.background, tuple):
+        family = opts.background[int(rr.integers(0, len(opts.background)))]
     else:
         family = opts.background
     if family is not None:

@@ -25,7 +25,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preview", type=int, default=0, metavar="N",
                    help="also save the first N scenes as PNGs with the ground truth drawn on")
     p.add_argument("--condition", default="default", metavar="NAME",
-                   help="scene profile: default, or a held-out condition or 'randomised' of edge.sim.conditions")
+                   help="scene profile: default, 'training' (what the shipped models learn from), or a "
+                        "held-out condition or 'randomised' of edge.sim.conditions")
 
 
 def _one(out: Path, seed: int, condition_name: str, index: int) -> int:

@@ -53,6 +53,7 @@ def test_collect_labels_a_piece_right_only_when_its_point_is_on_the_stem():
     (["--out", "model.pt"], "must name an .onnx file"),
     (["--epochs", "0"], "--epochs must be >= 1"),
     (["--lr", "0"], "--lr must be > 0"),
+    (["--condition", "dusk"], "no condition 'dusk'"),
 ])
 def test_bad_arguments_are_refused(argv, message, tmp_path, capsys):
     assert cli.main(["model", "train-ranker", "--out", str(tmp_path / "r.onnx"), *argv]) == EX_USAGE

@@ -92,7 +92,40 @@ def test_a_jittered_collection_differs_from_the_true_boxes_one():
     (["--width", "0"], "--width must be >= 1"),
     (["--lr", "0"], "--lr must be > 0"),
     (["--threads", "0"], "--threads must be >= 1"),
+    (["--condition", "dusk"], "no condition 'dusk'"),
+    (["--val-condition", "dusk"], "no condition 'dusk'"),
+    (["--curve", "5,x"], "--curve must be stem counts"),
+    (["--count", "100", "--curve", "100"], "--curve sizes must lie between"),
+    (["--curve-count", "0"], "--curve-count must be >= 1"),
 ])
 def test_bad_arguments_are_refused(argv, message, tmp_path, capsys):
     assert cli.main(["model", "train-stem-map", "--out", str(tmp_path / "m.onnx"), *argv]) == EX_USAGE
     assert re.search(message, capsys.readouterr().err)
+
+
+def test_a_learning_curve_reports_each_size_on_every_held_out_condition(tmp_path, capsys):
+    from edge.sim.conditions import HELD_OUT
+
+    rc = cli.main(["model", "train-stem-map", "--count", "24", "--val-count", "8", "--epochs", "1", "--width", "4",
+                   "--threads", "1", "--curve", "12", "--curve-count", "6", "--condition", "training",
+                   "--out", str(tmp_path / "m.onnx"), "--json", "--no-progress"])
+    assert rc == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    curve = summary["learning_curve"]
+    assert [p["train_stems"] for p in curve] == [12, summary["train_stems"]]
+    for point in curve:
+        assert set(point["held_out"]) == set(HELD_OUT)
+        assert all(1 <= m["val_stems"] <= 6 for m in point["held_out"].values())
+    card = json.loads((tmp_path / "m.card.json").read_text())
+    assert "(training)" in card["training_data"]
+
+
+def test_collect_draws_the_scenes_of_the_options_given():
+    from edge.config import load_config
+    from edge.sim.conditions import TRAINING
+    from tomato_edge_tools.train_stem_map import collect
+
+    plain = collect(6, 40000, load_config(None), progress=False)
+    randomised = collect(6, 40000, load_config(None), progress=False, options=TRAINING)
+    assert len(randomised["patches"]) >= 4
+    assert not np.array_equal(plain["patches"][:4], randomised["patches"][:4])
