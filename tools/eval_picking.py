@@ -314,10 +314,24 @@ def evaluate_conditions(names: list[str], variants: list[tuple[str, object]], co
         for name in names:
             res = evaluate(count, seed, config, condition_options(name, args), progress=progress,
                            box_jitter=args.box_jitter)
-            row = {"variant": label, "condition": name, "segmenter": _segmenter(config.picking)}
+            row = {"variant": label, "condition": name, "segmenter": _segmenter(config.picking),
+                   "models": learned_provenance(config.picking)}
             row.update({k: res[k] for k in CONDITION_KEYS})
             rows.append(row)
     return rows
+
+
+def learned_provenance(picking) -> dict[str, dict[str, str]]:
+    """Which learned models a picking config uses: each one's sha256 (first 12) and training data, from its card."""
+    from edge.picking.ranker import load_ranker
+    from edge.picking.stem_map import load_stem_map
+
+    out = {}
+    for what, model in (("stem_map", load_stem_map(picking.stem_map)),
+                        ("stem_ranker", load_ranker(picking.stem_ranker) if picking.stem_map is None else None)):
+        if model is not None:
+            out[what] = {"sha256": model.card.sha256[:12], "training_data": model.card.training_data}
+    return out
 
 
 def _segmenter(picking) -> str:

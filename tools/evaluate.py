@@ -400,7 +400,11 @@ def _main_conditions(args: argparse.Namespace) -> int:
                                threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,
                                max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress)
     out = {k: rows[0][k] for k in ("precision", "recall", "mAP50", "mAP50_95", "images", "labels")}
-    out.update(model=str(args.model), backend=resolve_backend(Path(args.model), args.backend),
+    from edge.detect.card import load_card
+
+    card = load_card(args.model)
+    out.update(model=str(args.model), model_sha256=card.sha256[:12], trained_on=card.training_data,
+               backend=resolve_backend(Path(args.model), args.backend),
                scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes, conditions=rows,
                seconds=round(time.perf_counter() - t0, 2))
     if not args.json:

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from edge.errors import ConfigError, ModelError
 
@@ -227,6 +228,18 @@ def training_command(train_args: dict) -> str:
     return shlex.join(parts)
 
 
+def _synth_scenes(data_yaml: str) -> str:
+    """"synthetic scenes (CONDITION), N from seed S; " when ``tomato-edge synth`` made the set, else ""."""
+    try:
+        made_by = (yaml.safe_load(Path(data_yaml).read_text(encoding="utf-8")) or {}).get("synth")
+    except (OSError, yaml.YAMLError, AttributeError):
+        return ""
+    if not isinstance(made_by, dict):
+        return ""
+    return (f"synthetic scenes ({made_by.get('condition', 'default')}), {made_by.get('count', '?')} from seed "
+            f"{made_by.get('seed', '?')}; ")
+
+
 def training_data(train_args: dict) -> str:
     """Where the training data came from, for the card."""
     data = str(train_args.get("data", "")) if train_args else ""
@@ -242,7 +255,7 @@ def training_data(train_args: dict) -> str:
                 counts.append(f"{split} {len(ds.images(split))}")
             except ConfigError:
                 continue
-        return f"{data} (images: {', '.join(counts)}; classes: {', '.join(ds.names)})"
+        return f"{data} ({_synth_scenes(data)}images: {', '.join(counts)}; classes: {', '.join(ds.names)})"
     except ConfigError:
         return f"{data} (no longer readable here)"
 

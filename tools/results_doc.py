@@ -4,7 +4,7 @@ Measured figures live in one generated page, never in prose or docstrings, so no
 can go stale: rerun the command a table names, save its last stdout line as JSON
 under ``results/``, and run
 
-    python -m tomato_edge_tools.results_doc results/ --out docs/results.md
+    python -m tomato_edge_tools.results_doc results/ results/conditions/ --out docs/results.md
 
 Each input is one JSON object (a file, or every ``*.json`` of a folder); its kind is
 told by its keys. Every row says the command that reproduces it, derived from the
@@ -17,6 +17,8 @@ import argparse
 import json
 import sys
 from pathlib import Path
+
+from tomato_edge_tools._results_conditions import detection_table, picking_table
 
 HEADER = """# Measured results
 
@@ -50,7 +52,11 @@ BENCH_COLUMNS = (
 
 
 def kind_of(result: dict) -> str | None:
-    """``"eval_picking"``, ``"bench_picking"`` or None, by the keys each command writes."""
+    """``"eval_picking"``, ``"bench_picking"``, ``"model_eval_conditions"``, ``"bench_synth"`` or None, by the keys."""
+    if "mAP50" in result and "conditions" in result:
+        return "model_eval_conditions"
+    if result.get("bench") == "synth":
+        return "bench_synth"
     if "n_stems" in result and "pick_success" in result:
         return "eval_picking"
     if "n_rois" in result and "lean_ms_p50" in result:
@@ -127,6 +133,20 @@ def bench_table(results: list[dict]) -> list[str]:
     return lines + [""]
 
 
+def synth_table(results: list[dict]) -> list[str]:
+    """The markdown lines of the scene generator's speed, one row per bench synth run."""
+    head = ["condition", "scenes", "ms p50", "CPU ms p50", "scenes/s (CPU)", "stems per scene", "load (1 min)",
+            "command"]
+    lines = ["## Scene generator speed (`tomato-edge bench synth`)", "", "One core, 1280x720.", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in sorted(results, key=lambda r: r["condition"]):
+        row = [r["condition"], r["scenes"], r["ms_p50"], r.get("cpu_ms_p50"), r.get("cpu_scenes_per_s"),
+               r.get("labelled_stems_per_scene"), r.get("load_avg_1m"),
+               f"`tomato-edge bench synth --condition {r['condition']} --count {r['scenes']} --json`"]
+        lines.append("| " + " | ".join(_cell(c) for c in row) + " |")
+    return lines + [""]
+
+
 def load_results(paths: list[Path]) -> dict[str, list[dict]]:
     """Every JSON result under ``paths`` (files, or folders of ``*.json``), by kind.
 
@@ -138,12 +158,13 @@ def load_results(paths: list[Path]) -> dict[str, list[dict]]:
     files: list[Path] = []
     for p in paths:
         files += sorted(p.glob("*.json")) if p.is_dir() else [p]
-    by_kind: dict[str, list[dict]] = {"eval_picking": [], "bench_picking": []}
+    by_kind: dict[str, list[dict]] = {"eval_picking": [], "bench_picking": [], "model_eval_conditions": [],
+                                      "bench_synth": []}
     for f in files:
         result = json.loads(f.read_text(encoding="utf-8"))
         kind = kind_of(result) if isinstance(result, dict) else None
         if kind is None:
-            raise ValueError(f"{f} is not the JSON of eval picking or bench picking")
+            raise ValueError(f"{f} is not the JSON of eval picking, bench picking, model eval or bench synth")
         by_kind[kind].append(result)
     return by_kind
 
@@ -155,13 +176,17 @@ def render(by_kind: dict[str, list[dict]]) -> str:
         lines += eval_table(by_kind["eval_picking"])
     if by_kind.get("bench_picking"):
         lines += bench_table(by_kind["bench_picking"])
+    lines += picking_table(by_kind.get("eval_picking", []))
+    lines += detection_table(by_kind.get("model_eval_conditions", []))
+    if by_kind.get("bench_synth"):
+        lines += synth_table(by_kind["bench_synth"])
     return "\n".join(lines).rstrip() + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m tomato_edge_tools.results_doc", description=__doc__.split("\n")[0])
-    parser.add_argument("inputs", nargs="*", type=Path, default=[Path("results")],
-                        help="JSON files or folders of them (default: results/)")
+    parser.add_argument("inputs", nargs="*", type=Path, default=[Path("results"), Path("results/conditions")],
+                        help="JSON files or folders of them (default: results/ and results/conditions/)")
     parser.add_argument("--out", type=Path, default=Path("docs/results.md"), help="page to write")
     args = parser.parse_args(argv)
     try:

@@ -86,13 +86,17 @@ def write_scene(out: Path, index: int, base_seed: int, options: SceneOptions | N
     return len(lines)
 
 
-def prepare(out: Path) -> Path:
+def prepare(out: Path, *, made_by: dict | None = None) -> Path:
+    """Create the data set's folders and its ``data.yaml``; ``made_by`` (the scenes' condition, seed and count)
+    goes in it as ``synth``, so that a model card can say which scenes its training saw."""
     out = Path(out).resolve()
     for kind in ("images", "labels", "depth", "gt"):
         for split in SPLITS:
             (out / kind / split).mkdir(parents=True, exist_ok=True)
     data = {"path": str(out), "train": "images/train", "val": "images/val", "test": "images/test",
             "names": CLASS_NAMES}
+    if made_by:
+        data["synth"] = dict(made_by)
     (out / "data.yaml").write_text(
         "# Synthetic D455 stem data set (tomato-edge synth). 'path' is absolute:\n"
         "# edit it if you move the folder.\n" + yaml.safe_dump(data, sort_keys=False))

@@ -42,7 +42,7 @@ def main(args: argparse.Namespace) -> int:
         options = condition(args.condition)
     except ValueError as e:
         raise SystemExit(f"tomato-edge synth: --condition: {e}") from None
-    out = prepare(args.out)
+    out = prepare(args.out, made_by={"condition": args.condition, "seed": args.seed, "count": args.count})
     work = partial(_one, out, args.seed, args.condition)
     labelled = 0
     with tqdm(total=args.count, desc="synth", unit="scene") as bar:

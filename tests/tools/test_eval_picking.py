@@ -156,9 +156,9 @@ def test_docs_results_is_generated_from_the_results_folder():
     from tomato_edge_tools import results_doc
 
     root = Path(__file__).resolve().parents[2]
-    page = results_doc.render(results_doc.load_results([root / "results"]))
+    page = results_doc.render(results_doc.load_results([root / "results", root / "results" / "conditions"]))
     assert (root / "docs" / "results.md").read_text(encoding="utf-8") == page, (
-        "docs/results.md is stale: run `python -m tomato_edge_tools.results_doc results/ --out docs/results.md`")
+        "docs/results.md is stale: run `python -m tomato_edge_tools.results_doc`")
 
 
 def test_eval_picking_scores_conditions_apart_for_each_variant(capsys):

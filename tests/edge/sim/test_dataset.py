@@ -70,3 +70,15 @@ def test_ultralytics_loads_the_data_set(dataset):
     assert len(ds) == 16
     n_boxes = sum(len(lbl["cls"]) for lbl in ds.labels)
     assert n_boxes == sum(len(f.read_text().splitlines()) for f in (dataset / "labels" / "train").glob("*.txt"))
+
+
+def test_data_yaml_says_which_scenes_made_it_and_the_card_repeats_it(dataset):
+    import yaml
+
+    made_by = yaml.safe_load((dataset / "data.yaml").read_text())["synth"]
+    assert made_by == {"condition": "default", "seed": 3, "count": 20}
+    pytest.importorskip("torch")
+    from tomato_edge_tools.export import training_data
+
+    assert "synthetic scenes (default), 20 from seed 3; images: train 16" in training_data(
+        {"data": str(dataset / "data.yaml")})

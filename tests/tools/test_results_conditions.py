@@ -1,0 +1,46 @@
+"""The per-condition tables of docs/results.md: a column per model, the hold-out marked."""
+
+from __future__ import annotations
+
+from tomato_edge_tools._results_conditions import detection_table, picking_table, trained_on_profile, unseen
+
+
+def _pick_row(condition, success, sha, data):
+    return {"condition": condition, "segmenter": "stem map", "pick_success": success, "depth_within_2_5mm": 0.5,
+            "models": {"stem_map": {"sha256": sha, "training_data": data}}}
+
+
+def test_profiles_and_unseen_conditions():
+    assert trained_on_profile("synthetic scenes (training): 16000 stems") == "training"
+    assert trained_on_profile("synthetic scenes: 16000 stems from seed 40000") == "default"
+    assert unseen("backlit", "training") and not unseen("hps_cast", "training")
+    assert unseen("hps_cast", "default") and not unseen("default", "default")
+
+
+def test_picking_table_puts_two_models_side_by_side_and_marks_what_each_never_saw():
+    old = {"count_per_condition": 100, "seed": 10000, "conditions": [
+        _pick_row("default", 0.98, "aaa", "synthetic scenes: 10 stems"),
+        _pick_row("hps_cast", 0.9, "aaa", "synthetic scenes: 10 stems")]}
+    new = {"count_per_condition": 100, "seed": 10000, "conditions": [
+        _pick_row("default", 0.97, "bbb", "synthetic scenes (training): 10 stems"),
+        _pick_row("hps_cast", 0.95, "bbb", "synthetic scenes (training): 10 stems"),
+        _pick_row("backlit", 0.93, "bbb", "synthetic scenes (training): 10 stems")]}
+    lines = picking_table([old, new])
+    text = "\n".join(lines)
+    assert "stem map, aaa (default scenes)" in text and "stem map, bbb (training scenes)" in text
+    assert "| default | 0.98 / 0.50 | 0.97 / 0.50 |" in lines
+    assert "| hps_cast | 0.90 / 0.50 * | 0.95 / 0.50 |" in lines      # unseen by the old, seen by the new
+    assert "| backlit |  | 0.93 / 0.50 * |" in lines                  # held out of the new; the old not run
+
+
+def test_detection_table_has_a_column_per_model():
+    result = {"model": "models/m.xml", "backend": "openvino", "model_sha256": "ccc",
+              "trained_on": "synthetic scenes (training)", "scenes_per_condition": 40, "scene_seed": 20000,
+              "conditions": [{"condition": "led_cast", "mAP50": 0.5, "precision": 0.6, "recall": 0.7}]}
+    lines = detection_table([result])
+    assert "| led_cast | 0.500 (0.60, 0.70) * |" in lines
+    assert "--scenes 40 --scene-seed 20000" in "\n".join(lines)
+
+
+def test_no_per_condition_result_gives_no_table():
+    assert picking_table([{"n_stems": 3}]) == [] and detection_table([]) == []

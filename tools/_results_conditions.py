@@ -1,0 +1,119 @@
+"""The per-condition tables of ``docs/results.md``: picking and detection, held-out conditions apart.
+
+A per-condition eval (``eval picking --conditions all``, ``model eval --conditions
+all``) records, per row, the learned models it ran with (sha256 and the training
+data from their cards). Each table has a row per condition and a column per model,
+so a model before and after retraining stand side by side; a condition the model's
+training profile never showed is marked, as the hold-out is the figure that says
+how the model generalises.
+"""
+
+from __future__ import annotations
+
+from edge.sim.conditions import HELD_OUT
+
+
+def trained_on_profile(training_data: str) -> str:
+    """The scene profile a card's ``training_data`` names: "training" (randomised, hold-out kept out) or "default"."""
+    return "training" if "(training)" in training_data else "default"
+
+
+def unseen(condition: str, profile: str) -> bool:
+    """Whether a model trained on ``profile`` never saw ``condition``'s family of factors."""
+    if condition == "default":
+        return False
+    return condition in HELD_OUT if profile == "training" else True
+
+
+def _model_label(sha: str, training_data: str) -> str:
+    return f"{sha} ({trained_on_profile(training_data)} scenes)"
+
+
+def picking_columns(results: list[dict]) -> dict[tuple[str, str], dict[str, dict]]:
+    """{(segmenter, model label): {condition: row}} over every per-condition eval picking result."""
+    columns: dict[tuple[str, str], dict[str, dict]] = {}
+    for result in results:
+        for row in result.get("conditions", []):
+            models = row.get("models") or {}
+            model = next(iter(models.values()), None)
+            label = _model_label(model["sha256"], model["training_data"]) if model else "no learned model"
+            columns.setdefault((row["segmenter"], label), {})[row["condition"]] = row
+    return columns
+
+
+def detection_columns(results: list[dict]) -> dict[str, dict[str, dict]]:
+    """{model label: {condition: row}} over every per-condition model eval result."""
+    columns: dict[str, dict[str, dict]] = {}
+    for result in results:
+        label = f"{result['model'].rsplit('/', 1)[-1]} {result['backend']}, " + _model_label(
+            result.get("model_sha256", "?"), result.get("trained_on", ""))
+        for row in result["conditions"]:
+            columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": trained_on_profile(
+                result.get("trained_on", ""))}
+    return columns
+
+
+def _conditions(columns: dict) -> list[str]:
+    seen: dict[str, None] = {}
+    for rows in columns.values():
+        seen.update(dict.fromkeys(rows))
+    return list(seen)
+
+
+def _mark(condition: str, profile: str) -> str:
+    return " *" if unseen(condition, profile) else ""
+
+
+def _table(title: str, intro: str, heads: list[str], cells: dict[str, list[str]]) -> list[str]:
+    lines = [title, "", intro, "", "| condition | " + " | ".join(heads) + " |", "|" + "---|" * (len(heads) + 1)]
+    for condition, row in cells.items():
+        lines.append(f"| {condition} | " + " | ".join(row) + " |")
+    return lines + [""]
+
+
+def picking_table(results: list[dict]) -> list[str]:
+    """Per condition: pick_success / depth within 2.5 mm of each (segmenter, model)."""
+    columns = picking_columns(results)
+    if not columns:
+        return []
+    keys = list(columns)
+    cells = {}
+    for condition in _conditions(columns):
+        row = []
+        for segmenter, label in keys:
+            r = columns[(segmenter, label)].get(condition)
+            profile = "training" if "(training scenes)" in label else "default"
+            row.append("" if r is None else f"{r['pick_success']:.2f} / {r['depth_within_2_5mm']:.2f}"
+                       + _mark(condition, profile))
+        cells[condition] = row
+    counts = sorted({r.get("count_per_condition") for r in results if r.get("conditions")})
+    seeds = sorted({r.get("seed") for r in results if r.get("conditions")})
+    intro = (f"`tomato-edge eval picking --conditions all --count {'/'.join(map(str, counts))} "
+             f"--seed {'/'.join(map(str, seeds))}` on the true boxes: pick_success / depth within 2.5 mm. "
+             "Columns are the segmenter and its learned model (sha256, and the scenes it was trained on); "
+             "`*` marks a condition that model's training never showed. Held out of the training profile: "
+             + ", ".join(HELD_OUT) + ".")
+    heads = [f"{segmenter}, {label}" for segmenter, label in keys]
+    return _table("## Picking by condition (`tomato-edge eval picking --conditions all`)", intro, heads, cells)
+
+
+def detection_table(results: list[dict]) -> list[str]:
+    """Per condition: mAP50 (P, R) of each detector."""
+    columns = detection_columns(results)
+    if not columns:
+        return []
+    cells = {}
+    for condition in _conditions(columns):
+        row = []
+        for rows in columns.values():
+            r = rows.get(condition)
+            row.append("" if r is None else f"{r['mAP50']:.3f} ({r['precision']:.2f}, {r['recall']:.2f})"
+                       + _mark(condition, r["_profile"]))
+        cells[condition] = row
+    scenes = sorted({r["scenes_per_condition"] for r in results})
+    seeds = sorted({r["scene_seed"] for r in results})
+    intro = (f"`tomato-edge model eval --model M --conditions all --scenes {'/'.join(map(str, scenes))} "
+             f"--scene-seed {'/'.join(map(str, seeds))}`: mAP50 (precision, recall) on scenes rendered per "
+             "condition; `*` marks a condition the model's training never showed.")
+    return _table("## Detection by condition (`tomato-edge model eval --conditions all`)", intro,
+                  list(columns), cells)
