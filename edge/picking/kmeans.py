@@ -178,11 +178,6 @@ def kmeans_pp_indices(d2: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
     return idx
 
 
-def kmeans_pp_seeds(x: np.ndarray, k: int, u: np.ndarray) -> np.ndarray:
-    """K-means++ seeds of ``len(u)`` restarts, (r, k, d) float32 (see :func:`kmeans_pp_indices`)."""
-    return x[kmeans_pp_indices(squared_distances(x), k, u)]
-
-
 def augment(x: np.ndarray) -> np.ndarray:
     """(n, d) -> (d + 1, n) float32: the points as columns with a row of ones."""
     xa = np.empty((x.shape[1] + 1, x.shape[0]), np.float32)

@@ -26,9 +26,6 @@ import numpy as np
 
 logger = logging.getLogger(__name__)
 
-RULES = ("centre_crossing", "nearest_to_centre")
-
-
 @dataclass(frozen=True)
 class PickPoint:
     """The picking point in ROI pixels (``u`` column, ``v`` row) and the rule that fired."""

@@ -102,6 +102,3 @@ def prepare(out: Path, *, made_by: dict | None = None) -> Path:
         "# edit it if you move the folder.\n" + yaml.safe_dump(data, sort_keys=False))
     return out
 
-
-def load_truth(gt_json: Path) -> dict:
-    return json.loads(Path(gt_json).read_text())

@@ -35,7 +35,6 @@ from edge.sim.photometry import Lighting, apply_lighting, bank_crop, sample_ligh
 from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
 from edge.types import Frame, Intrinsics
 
-
 #: One choice, "random" over all of them, a tuple to draw from evenly, or None (off).
 Choice = str | tuple[str | None, ...] | None
 

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
-from tomato_edge_tools._results_conditions import detection_table, picking_table, trained_on_profile, unseen
+from tomato_edge_tools._results_conditions import (
+    detection_table,
+    picking_table,
+    trained_on_profile,
+    unseen,
+)
 
 
 def _pick_row(condition, success, sha, data):
