@@ -146,6 +146,38 @@ def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = 
     return build_detector(cfg)
 
 
+def _first_images(ds: DataSet, split: str, limit: int | None) -> list[Path]:
+    images = ds.images(split)
+    if limit is None:
+        return images
+    if limit < 1:
+        raise ConfigError(f"--limit must be at least 1, got {limit}")
+    return images[:limit]
+
+
+def _check_classes(card, ds: DataSet, model: Path) -> None:
+    """The card's classes must be the data set's, in number; a differing name is only warned of."""
+    if len(card.class_names) != len(ds.names):
+        raise ConfigError(f"model {model} has {len(card.class_names)} classes {card.class_names} but "
+                          f"data set {ds.yaml_path} has {len(ds.names)}: {ds.names}")
+    if card.class_names != ds.names:
+        logger.warning("class names differ: model %s, data set %s (matched by id)", card.class_names, ds.names)
+
+
+def score_image(detector, stats: DetectionStats, bgr: np.ndarray, cls: np.ndarray, xywhn: np.ndarray, *,
+                boxes: str, conf: float, iou: float, max_det: int, nc: int) -> None:
+    """Detect on one image and add its predictions and labels to ``stats``, in the ``boxes`` space."""
+    geometry = detector.preprocess(bgr)
+    raw = detector.infer()
+    if boxes == "image":
+        dets = detector.postprocess(raw, geometry)
+        h, w = bgr.shape[:2]
+        stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
+    else:
+        stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
+                  labels_in_input(xywhn, geometry), cls)
+
+
 def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str = "val",
                    backend: str = "auto", threads: int = 2, device: str = "CPU",
                    conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
@@ -197,19 +229,11 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         raise ConfigError(f"--boxes must be one of {BOX_SPACES}, got {boxes!r}")
     backend = resolve_backend(model, backend)
     ds = data if isinstance(data, DataSet) else load_data_yaml(data)
-    images = ds.images(split)
-    if limit is not None:
-        if limit < 1:
-            raise ConfigError(f"--limit must be at least 1, got {limit}")
-        images = images[:limit]
+    images = _first_images(ds, split, limit)
     detector = open_detector(model, backend, threads=threads, device=device, conf=conf, iou=iou,
                              max_det=max_det)
     card = detector.card
-    if len(card.class_names) != len(ds.names):
-        raise ConfigError(f"model {model} has {len(card.class_names)} classes {card.class_names} but "
-                          f"data set {ds.yaml_path} has {len(ds.names)}: {ds.names}")
-    if card.class_names != ds.names:
-        logger.warning("class names differ: model %s, data set %s (matched by id)", card.class_names, ds.names)
+    _check_classes(card, ds, model)
 
     nc = len(card.class_names)
     stats = DetectionStats()
@@ -224,15 +248,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
             skipped += 1
             continue
         cls, xywhn = read_labels(image, len(ds.names))
-        geometry = detector.preprocess(bgr)
-        raw = detector.infer()
-        if boxes == "image":
-            dets = detector.postprocess(raw, geometry)
-            h, w = bgr.shape[:2]
-            stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
-        else:
-            stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
-                      labels_in_input(xywhn, geometry), cls)
+        score_image(detector, stats, bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou, max_det=max_det, nc=nc)
     bar.close()
     seconds = time.perf_counter() - t0
     result = stats.summary()
@@ -372,15 +388,8 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
         for i in range(scenes):
             scene = render_scene(seed + i, options[name], seq=i)
             cls, xywhn = scene_labels(scene)
-            geometry = detector.preprocess(scene.frame.bgr)
-            raw = detector.infer()
-            if boxes == "image":
-                dets = detector.postprocess(raw, geometry)
-                h, w = scene.frame.bgr.shape[:2]
-                stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
-            else:
-                stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
-                          labels_in_input(xywhn, geometry), cls)
+            score_image(detector, stats, scene.frame.bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou,
+                        max_det=max_det, nc=nc)
             bar.update()
         rows.append({"condition": name, **stats.summary()})
     bar.close()
