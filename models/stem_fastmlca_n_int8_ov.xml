@@ -69,7 +69,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_328000" type="Const" version="opset1">
+		<layer id="7" name="Constant_327991" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 3, 3, 3" offset="67208" size="432" />
 			<output>
 				<port id="0" precision="I8">
@@ -80,7 +80,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_328001" type="Convert" version="opset1">
+		<layer id="8" name="Convert_327992" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -99,7 +99,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_328002" type="Const" version="opset1">
+		<layer id="9" name="Constant_327993" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="67640" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -261,7 +261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_328004" type="Const" version="opset1">
+		<layer id="20" name="Constant_327995" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="67776" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -272,7 +272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_328005" type="Convert" version="opset1">
+		<layer id="21" name="Convert_327996" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -291,7 +291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_328006" type="Const" version="opset1">
+		<layer id="22" name="Constant_327997" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="72384" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -453,7 +453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_328008" type="Const" version="opset1">
+		<layer id="33" name="Constant_327999" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 1, 1" offset="72648" size="1024" />
 			<output>
 				<port id="0" precision="I8">
@@ -464,7 +464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_328009" type="Convert" version="opset1">
+		<layer id="34" name="Convert_328000" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -483,7 +483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_328010" type="Const" version="opset1">
+		<layer id="35" name="Constant_328001" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="73672" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -729,7 +729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Constant_328012" type="Const" version="opset1">
+		<layer id="52" name="Constant_328003" type="Const" version="opset1">
 			<data element_type="i8" shape="4, 4, 3, 3" offset="73976" size="144" />
 			<output>
 				<port id="0" precision="I8">
@@ -740,7 +740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Convert_328013" type="Convert" version="opset1">
+		<layer id="53" name="Convert_328004" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -759,7 +759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Constant_328014" type="Const" version="opset1">
+		<layer id="54" name="Constant_328005" type="Const" version="opset1">
 			<data element_type="f32" shape="4, 1, 1, 1" offset="74120" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -892,7 +892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Constant_328016" type="Const" version="opset1">
+		<layer id="63" name="Constant_328007" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="74136" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -903,7 +903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Convert_328017" type="Convert" version="opset1">
+		<layer id="64" name="Convert_328008" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -922,7 +922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_328018" type="Const" version="opset1">
+		<layer id="65" name="Constant_328009" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="74648" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1084,7 +1084,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Constant_328020" type="Const" version="opset1">
+		<layer id="76" name="Constant_328011" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 32, 1, 1" offset="74912" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -1095,7 +1095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Convert_328021" type="Convert" version="opset1">
+		<layer id="77" name="Convert_328012" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1114,7 +1114,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Constant_328022" type="Const" version="opset1">
+		<layer id="78" name="Constant_328013" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="75424" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1325,7 +1325,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Constant_328024" type="Const" version="opset1">
+		<layer id="93" name="Constant_328015" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 48, 1, 1" offset="75496" size="1536" />
 			<output>
 				<port id="0" precision="I8">
@@ -1336,7 +1336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Convert_328025" type="Convert" version="opset1">
+		<layer id="94" name="Convert_328016" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1355,7 +1355,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_328026" type="Const" version="opset1">
+		<layer id="95" name="Constant_328017" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="77032" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1517,7 +1517,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="Constant_328028" type="Const" version="opset1">
+		<layer id="106" name="Constant_328019" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 3, 3" offset="77296" size="18432" />
 			<output>
 				<port id="0" precision="I8">
@@ -1528,7 +1528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Convert_328029" type="Convert" version="opset1">
+		<layer id="107" name="Convert_328020" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1547,7 +1547,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_328030" type="Const" version="opset1">
+		<layer id="108" name="Constant_328021" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="95728" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1709,7 +1709,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Constant_328032" type="Const" version="opset1">
+		<layer id="119" name="Constant_328023" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="96248" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -1720,7 +1720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Convert_328033" type="Convert" version="opset1">
+		<layer id="120" name="Convert_328024" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1739,7 +1739,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_328034" type="Const" version="opset1">
+		<layer id="121" name="Constant_328025" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="100344" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1985,7 +1985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Constant_328036" type="Const" version="opset1">
+		<layer id="138" name="Constant_328027" type="Const" version="opset1">
 			<data element_type="i8" shape="8, 8, 3, 3" offset="100896" size="576" />
 			<output>
 				<port id="0" precision="I8">
@@ -1996,7 +1996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Convert_328037" type="Convert" version="opset1">
+		<layer id="139" name="Convert_328028" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2015,7 +2015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Constant_328038" type="Const" version="opset1">
+		<layer id="140" name="Constant_328029" type="Const" version="opset1">
 			<data element_type="f32" shape="8, 1, 1, 1" offset="101472" size="32" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2148,7 +2148,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_328040" type="Const" version="opset1">
+		<layer id="149" name="Constant_328031" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 32, 1, 1" offset="101504" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -2159,7 +2159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_328041" type="Convert" version="opset1">
+		<layer id="150" name="Convert_328032" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2178,7 +2178,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_328042" type="Const" version="opset1">
+		<layer id="151" name="Constant_328033" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="103552" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -2294,25 +2294,25 @@
 			</output>
 		</layer>
 		<layer id="157" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104064" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="158" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104068" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104064" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104068" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2340,8 +2340,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Constant_328044" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="104072" size="2048" />
+		<layer id="162" name="Constant_328035" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="104064" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2351,7 +2351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Convert_328045" type="Convert" version="opset1">
+		<layer id="163" name="Convert_328036" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2370,8 +2370,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Constant_328046" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="106120" size="128" />
+		<layer id="164" name="Constant_328037" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="106112" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -2432,25 +2432,25 @@
 			</output>
 		</layer>
 		<layer id="167" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106248" size="4" />
+			<data element_type="f32" shape="" offset="106240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="168" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106252" size="4" />
+			<data element_type="f32" shape="" offset="106244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="169" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106248" size="4" />
+			<data element_type="f32" shape="" offset="106240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="170" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106252" size="4" />
+			<data element_type="f32" shape="" offset="106244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2584,8 +2584,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_328048" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="106256" size="576" />
+		<layer id="180" name="Constant_328039" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="106248" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2595,7 +2595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_328049" type="Convert" version="opset1">
+		<layer id="181" name="Convert_328040" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2614,8 +2614,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_328050" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="106832" size="32" />
+		<layer id="182" name="Constant_328041" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="106824" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2747,8 +2747,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_328052" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="106864" size="2048" />
+		<layer id="191" name="Constant_328043" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="106856" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2758,7 +2758,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Convert_328053" type="Convert" version="opset1">
+		<layer id="192" name="Convert_328044" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2777,8 +2777,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Constant_328054" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="108912" size="256" />
+		<layer id="193" name="Constant_328045" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="108904" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2839,7 +2839,7 @@
 			</output>
 		</layer>
 		<layer id="196" name="Reshape_186" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="109168" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="109160" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2893,25 +2893,25 @@
 			</output>
 		</layer>
 		<layer id="199" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109424" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="200" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109428" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="201" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109424" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="202" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109428" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2939,8 +2939,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_328056" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="109432" size="2048" />
+		<layer id="204" name="Constant_328047" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="109416" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2950,7 +2950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_328057" type="Convert" version="opset1">
+		<layer id="205" name="Convert_328048" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2969,8 +2969,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_328058" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="111480" size="128" />
+		<layer id="206" name="Constant_328049" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="111464" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -3031,25 +3031,25 @@
 			</output>
 		</layer>
 		<layer id="209" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111608" size="4" />
+			<data element_type="f32" shape="" offset="111592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="210" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111612" size="4" />
+			<data element_type="f32" shape="" offset="111596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="211" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111608" size="4" />
+			<data element_type="f32" shape="" offset="111592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111612" size="4" />
+			<data element_type="f32" shape="" offset="111596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3186,8 +3186,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Constant_328060" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="111616" size="8192" />
+		<layer id="221" name="Constant_328051" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="111600" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -3197,7 +3197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Convert_328061" type="Convert" version="opset1">
+		<layer id="222" name="Convert_328052" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3216,8 +3216,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Constant_328062" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="119808" size="256" />
+		<layer id="223" name="Constant_328053" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="119792" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -3278,7 +3278,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_208" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="120064" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="120048" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3332,25 +3332,25 @@
 			</output>
 		</layer>
 		<layer id="229" name="/model.4/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="120304" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="230" name="/model.4/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="120308" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="231" name="/model.4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="120304" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="232" name="/model.4/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="120308" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3378,8 +3378,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Constant_328064" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3" offset="120324" size="73728" />
+		<layer id="234" name="Constant_328055" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 3, 3" offset="120312" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3389,7 +3389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Convert_328065" type="Convert" version="opset1">
+		<layer id="235" name="Convert_328056" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3408,8 +3408,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Constant_328066" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="194052" size="512" />
+		<layer id="236" name="Constant_328057" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="194040" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3470,7 +3470,7 @@
 			</output>
 		</layer>
 		<layer id="239" name="Reshape_225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="194564" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="194552" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3524,25 +3524,25 @@
 			</output>
 		</layer>
 		<layer id="242" name="/model.5/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="195064" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="243" name="/model.5/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="195068" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="244" name="/model.5/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="195064" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="/model.5/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="195068" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3570,8 +3570,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_328068" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="195076" size="16384" />
+		<layer id="247" name="Constant_328059" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 1, 1" offset="195072" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3581,7 +3581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Convert_328069" type="Convert" version="opset1">
+		<layer id="248" name="Convert_328060" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3600,8 +3600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Constant_328070" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="211460" size="512" />
+		<layer id="249" name="Constant_328061" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="211456" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3662,7 +3662,7 @@
 			</output>
 		</layer>
 		<layer id="252" name="Reshape_242" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="211972" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="211968" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3716,25 +3716,25 @@
 			</output>
 		</layer>
 		<layer id="255" name="/model.6/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212480" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="256" name="/model.6/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="212480" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="258" name="/model.6/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
+			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3769,7 +3769,7 @@
 			</output>
 		</layer>
 		<layer id="261" name="onnx::Split_195" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212492" size="16" />
+			<data element_type="i64" shape="2" offset="212488" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_195">
 					<dim>2</dim>
@@ -3811,7 +3811,7 @@
 			</output>
 		</layer>
 		<layer id="264" name="onnx::Split_198" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212508" size="16" />
+			<data element_type="i64" shape="2" offset="212504" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_198">
 					<dim>2</dim>
@@ -3846,8 +3846,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="266" name="Constant_328072" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="212524" size="2304" />
+		<layer id="266" name="Constant_328063" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="212520" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -3857,7 +3857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="Convert_328073" type="Convert" version="opset1">
+		<layer id="267" name="Convert_328064" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3876,8 +3876,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_328074" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="214828" size="64" />
+		<layer id="268" name="Constant_328065" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="214824" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -3938,25 +3938,25 @@
 			</output>
 		</layer>
 		<layer id="271" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212480" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="212480" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="274" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
+			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4009,8 +4009,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_328076" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="214892" size="8192" />
+		<layer id="277" name="Constant_328067" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="214888" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4020,7 +4020,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="Convert_328077" type="Convert" version="opset1">
+		<layer id="278" name="Convert_328068" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4039,8 +4039,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_328078" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="223084" size="512" />
+		<layer id="279" name="Constant_328069" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="223080" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4101,7 +4101,7 @@
 			</output>
 		</layer>
 		<layer id="282" name="Reshape_269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="223596" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="223592" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4155,25 +4155,25 @@
 			</output>
 		</layer>
 		<layer id="285" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224108" size="4" />
+			<data element_type="f32" shape="" offset="224104" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="286" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224112" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="224108" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="224104" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="288" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224112" size="4" />
+			<data element_type="f32" shape="" offset="224108" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4201,8 +4201,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_328080" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="224116" size="8192" />
+		<layer id="290" name="Constant_328071" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="224112" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4212,7 +4212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="Convert_328081" type="Convert" version="opset1">
+		<layer id="291" name="Convert_328072" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4231,8 +4231,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="Constant_328082" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="232308" size="256" />
+		<layer id="292" name="Constant_328073" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="232304" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4293,25 +4293,25 @@
 			</output>
 		</layer>
 		<layer id="295" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232564" size="4" />
+			<data element_type="f32" shape="" offset="232560" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="296" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232568" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="232564" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="232560" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="298" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232568" size="4" />
+			<data element_type="f32" shape="" offset="232564" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4365,25 +4365,25 @@
 			</output>
 		</layer>
 		<layer id="301" name="/model.6/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212480" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="302" name="/model.6/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="212480" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="304" name="/model.6/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
+			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4445,8 +4445,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="308" name="Constant_328084" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="232572" size="2304" />
+		<layer id="308" name="Constant_328075" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="232568" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -4456,7 +4456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="Convert_328085" type="Convert" version="opset1">
+		<layer id="309" name="Convert_328076" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4475,8 +4475,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_328086" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="234876" size="64" />
+		<layer id="310" name="Constant_328077" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="234872" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -4537,25 +4537,25 @@
 			</output>
 		</layer>
 		<layer id="313" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212480" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="314" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="212480" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="316" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
+			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4608,8 +4608,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="319" name="Constant_328088" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="234940" size="8192" />
+		<layer id="319" name="Constant_328079" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="234936" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4619,7 +4619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="320" name="Convert_328089" type="Convert" version="opset1">
+		<layer id="320" name="Convert_328080" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4638,8 +4638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="Constant_328090" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="243132" size="512" />
+		<layer id="321" name="Constant_328081" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="243128" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4700,7 +4700,7 @@
 			</output>
 		</layer>
 		<layer id="324" name="Reshape_296" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="243644" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="243640" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4754,25 +4754,25 @@
 			</output>
 		</layer>
 		<layer id="327" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="244152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="328" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="244156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="329" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="244152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="330" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="244156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4800,8 +4800,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Constant_328092" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="244156" size="8192" />
+		<layer id="332" name="Constant_328083" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="244160" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4811,7 +4811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="333" name="Convert_328093" type="Convert" version="opset1">
+		<layer id="333" name="Convert_328084" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4830,8 +4830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_328094" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="252348" size="256" />
+		<layer id="334" name="Constant_328085" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="252352" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4892,25 +4892,25 @@
 			</output>
 		</layer>
 		<layer id="337" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252604" size="4" />
+			<data element_type="f32" shape="" offset="252608" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="338" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252608" size="4" />
+			<data element_type="f32" shape="" offset="252612" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="339" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252604" size="4" />
+			<data element_type="f32" shape="" offset="252608" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="340" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252608" size="4" />
+			<data element_type="f32" shape="" offset="252612" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4964,25 +4964,25 @@
 			</output>
 		</layer>
 		<layer id="343" name="/model.6/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212480" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="344" name="/model.6/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="212480" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="346" name="/model.6/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212488" size="4" />
+			<data element_type="f32" shape="" offset="212484" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5047,8 +5047,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Constant_328096" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="252612" size="32768" />
+		<layer id="349" name="Constant_328087" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="252616" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5058,7 +5058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Convert_328097" type="Convert" version="opset1">
+		<layer id="350" name="Convert_328088" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5077,8 +5077,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Constant_328098" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="285380" size="512" />
+		<layer id="351" name="Constant_328089" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="285384" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5139,7 +5139,7 @@
 			</output>
 		</layer>
 		<layer id="354" name="Reshape_318" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="285892" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="285896" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5193,25 +5193,25 @@
 			</output>
 		</layer>
 		<layer id="357" name="/model.6/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286404" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="358" name="/model.6/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286408" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="359" name="/model.6/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286404" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/model.6/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286408" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5239,8 +5239,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_328100" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 3, 3" offset="286412" size="294912" />
+		<layer id="362" name="Constant_328091" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 3, 3" offset="286408" size="294912" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5250,7 +5250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Convert_328101" type="Convert" version="opset1">
+		<layer id="363" name="Convert_328092" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5269,8 +5269,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Constant_328102" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="581324" size="1024" />
+		<layer id="364" name="Constant_328093" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="581320" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5331,7 +5331,7 @@
 			</output>
 		</layer>
 		<layer id="367" name="Reshape_335" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="582348" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="582344" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5385,7 +5385,7 @@
 			</output>
 		</layer>
 		<layer id="370" name="/model.7/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="583368" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5397,7 +5397,7 @@
 			</output>
 		</layer>
 		<layer id="372" name="/model.7/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="583368" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5431,7 +5431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="375" name="Constant_328104" type="Const" version="opset1">
+		<layer id="375" name="Constant_328095" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 256, 1, 1" offset="583376" size="65536" />
 			<output>
 				<port id="0" precision="I8">
@@ -5442,7 +5442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="376" name="Convert_328105" type="Convert" version="opset1">
+		<layer id="376" name="Convert_328096" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5461,7 +5461,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="Constant_328106" type="Const" version="opset1">
+		<layer id="377" name="Constant_328097" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="648912" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5707,7 +5707,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_328108" type="Const" version="opset1">
+		<layer id="394" name="Constant_328099" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="651000" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -5718,7 +5718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Convert_328109" type="Convert" version="opset1">
+		<layer id="395" name="Convert_328100" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5737,7 +5737,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_328110" type="Const" version="opset1">
+		<layer id="396" name="Constant_328101" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="660216" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -5870,7 +5870,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_328112" type="Const" version="opset1">
+		<layer id="405" name="Constant_328103" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 128, 1, 1" offset="660344" size="32768" />
 			<output>
 				<port id="0" precision="I8">
@@ -5881,7 +5881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="406" name="Convert_328113" type="Convert" version="opset1">
+		<layer id="406" name="Convert_328104" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5900,7 +5900,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_328114" type="Const" version="opset1">
+		<layer id="407" name="Constant_328105" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="693112" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6016,7 +6016,7 @@
 			</output>
 		</layer>
 		<layer id="413" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6028,7 +6028,7 @@
 			</output>
 		</layer>
 		<layer id="415" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6062,7 +6062,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_328116" type="Const" version="opset1">
+		<layer id="418" name="Constant_328107" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 256, 1, 1" offset="695164" size="32768" />
 			<output>
 				<port id="0" precision="I8">
@@ -6073,7 +6073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="419" name="Convert_328117" type="Convert" version="opset1">
+		<layer id="419" name="Convert_328108" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6092,7 +6092,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="420" name="Constant_328118" type="Const" version="opset1">
+		<layer id="420" name="Constant_328109" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="727932" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6303,7 +6303,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="435" name="Constant_328120" type="Const" version="opset1">
+		<layer id="435" name="Constant_328111" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 384, 1, 1" offset="728452" size="98304" />
 			<output>
 				<port id="0" precision="I8">
@@ -6314,7 +6314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="436" name="Convert_328121" type="Convert" version="opset1">
+		<layer id="436" name="Convert_328112" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6333,7 +6333,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="437" name="Constant_328122" type="Const" version="opset1">
+		<layer id="437" name="Constant_328113" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="826756" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6495,7 +6495,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="448" name="Constant_328124" type="Const" version="opset1">
+		<layer id="448" name="Constant_328115" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 256, 1, 1" offset="828812" size="32768" />
 			<output>
 				<port id="0" precision="I8">
@@ -6506,7 +6506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="449" name="Convert_328125" type="Convert" version="opset1">
+		<layer id="449" name="Convert_328116" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6525,7 +6525,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="450" name="Constant_328126" type="Const" version="opset1">
+		<layer id="450" name="Constant_328117" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="861580" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6799,7 +6799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="465" name="Constant_328128" type="Const" version="opset1">
+		<layer id="465" name="Constant_328119" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 512, 1, 1" offset="862612" size="131072" />
 			<output>
 				<port id="0" precision="I8">
@@ -6810,7 +6810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="466" name="Convert_328129" type="Convert" version="opset1">
+		<layer id="466" name="Convert_328120" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6829,7 +6829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="467" name="Constant_328130" type="Const" version="opset1">
+		<layer id="467" name="Constant_328121" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="993684" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -6945,7 +6945,7 @@
 			</output>
 		</layer>
 		<layer id="473" name="/model.9/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6957,7 +6957,7 @@
 			</output>
 		</layer>
 		<layer id="475" name="/model.9/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7141,7 +7141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="490" name="Constant_328132" type="Const" version="opset1">
+		<layer id="490" name="Constant_328123" type="Const" version="opset1">
 			<data element_type="i8" shape="1, 1, 5" offset="995816" size="5" />
 			<output>
 				<port id="0" precision="I8">
@@ -7151,7 +7151,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Convert_328133" type="Convert" version="opset1">
+		<layer id="491" name="Convert_328124" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7168,7 +7168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="492" name="Constant_328134" type="Const" version="opset1">
+		<layer id="492" name="Constant_328125" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1" offset="995821" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7504,7 +7504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Constant_328136" type="Const" version="opset1">
+		<layer id="518" name="Constant_328127" type="Const" version="opset1">
 			<data element_type="i8" shape="1, 1, 5" offset="995913" size="5" />
 			<output>
 				<port id="0" precision="I8">
@@ -7514,7 +7514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Convert_328137" type="Convert" version="opset1">
+		<layer id="519" name="Convert_328128" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7531,7 +7531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="520" name="Constant_328138" type="Const" version="opset1">
+		<layer id="520" name="Constant_328129" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1" offset="995918" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7890,25 +7890,25 @@
 			</output>
 		</layer>
 		<layer id="547" name="/model.10/Mul_2/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995994" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="548" name="/model.10/Mul_2/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995998" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="549" name="/model.10/Mul_2/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995994" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="550" name="/model.10/Mul_2/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995998" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7937,7 +7937,7 @@
 			</output>
 		</layer>
 		<layer id="552" name="/model.11/Constant_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="996002" size="16" />
+			<data element_type="f32" shape="4" offset="995994" size="16" />
 			<output>
 				<port id="0" precision="FP32" names="/model.11/Constant_output_0">
 					<dim>4</dim>
@@ -7967,25 +7967,25 @@
 			</output>
 		</layer>
 		<layer id="554" name="/model.11/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286404" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="555" name="/model.11/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286408" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="556" name="/model.11/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286404" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/model.11/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286408" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8038,8 +8038,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="560" name="Constant_328140" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 384, 1, 1" offset="996018" size="49152" />
+		<layer id="560" name="Constant_328131" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 384, 1, 1" offset="996010" size="49152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8049,7 +8049,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="561" name="Convert_328141" type="Convert" version="opset1">
+		<layer id="561" name="Convert_328132" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8068,8 +8068,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="Constant_328142" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1045170" size="512" />
+		<layer id="562" name="Constant_328133" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1045162" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8130,7 +8130,7 @@
 			</output>
 		</layer>
 		<layer id="565" name="Reshape_496" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1045682" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1045674" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8184,25 +8184,25 @@
 			</output>
 		</layer>
 		<layer id="568" name="/model.13/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="569" name="/model.13/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="570" name="/model.13/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="571" name="/model.13/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8298,8 +8298,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="577" name="Constant_328144" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1046202" size="2304" />
+		<layer id="577" name="Constant_328135" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1046194" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -8309,7 +8309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="578" name="Convert_328145" type="Convert" version="opset1">
+		<layer id="578" name="Convert_328136" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8328,8 +8328,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="579" name="Constant_328146" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1048506" size="64" />
+		<layer id="579" name="Constant_328137" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1048498" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -8390,25 +8390,25 @@
 			</output>
 		</layer>
 		<layer id="582" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="583" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="584" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="585" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8461,8 +8461,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="Constant_328148" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1048570" size="8192" />
+		<layer id="588" name="Constant_328139" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1048562" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8472,7 +8472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Convert_328149" type="Convert" version="opset1">
+		<layer id="589" name="Convert_328140" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8491,8 +8491,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="Constant_328150" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1056762" size="512" />
+		<layer id="590" name="Constant_328141" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1056754" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8553,7 +8553,7 @@
 			</output>
 		</layer>
 		<layer id="593" name="Reshape_521" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1057274" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1057266" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8607,25 +8607,25 @@
 			</output>
 		</layer>
 		<layer id="596" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="597" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="1057778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="598" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="599" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="1057778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8653,8 +8653,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="Constant_328152" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1057786" size="8192" />
+		<layer id="601" name="Constant_328143" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1057782" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8664,7 +8664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="602" name="Convert_328153" type="Convert" version="opset1">
+		<layer id="602" name="Convert_328144" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8683,8 +8683,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_328154" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1065978" size="256" />
+		<layer id="603" name="Constant_328145" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1065974" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8745,25 +8745,25 @@
 			</output>
 		</layer>
 		<layer id="606" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066234" size="4" />
+			<data element_type="f32" shape="" offset="1066230" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066238" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1066234" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1066230" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="609" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066238" size="4" />
+			<data element_type="f32" shape="" offset="1066234" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8817,25 +8817,25 @@
 			</output>
 		</layer>
 		<layer id="612" name="/model.13/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="613" name="/model.13/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="614" name="/model.13/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046194" size="4" />
+			<data element_type="f32" shape="" offset="1046186" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="615" name="/model.13/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046198" size="4" />
+			<data element_type="f32" shape="" offset="1046190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8894,8 +8894,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="618" name="Constant_328156" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1066242" size="24576" />
+		<layer id="618" name="Constant_328147" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1066238" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8905,7 +8905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Convert_328157" type="Convert" version="opset1">
+		<layer id="619" name="Convert_328148" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8924,8 +8924,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Constant_328158" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1090818" size="512" />
+		<layer id="620" name="Constant_328149" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1090814" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8986,7 +8986,7 @@
 			</output>
 		</layer>
 		<layer id="623" name="Reshape_543" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1091330" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1091326" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9040,25 +9040,25 @@
 			</output>
 		</layer>
 		<layer id="626" name="/model.13/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091842" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="627" name="/model.13/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091846" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1091842" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="629" name="/model.13/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091846" size="4" />
+			<data element_type="f32" shape="" offset="1091842" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9109,25 +9109,25 @@
 			</output>
 		</layer>
 		<layer id="632" name="/model.14/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="120304" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="633" name="/model.14/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="120308" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="634" name="/model.14/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="120304" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="635" name="/model.14/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="120308" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9180,8 +9180,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Constant_328160" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 192, 1, 1" offset="1091850" size="12288" />
+		<layer id="638" name="Constant_328151" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 192, 1, 1" offset="1091846" size="12288" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9191,7 +9191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="639" name="Convert_328161" type="Convert" version="opset1">
+		<layer id="639" name="Convert_328152" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9210,8 +9210,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="Constant_328162" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1104138" size="256" />
+		<layer id="640" name="Constant_328153" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1104134" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9272,7 +9272,7 @@
 			</output>
 		</layer>
 		<layer id="643" name="Reshape_563" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1104394" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1104390" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9326,25 +9326,25 @@
 			</output>
 		</layer>
 		<layer id="646" name="/model.16/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104650" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="647" name="/model.16/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="649" name="/model.16/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
+			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9440,8 +9440,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="655" name="Constant_328164" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="1104658" size="576" />
+		<layer id="655" name="Constant_328155" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="1104654" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -9451,7 +9451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="656" name="Convert_328165" type="Convert" version="opset1">
+		<layer id="656" name="Convert_328156" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9470,8 +9470,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="657" name="Constant_328166" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="1105234" size="32" />
+		<layer id="657" name="Constant_328157" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="1105230" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -9532,25 +9532,25 @@
 			</output>
 		</layer>
 		<layer id="660" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104650" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="661" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="663" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
+			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9603,8 +9603,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_328168" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="1105266" size="2048" />
+		<layer id="666" name="Constant_328159" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="1105262" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9614,7 +9614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="Convert_328169" type="Convert" version="opset1">
+		<layer id="667" name="Convert_328160" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9633,8 +9633,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_328170" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1107314" size="256" />
+		<layer id="668" name="Constant_328161" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1107310" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9695,7 +9695,7 @@
 			</output>
 		</layer>
 		<layer id="671" name="Reshape_588" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1107570" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1107566" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9749,25 +9749,25 @@
 			</output>
 		</layer>
 		<layer id="674" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="675" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="676" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="677" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9795,8 +9795,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_328172" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="1107826" size="2048" />
+		<layer id="679" name="Constant_328163" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="1107822" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -9806,7 +9806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="680" name="Convert_328173" type="Convert" version="opset1">
+		<layer id="680" name="Convert_328164" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9825,8 +9825,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Constant_328174" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1109874" size="128" />
+		<layer id="681" name="Constant_328165" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1109870" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -9887,25 +9887,25 @@
 			</output>
 		</layer>
 		<layer id="684" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1110002" size="4" />
+			<data element_type="f32" shape="" offset="1109998" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="685" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1110006" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="686" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1110002" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="686" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1109998" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="687" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1110006" size="4" />
+			<data element_type="f32" shape="" offset="1110002" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9959,25 +9959,25 @@
 			</output>
 		</layer>
 		<layer id="690" name="/model.16/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104650" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="691" name="/model.16/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="693" name="/model.16/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104654" size="4" />
+			<data element_type="f32" shape="" offset="1104650" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10036,8 +10036,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="696" name="Constant_328176" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 96, 1, 1" offset="1110010" size="6144" />
+		<layer id="696" name="Constant_328167" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 96, 1, 1" offset="1110006" size="6144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10047,7 +10047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="697" name="Convert_328177" type="Convert" version="opset1">
+		<layer id="697" name="Convert_328168" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10066,8 +10066,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="698" name="Constant_328178" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1116154" size="256" />
+		<layer id="698" name="Constant_328169" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1116150" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10128,7 +10128,7 @@
 			</output>
 		</layer>
 		<layer id="701" name="Reshape_610" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1116410" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1116406" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10182,25 +10182,25 @@
 			</output>
 		</layer>
 		<layer id="704" name="/model.16/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1116666" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="705" name="/model.16/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1116670" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="706" name="/model.16/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1116666" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="707" name="/model.16/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1116670" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10228,8 +10228,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="709" name="Constant_328180" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1116674" size="36864" />
+		<layer id="709" name="Constant_328171" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1116666" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10239,7 +10239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="710" name="Convert_328181" type="Convert" version="opset1">
+		<layer id="710" name="Convert_328172" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10258,8 +10258,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="711" name="Constant_328182" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1153538" size="256" />
+		<layer id="711" name="Constant_328173" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1153530" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10320,7 +10320,7 @@
 			</output>
 		</layer>
 		<layer id="714" name="Reshape_642" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1153794" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1153786" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10374,25 +10374,25 @@
 			</output>
 		</layer>
 		<layer id="717" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="718" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="719" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="720" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10420,8 +10420,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="Constant_328184" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1154050" size="36864" />
+		<layer id="722" name="Constant_328175" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1154042" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10431,7 +10431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="Convert_328185" type="Convert" version="opset1">
+		<layer id="723" name="Convert_328176" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10450,8 +10450,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="724" name="Constant_328186" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1190914" size="256" />
+		<layer id="724" name="Constant_328177" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1190906" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10512,7 +10512,7 @@
 			</output>
 		</layer>
 		<layer id="727" name="Reshape_679" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1191170" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1191162" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10566,25 +10566,25 @@
 			</output>
 		</layer>
 		<layer id="730" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1191418" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="731" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="1191422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="732" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1191418" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="733" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120320" size="4" />
+			<data element_type="f32" shape="" offset="1191422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10612,7 +10612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="735" name="Constant_328188" type="Const" version="opset1">
+		<layer id="735" name="Constant_328179" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="1191426" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -10623,7 +10623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Convert_328189" type="Convert" version="opset1">
+		<layer id="736" name="Convert_328180" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10642,7 +10642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="Constant_328190" type="Const" version="opset1">
+		<layer id="737" name="Constant_328181" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1195522" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10768,7 +10768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="744" name="Constant_328192" type="Const" version="opset1">
+		<layer id="744" name="Constant_328183" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1196058" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -10779,7 +10779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="Convert_328193" type="Convert" version="opset1">
+		<layer id="745" name="Convert_328184" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10798,7 +10798,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="746" name="Constant_328194" type="Const" version="opset1">
+		<layer id="746" name="Constant_328185" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1232922" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10914,25 +10914,25 @@
 			</output>
 		</layer>
 		<layer id="752" name="/model.17/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091842" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="753" name="/model.17/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091846" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1091842" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="755" name="/model.17/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091846" size="4" />
+			<data element_type="f32" shape="" offset="1091842" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10985,7 +10985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Constant_328196" type="Const" version="opset1">
+		<layer id="758" name="Constant_328187" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 192, 1, 1" offset="1233434" size="24576" />
 			<output>
 				<port id="0" precision="I8">
@@ -10996,7 +10996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Convert_328197" type="Convert" version="opset1">
+		<layer id="759" name="Convert_328188" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11015,7 +11015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="760" name="Constant_328198" type="Const" version="opset1">
+		<layer id="760" name="Constant_328189" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1258010" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11245,7 +11245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_328200" type="Const" version="opset1">
+		<layer id="775" name="Constant_328191" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="1259042" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -11256,7 +11256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="776" name="Convert_328201" type="Convert" version="opset1">
+		<layer id="776" name="Convert_328192" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11275,7 +11275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_328202" type="Const" version="opset1">
+		<layer id="777" name="Constant_328193" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="1261346" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11408,7 +11408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="786" name="Constant_328204" type="Const" version="opset1">
+		<layer id="786" name="Constant_328195" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 64, 1, 1" offset="1261410" size="8192" />
 			<output>
 				<port id="0" precision="I8">
@@ -11419,7 +11419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="787" name="Convert_328205" type="Convert" version="opset1">
+		<layer id="787" name="Convert_328196" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11438,7 +11438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="788" name="Constant_328206" type="Const" version="opset1">
+		<layer id="788" name="Constant_328197" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1269602" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11600,7 +11600,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_328208" type="Const" version="opset1">
+		<layer id="799" name="Constant_328199" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 128, 1, 1" offset="1270634" size="8192" />
 			<output>
 				<port id="0" precision="I8">
@@ -11611,7 +11611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="800" name="Convert_328209" type="Convert" version="opset1">
+		<layer id="800" name="Convert_328200" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11630,7 +11630,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_328210" type="Const" version="opset1">
+		<layer id="801" name="Constant_328201" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1278826" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11841,7 +11841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="Constant_328212" type="Const" version="opset1">
+		<layer id="816" name="Constant_328203" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 192, 1, 1" offset="1279090" size="24576" />
 			<output>
 				<port id="0" precision="I8">
@@ -11852,7 +11852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="Convert_328213" type="Convert" version="opset1">
+		<layer id="817" name="Convert_328204" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11871,7 +11871,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="Constant_328214" type="Const" version="opset1">
+		<layer id="818" name="Constant_328205" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1303666" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12033,7 +12033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="829" name="Constant_328216" type="Const" version="opset1">
+		<layer id="829" name="Constant_328207" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 128, 3, 3" offset="1304698" size="73728" />
 			<output>
 				<port id="0" precision="I8">
@@ -12044,7 +12044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Convert_328217" type="Convert" version="opset1">
+		<layer id="830" name="Convert_328208" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12063,7 +12063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Constant_328218" type="Const" version="opset1">
+		<layer id="831" name="Constant_328209" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1378426" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12179,25 +12179,25 @@
 			</output>
 		</layer>
 		<layer id="837" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1378938" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="838" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378938" size="4" />
+			<data element_type="f32" shape="" offset="1378942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1378938" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="840" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378938" size="4" />
+			<data element_type="f32" shape="" offset="1378942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12225,8 +12225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="Constant_328220" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1378942" size="36864" />
+		<layer id="842" name="Constant_328211" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1378946" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12236,7 +12236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="Convert_328221" type="Convert" version="opset1">
+		<layer id="843" name="Convert_328212" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12255,8 +12255,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="Constant_328222" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1415806" size="256" />
+		<layer id="844" name="Constant_328213" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1415810" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12317,7 +12317,7 @@
 			</output>
 		</layer>
 		<layer id="847" name="Reshape_863" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1416062" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1416066" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12371,25 +12371,25 @@
 			</output>
 		</layer>
 		<layer id="850" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="851" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1416318" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="852" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="853" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1416318" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12417,7 +12417,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="855" name="Constant_328224" type="Const" version="opset1">
+		<layer id="855" name="Constant_328215" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="1416322" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -12428,7 +12428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="Convert_328225" type="Convert" version="opset1">
+		<layer id="856" name="Convert_328216" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12447,7 +12447,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Constant_328226" type="Const" version="opset1">
+		<layer id="857" name="Constant_328217" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1420418" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12565,7 +12565,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_328228" type="Const" version="opset1">
+		<layer id="863" name="Constant_328219" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 128, 3, 3" offset="1420930" size="147456" />
 			<output>
 				<port id="0" precision="I8">
@@ -12576,7 +12576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="864" name="Convert_328229" type="Convert" version="opset1">
+		<layer id="864" name="Convert_328220" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12595,7 +12595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_328230" type="Const" version="opset1">
+		<layer id="865" name="Constant_328221" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1568386" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12711,25 +12711,25 @@
 			</output>
 		</layer>
 		<layer id="871" name="/model.20/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995994" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="872" name="/model.20/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995998" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="873" name="/model.20/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995994" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="874" name="/model.20/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995998" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12782,7 +12782,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="877" name="Constant_328232" type="Const" version="opset1">
+		<layer id="877" name="Constant_328223" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 384, 1, 1" offset="1569410" size="98304" />
 			<output>
 				<port id="0" precision="I8">
@@ -12793,7 +12793,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="878" name="Convert_328233" type="Convert" version="opset1">
+		<layer id="878" name="Convert_328224" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12812,7 +12812,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_328234" type="Const" version="opset1">
+		<layer id="879" name="Constant_328225" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="1667714" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13042,7 +13042,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="894" name="Constant_328236" type="Const" version="opset1">
+		<layer id="894" name="Constant_328227" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 3, 3" offset="1669770" size="9216" />
 			<output>
 				<port id="0" precision="I8">
@@ -13053,7 +13053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="895" name="Convert_328237" type="Convert" version="opset1">
+		<layer id="895" name="Convert_328228" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13072,7 +13072,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="896" name="Constant_328238" type="Const" version="opset1">
+		<layer id="896" name="Constant_328229" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="1678986" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13205,7 +13205,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="905" name="Constant_328240" type="Const" version="opset1">
+		<layer id="905" name="Constant_328231" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 128, 1, 1" offset="1679114" size="32768" />
 			<output>
 				<port id="0" precision="I8">
@@ -13216,7 +13216,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="906" name="Convert_328241" type="Convert" version="opset1">
+		<layer id="906" name="Convert_328232" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13235,7 +13235,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="907" name="Constant_328242" type="Const" version="opset1">
+		<layer id="907" name="Constant_328233" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="1711882" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13351,25 +13351,25 @@
 			</output>
 		</layer>
 		<layer id="913" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="914" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995732" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="915" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="916" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995732" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13397,7 +13397,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="918" name="Constant_328244" type="Const" version="opset1">
+		<layer id="918" name="Constant_328235" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 256, 1, 1" offset="1713930" size="32768" />
 			<output>
 				<port id="0" precision="I8">
@@ -13408,7 +13408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="919" name="Convert_328245" type="Convert" version="opset1">
+		<layer id="919" name="Convert_328236" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13427,7 +13427,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="920" name="Constant_328246" type="Const" version="opset1">
+		<layer id="920" name="Constant_328237" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1746698" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13638,7 +13638,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="Constant_328248" type="Const" version="opset1">
+		<layer id="935" name="Constant_328239" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 384, 1, 1" offset="1747218" size="98304" />
 			<output>
 				<port id="0" precision="I8">
@@ -13649,7 +13649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="936" name="Convert_328249" type="Convert" version="opset1">
+		<layer id="936" name="Convert_328240" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13668,7 +13668,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="937" name="Constant_328250" type="Const" version="opset1">
+		<layer id="937" name="Constant_328241" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="1845522" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -13784,25 +13784,25 @@
 			</output>
 		</layer>
 		<layer id="943" name="/model.22/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="944" name="/model.22/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847570" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="945" name="/model.22/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="946" name="/model.22/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847570" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13830,8 +13830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="948" name="Constant_328252" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="1847574" size="147456" />
+		<layer id="948" name="Constant_328243" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="1847570" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -13841,7 +13841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="949" name="Convert_328253" type="Convert" version="opset1">
+		<layer id="949" name="Convert_328244" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13860,8 +13860,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="950" name="Constant_328254" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1995030" size="256" />
+		<layer id="950" name="Constant_328245" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1995026" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -13922,7 +13922,7 @@
 			</output>
 		</layer>
 		<layer id="953" name="Reshape_993" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1995286" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1995282" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13976,7 +13976,7 @@
 			</output>
 		</layer>
 		<layer id="956" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1995538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13988,7 +13988,7 @@
 			</output>
 		</layer>
 		<layer id="958" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1995538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14022,7 +14022,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_328256" type="Const" version="opset1">
+		<layer id="961" name="Constant_328247" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1995546" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -14033,7 +14033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="962" name="Convert_328257" type="Convert" version="opset1">
+		<layer id="962" name="Convert_328248" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14052,7 +14052,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_328258" type="Const" version="opset1">
+		<layer id="963" name="Constant_328249" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="2032410" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14214,7 +14214,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="974" name="Constant_328260" type="Const" version="opset1">
+		<layer id="974" name="Constant_328251" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="2032930" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -14225,7 +14225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="Convert_328261" type="Convert" version="opset1">
+		<layer id="975" name="Convert_328252" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14244,7 +14244,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="Constant_328262" type="Const" version="opset1">
+		<layer id="976" name="Constant_328253" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="2037026" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14811,7 +14811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1009" name="Constant_328264" type="Const" version="opset1">
+		<layer id="1009" name="Constant_328255" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="2071314" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -14822,7 +14822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1010" name="Convert_328265" type="Convert" version="opset1">
+		<layer id="1010" name="Convert_328256" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14841,7 +14841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1011" name="Constant_328266" type="Const" version="opset1">
+		<layer id="1011" name="Constant_328257" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="2108178" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -14957,25 +14957,25 @@
 			</output>
 		</layer>
 		<layer id="1017" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2108690" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1018" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2108694" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1019" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2108690" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1020" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2108694" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15003,8 +15003,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1022" name="Constant_328268" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2108690" size="36864" />
+		<layer id="1022" name="Constant_328259" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2108698" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15014,7 +15014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1023" name="Convert_328269" type="Convert" version="opset1">
+		<layer id="1023" name="Convert_328260" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15033,8 +15033,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1024" name="Constant_328270" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2145554" size="256" />
+		<layer id="1024" name="Constant_328261" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2145562" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15095,7 +15095,7 @@
 			</output>
 		</layer>
 		<layer id="1027" name="Reshape_694" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2145810" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2145818" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15149,25 +15149,25 @@
 			</output>
 		</layer>
 		<layer id="1030" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2146074" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1031" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2146078" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1032" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2146074" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1033" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2146078" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15195,8 +15195,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1035" name="Constant_328272" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2146066" size="64" />
+		<layer id="1035" name="Constant_328263" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2146082" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15206,7 +15206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1036" name="Convert_328273" type="Convert" version="opset1">
+		<layer id="1036" name="Convert_328264" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15225,8 +15225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="Constant_328274" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146130" size="4" />
+		<layer id="1037" name="Constant_328265" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2146146" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15287,7 +15287,7 @@
 			</output>
 		</layer>
 		<layer id="1040" name="Reshape_745" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146134" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2146150" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15323,7 +15323,7 @@
 			</output>
 		</layer>
 		<layer id="1042" name="/model.23/Constant_3_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2146138" size="24" />
+			<data element_type="i64" shape="3" offset="2146154" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_3_output_0">
 					<dim>3</dim>
@@ -15351,8 +15351,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1044" name="Constant_328276" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="2146162" size="73728" />
+		<layer id="1044" name="Constant_328267" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="2146178" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15362,7 +15362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1045" name="Convert_328277" type="Convert" version="opset1">
+		<layer id="1045" name="Convert_328268" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15381,8 +15381,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_328278" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2219890" size="256" />
+		<layer id="1046" name="Constant_328269" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2219906" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15443,7 +15443,7 @@
 			</output>
 		</layer>
 		<layer id="1049" name="Reshape_841" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2220146" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2220162" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15497,25 +15497,25 @@
 			</output>
 		</layer>
 		<layer id="1052" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1053" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220402" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1054" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1055" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220402" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15543,8 +15543,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1057" name="Constant_328280" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2220406" size="36864" />
+		<layer id="1057" name="Constant_328271" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2220418" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15554,7 +15554,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Convert_328281" type="Convert" version="opset1">
+		<layer id="1058" name="Convert_328272" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15573,8 +15573,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1059" name="Constant_328282" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2257270" size="256" />
+		<layer id="1059" name="Constant_328273" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2257282" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15635,7 +15635,7 @@
 			</output>
 		</layer>
 		<layer id="1062" name="Reshape_878" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2257526" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2257538" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15689,25 +15689,25 @@
 			</output>
 		</layer>
 		<layer id="1065" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2257782" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1066" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2257786" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1067" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2257782" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1068" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2257786" size="4" />
+			<data element_type="f32" shape="" offset="1116662" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15735,8 +15735,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1070" name="Constant_328284" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2257790" size="64" />
+		<layer id="1070" name="Constant_328275" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2257794" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15746,7 +15746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1071" name="Convert_328285" type="Convert" version="opset1">
+		<layer id="1071" name="Convert_328276" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15765,8 +15765,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1072" name="Constant_328286" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257854" size="4" />
+		<layer id="1072" name="Constant_328277" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2257858" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15827,7 +15827,7 @@
 			</output>
 		</layer>
 		<layer id="1075" name="Reshape_929" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257858" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2257862" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15883,8 +15883,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1078" name="Constant_328288" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="2257862" size="147456" />
+		<layer id="1078" name="Constant_328279" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="2257866" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15894,7 +15894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Convert_328289" type="Convert" version="opset1">
+		<layer id="1079" name="Convert_328280" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15913,8 +15913,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1080" name="Constant_328290" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2405318" size="256" />
+		<layer id="1080" name="Constant_328281" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2405322" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15975,7 +15975,7 @@
 			</output>
 		</layer>
 		<layer id="1083" name="Reshape_1008" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2405574" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2405578" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16029,25 +16029,25 @@
 			</output>
 		</layer>
 		<layer id="1086" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405830" size="4" />
+			<data element_type="f32" shape="" offset="2405834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1087" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405834" size="4" />
+			<data element_type="f32" shape="" offset="2405838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1088" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405830" size="4" />
+			<data element_type="f32" shape="" offset="2405834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1089" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405834" size="4" />
+			<data element_type="f32" shape="" offset="2405838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16075,8 +16075,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1091" name="Constant_328292" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2405838" size="36864" />
+		<layer id="1091" name="Constant_328283" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2405842" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -16086,7 +16086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1092" name="Convert_328293" type="Convert" version="opset1">
+		<layer id="1092" name="Convert_328284" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16105,8 +16105,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1093" name="Constant_328294" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2442702" size="256" />
+		<layer id="1093" name="Constant_328285" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2442706" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -16167,7 +16167,7 @@
 			</output>
 		</layer>
 		<layer id="1096" name="Reshape_1042" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2442958" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2442962" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16221,25 +16221,25 @@
 			</output>
 		</layer>
 		<layer id="1099" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1100" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443214" size="4" />
+			<data element_type="f32" shape="" offset="2443218" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1101" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1102" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443214" size="4" />
+			<data element_type="f32" shape="" offset="2443218" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16267,8 +16267,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="Constant_328296" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2443218" size="64" />
+		<layer id="1104" name="Constant_328287" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2443222" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -16278,7 +16278,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Convert_328297" type="Convert" version="opset1">
+		<layer id="1105" name="Convert_328288" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16297,8 +16297,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="Constant_328298" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443282" size="4" />
+		<layer id="1106" name="Constant_328289" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2443286" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16359,7 +16359,7 @@
 			</output>
 		</layer>
 		<layer id="1109" name="Reshape_1076" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443286" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2443290" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -17692,8 +17692,8 @@
 			<author value="Ultralytics" />
 			<batch value="1" />
 			<channels value="3" />
-			<date value="2026-12-13T06:05:28.901137+00:00" />
-			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/synth3000/data.yaml" />
+			<date value="2026-12-22T02:57:34.405440+00:00" />
+			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/train2500/data.yaml" />
 			<docs value="https://docs.ultralytics.com" />
 			<end2end value="False" />
 			<head value="Detect" />
