@@ -1,0 +1,64 @@
+"""``tomato-edge eval end-to-end``: the detector's boxes through the picking path, each target matched once."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from edge import cli
+from edge.types import PickResult, PickStatus
+
+pytest.importorskip("onnxruntime")
+
+
+def _target(truth, du_px: float = 0.0, dz_mm: float = 0.0) -> PickResult:
+    u, v = truth.pick_uv_px
+    x, y, z = truth.pick_xyz_cam_mm
+    return PickResult(PickStatus.OK, truth.box_xyxy_px, 0.9, uv_px=(u + du_px, v), xyz_cam_mm=(x, y, z + dz_mm),
+                      xyz_base_mm=(x, y, z + dz_mm))
+
+
+@pytest.fixture(scope="module")
+def scene():
+    from edge.sim.scene import render_scene
+
+    sc = render_scene(2)
+    assert len(sc.labelled) >= 2
+    return sc
+
+
+def test_a_target_on_the_true_point_picks_its_stem_once(scene):
+    from tomato_edge_tools.eval_end_to_end import score_scene
+
+    first, second = scene.labelled[:2]
+    counts = score_scene(scene, [_target(first), _target(first), _target(second, dz_mm=25.0),
+                                 PickResult(PickStatus.NO_VALID_DEPTH, first.box_xyxy_px, 0.5)])
+    # The repeat on the first stem and the second stem's target 25 mm off pick nothing; no-target results send none.
+    assert counts == {"stems": len(scene.labelled), "picked": 1, "targets": 3, "good_targets": 1}
+
+
+def test_a_target_off_the_stem_picks_nothing(scene):
+    from tomato_edge_tools.eval_end_to_end import score_scene
+
+    counts = score_scene(scene, [_target(scene.labelled[0], du_px=40.0)])
+    assert counts["picked"] == 0 and counts["targets"] == 1 and counts["good_targets"] == 0
+
+
+def test_a_run_reports_shares_that_agree_with_its_counts(capsys):
+    assert cli.main(["eval", "end-to-end", "--scenes", "2", "--condition", "led_cast", "--json", "--no-progress"]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    (row,) = out["conditions"]
+    assert row["condition"] == "led_cast" and row["scenes"] == 2 and row["stems"] >= 1
+    assert row["pick_success"] == round(row["picked"] / row["stems"], 4)
+    assert row["good_targets"] <= row["targets"] and row["picked"] == row["good_targets"]
+    assert row["stems_detected"] <= row["stems"] and out["detector"].endswith(".xml")
+
+
+@pytest.mark.parametrize(("argv", "message"), [
+    (["--scenes", "0"], "--scenes must be >= 1"),
+    (["--condition", "dusk"], "no condition 'dusk'"),
+])
+def test_bad_arguments_are_usage_errors(argv, message, capsys):
+    assert cli.main(["eval", "end-to-end", *argv]) == 64
+    assert message in capsys.readouterr().err
