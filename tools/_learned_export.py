@@ -34,18 +34,42 @@ def training_command(subcommand: str) -> str:
 
 def add_scene_arguments(parser) -> None:
     """The trainers' ``--condition`` and ``--val-condition``: which scenes they learn from and validate on."""
-    parser.add_argument("--condition", default="training", metavar="NAME",
+    parser.add_argument("--condition", default="training", metavar="NAME[+NAME...]",
                         help="scene profile of the training stems: 'training' (default: randomised, with the "
-                             "held-out conditions of edge.sim.conditions left out), 'default', or a condition")
+                             "held-out conditions of edge.sim.conditions left out), 'default', a condition, or "
+                             "several joined by '+' (e.g. default+training), the stems split evenly among them")
     parser.add_argument("--val-condition", default=None, metavar="NAME",
                         help="scene profile of the validation stems (default: the same as --condition)")
 
 
-def scene_options(args) -> tuple:
-    """(training options, validation options) of ``--condition`` and ``--val-condition``; a usage error if unknown."""
+def scene_options(args) -> tuple[list, list]:
+    """(training options, validation options), one per '+'-joined name of ``--condition`` and ``--val-condition``.
+
+    A usage error names an unknown condition.
+    """
     from edge.sim.conditions import condition
 
     try:
-        return condition(args.condition), condition(args.val_condition or args.condition)
+        return ([condition(n) for n in args.condition.split("+")],
+                [condition(n) for n in (args.val_condition or args.condition).split("+")])
     except ValueError as e:
         raise SystemExit(f"--condition: {e}") from None
+
+
+def collect_each(collect, count: int, seed: int, options: list, **kwargs) -> dict:
+    """``collect(n, seed, options=o, **kwargs)`` for each of ``options``, ``count`` split evenly, joined.
+
+    Each profile's scenes start at their own seed (``seed`` plus 100000 per profile
+    after the first), so two profiles never share a scene. Arrays are concatenated
+    and lists extended, in the order of ``options``.
+    """
+    import numpy as np
+
+    parts = []
+    for i, opts in enumerate(options):
+        n = count // len(options) + (1 if i < count % len(options) else 0)
+        parts.append(collect(n, seed + 100000 * i, options=opts, **kwargs))
+    if len(parts) == 1:
+        return parts[0]
+    return {k: (np.concatenate([p[k] for p in parts]) if isinstance(parts[0][k], np.ndarray)
+                else [x for p in parts for x in p[k]]) for k in parts[0]}

@@ -10,19 +10,24 @@ how the model generalises.
 
 from __future__ import annotations
 
+import re
+
 from edge.sim.conditions import HELD_OUT
 
 
 def trained_on_profile(training_data: str) -> str:
-    """The scene profile a card's ``training_data`` names: "training" (randomised, hold-out kept out) or "default"."""
-    return "training" if "(training)" in training_data else "default"
+    """The scene profile a card's ``training_data`` names ("synthetic scenes (PROFILE)..."): "training",
+    "default+training", ...; "default" where it names none (the cards from before profiles existed)."""
+    m = re.search(r"synthetic scenes \(([^)]+)\)", training_data)
+    return m.group(1) if m else "default"
 
 
 def unseen(condition: str, profile: str) -> bool:
-    """Whether a model trained on ``profile`` never saw ``condition``'s family of factors."""
-    if condition == "default":
+    """Whether a model trained on ``profile`` (names joined by '+') never saw ``condition``'s family of factors."""
+    parts = profile.split("+")
+    if condition == "default" or condition in parts:
         return False
-    return condition in HELD_OUT if profile == "training" else True
+    return condition in HELD_OUT if "training" in parts else True
 
 
 def _model_label(sha: str, training_data: str) -> str:
@@ -30,14 +35,17 @@ def _model_label(sha: str, training_data: str) -> str:
 
 
 def picking_columns(results: list[dict]) -> dict[tuple[str, str], dict[str, dict]]:
-    """{(segmenter, model label): {condition: row}} over every per-condition eval picking result."""
+    """{(segmenter and variant, model label): {condition: row}} over every per-condition eval picking result."""
     columns: dict[tuple[str, str], dict[str, dict]] = {}
     for result in results:
         for row in result.get("conditions", []):
             models = row.get("models") or {}
             model = next(iter(models.values()), None)
             label = _model_label(model["sha256"], model["training_data"]) if model else "no learned model"
-            columns.setdefault((row["segmenter"], label), {})[row["condition"]] = row
+            profile = trained_on_profile(model["training_data"]) if model else "default"
+            variant = row["segmenter"] if row.get("variant", "config") == "config" else \
+                f"{row['segmenter']} ({row['variant']})"
+            columns.setdefault((variant, label), {})[row["condition"]] = {**row, "_profile": profile}
     return columns
 
 
@@ -82,9 +90,8 @@ def picking_table(results: list[dict]) -> list[str]:
         row = []
         for segmenter, label in keys:
             r = columns[(segmenter, label)].get(condition)
-            profile = "training" if "(training scenes)" in label else "default"
             row.append("" if r is None else f"{r['pick_success']:.2f} / {r['depth_within_2_5mm']:.2f}"
-                       + _mark(condition, profile))
+                       + _mark(condition, r["_profile"]))
         cells[condition] = row
     counts = sorted({r.get("count_per_condition") for r in results if r.get("conditions")})
     seeds = sorted({r.get("seed") for r in results if r.get("conditions")})

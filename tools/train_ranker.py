@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.errors import ModelError
-from tomato_edge_tools._learned_export import add_scene_arguments, scene_options
+from tomato_edge_tools._learned_export import add_scene_arguments, collect_each, scene_options
 
 logger = logging.getLogger(__name__)
 
@@ -289,10 +289,10 @@ def main(args) -> int:
     config = load_config(args.config)
     progress = not args.no_progress
     t0 = time.perf_counter()
-    data = collect(args.count, args.seed, config, args.candidates, progress=progress, desc="training stems",
-                   options=train_opts)
-    val = collect(args.val_count, args.val_seed, config, args.candidates, progress=progress, desc="validation stems",
-                  options=val_opts)
+    data = collect_each(collect, args.count, args.seed, train_opts, config=config, candidates=args.candidates,
+                        progress=progress, desc="training stems")
+    val = collect_each(collect, args.val_count, args.val_seed, val_opts, config=config, candidates=args.candidates,
+                       progress=progress, desc="validation stems")
     t_data = time.perf_counter() - t0
     net, val_scores = train(data, val, args, progress=progress)
     t_train = time.perf_counter() - t0 - t_data

@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.errors import ModelError, TomatoEdgeError
-from tomato_edge_tools._learned_export import add_scene_arguments, scene_options
+from tomato_edge_tools._learned_export import add_scene_arguments, collect_each, scene_options
 
 logger = logging.getLogger(__name__)
 
@@ -293,9 +293,10 @@ def main(args) -> int:
     threshold = config.picking.stem_map_threshold
     progress = not args.no_progress
     t0 = time.perf_counter()
-    data = collect(args.count, args.seed, config, progress=progress, desc="training stems",
-                   box_jitter=args.box_jitter, options=train_opts)
-    val = collect(args.val_count, args.val_seed, config, progress=progress, desc="validation stems", options=val_opts)
+    data = collect_each(collect, args.count, args.seed, train_opts, config=config, progress=progress,
+                        desc="training stems", box_jitter=args.box_jitter)
+    val = collect_each(collect, args.val_count, args.val_seed, val_opts, config=config, progress=progress,
+                       desc="validation stems")
     sets = held_out_sets(args, config, progress=progress) if args.curve else {}
     if len(data["patches"]) == 0:
         raise TomatoEdgeError("no training stem had a ROI the picking path would take; raise --count")

@@ -18,6 +18,8 @@ def _pick_row(condition, success, sha, data):
 def test_profiles_and_unseen_conditions():
     assert trained_on_profile("synthetic scenes (training): 16000 stems") == "training"
     assert trained_on_profile("synthetic scenes: 16000 stems from seed 40000") == "default"
+    assert trained_on_profile("x.yaml (synthetic scenes (default+training), 10 from seed 1; images") == "default+training"
+    assert unseen("led_cast", "default+training") and not unseen("hps_cast", "default+training")
     assert unseen("backlit", "training") and not unseen("hps_cast", "training")
     assert unseen("hps_cast", "default") and not unseen("default", "default")
 
@@ -49,3 +51,27 @@ def test_detection_table_has_a_column_per_model():
 
 def test_no_per_condition_result_gives_no_table():
     assert picking_table([{"n_stems": 3}]) == [] and detection_table([]) == []
+
+
+def test_a_page_gets_the_tables_between_its_markers_and_nothing_else_changes():
+    from tomato_edge_tools.results_doc import EMBED_BEGIN, EMBED_END, embedded
+
+    page = f"# Title\n\nbefore\n{EMBED_BEGIN}\nold table\n{EMBED_END}\nafter\n"
+    new = embedded(page, "### table\n| a |\n")
+    assert new == f"# Title\n\nbefore\n{EMBED_BEGIN}\n### table\n| a |\n{EMBED_END}\nafter\n"
+    assert embedded(new, "### table\n| a |\n") == new            # idempotent
+    assert embedded("no markers here\n", "x") == "no markers here\n"
+
+
+def test_the_readmes_carry_the_tables_of_the_results_folder():
+    from pathlib import Path
+
+    from tomato_edge_tools import results_doc
+
+    root = Path(__file__).resolve().parents[2]
+    section = results_doc.condition_section(results_doc.load_results([root / "results", root / "results" / "conditions"]))
+    for page in results_doc.EMBED_PAGES:
+        text = (root / page).read_text(encoding="utf-8")
+        assert results_doc.EMBED_BEGIN in text, f"{page} lacks the per-condition tables' markers"
+        assert results_doc.embedded(text, section) == text, (
+            f"{page}'s per-condition tables are stale: run `python -m tomato_edge_tools.results_doc`")

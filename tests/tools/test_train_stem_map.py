@@ -129,3 +129,26 @@ def test_collect_draws_the_scenes_of_the_options_given():
     randomised = collect(6, 40000, load_config(None), progress=False, options=TRAINING)
     assert len(randomised["patches"]) >= 4
     assert not np.array_equal(plain["patches"][:4], randomised["patches"][:4])
+
+
+def test_collect_each_splits_the_count_among_profiles_and_joins_them_in_order():
+    from tomato_edge_tools._learned_export import collect_each
+
+    calls = []
+
+    def collect(n, seed, *, options, tag):
+        calls.append((n, seed, options, tag))
+        return {"x": np.full(n, seed), "rows": [options] * n}
+
+    out = collect_each(collect, 7, 40000, ["a", "b"], tag=1)
+    assert calls == [(4, 40000, "a", 1), (3, 140000, "b", 1)]
+    assert out["x"].tolist() == [40000] * 4 + [140000] * 3 and out["rows"] == ["a"] * 4 + ["b"] * 3
+
+
+def test_a_run_on_two_profiles_says_so_in_its_card(tmp_path, capsys):
+    rc = cli.main(["model", "train-stem-map", "--count", "12", "--val-count", "4", "--epochs", "1", "--width", "4",
+                   "--threads", "1", "--condition", "default+training", "--out", str(tmp_path / "m.onnx"), "--json",
+                   "--no-progress"])
+    assert rc == 0
+    assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["train_stems"] == 12
+    assert "(default+training)" in json.loads((tmp_path / "m.card.json").read_text())["training_data"]
