@@ -124,3 +124,31 @@ def detection_table(results: list[dict]) -> list[str]:
              "condition; `*` marks a condition the model's training never showed.")
     return _table("## Detection by condition (`tomato-edge model eval --conditions all`)", intro,
                   list(columns), cells)
+
+
+def end_to_end_table(results: list[dict]) -> list[str]:
+    """Per condition: pick_success / target precision of each (detector, picking model) pair."""
+    if not results:
+        return []
+    columns: dict[str, dict[str, dict]] = {}
+    for result in results:
+        det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""))
+        model = next(iter((result.get("models") or {}).values()), None)
+        pick = _model_label(model["sha256"], model["training_data"]) if model else "no learned model"
+        label = f"detector {det}, {result['segmenter']} {pick}"
+        profile = trained_on_profile(result.get("trained_on", ""))
+        for row in result["conditions"]:
+            columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": profile}
+    cells = {}
+    for condition in _conditions(columns):
+        cells[condition] = ["" if (r := rows.get(condition)) is None else
+                            f"{r['pick_success']:.2f} / {r['target_precision']:.2f}" + _mark(condition, r["_profile"])
+                            for rows in columns.values()]
+    scenes = sorted({r["scenes_per_condition"] for r in results})
+    seeds = sorted({r["scene_seed"] for r in results})
+    intro = (f"`tomato-edge eval end-to-end --conditions all --scenes {'/'.join(map(str, scenes))} --scene-seed "
+             f"{'/'.join(map(str, seeds))}`: the detector's boxes into the picking path; pick_success (labelled "
+             "stems picked) / target precision (targets sent that picked a stem). `*`: a condition the detector's "
+             "training never showed.")
+    return _table("## End to end by condition (`tomato-edge eval end-to-end --conditions all`)", intro,
+                  list(columns), cells)

@@ -27,7 +27,13 @@ import time
 
 import numpy as np
 
-from tomato_edge_tools.eval_picking import ON_MASK_PX, WITHIN_3D_MM, _mask_distance_px, build_config
+from tomato_edge_tools.eval_picking import (
+    ON_MASK_PX,
+    WITHIN_3D_MM,
+    _mask_distance_px,
+    build_config,
+    learned_provenance,
+)
 
 #: A box matches a true stem from this IoU (the detection benchmarks' mAP50).
 MATCH_IOU = 0.5
@@ -130,6 +136,7 @@ def main(args) -> int:
            "detector": detector.source, "detector_sha256": detector.card.sha256[:12],
            "trained_on": detector.card.training_data, "scenes_per_condition": args.scenes,
            "scene_seed": args.scene_seed, "segmenter": "stem map" if config.picking.stem_map else "K-means",
+           "models": learned_provenance(config.picking),
            "conditions": rows, "wall_s": round(time.perf_counter() - t0, 1)}
     if not args.json:
         for r in rows:

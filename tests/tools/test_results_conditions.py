@@ -75,3 +75,15 @@ def test_the_readmes_carry_the_tables_of_the_results_folder():
         assert results_doc.EMBED_BEGIN in text, f"{page} lacks the per-condition tables' markers"
         assert results_doc.embedded(text, section) == text, (
             f"{page}'s per-condition tables are stale: run `python -m tomato_edge_tools.results_doc`")
+
+
+def test_end_to_end_table_pairs_the_detector_with_the_picking_model():
+    from tomato_edge_tools._results_conditions import end_to_end_table
+
+    result = {"detector_sha256": "ddd", "trained_on": "d.yaml (synthetic scenes (training), 5 from seed 1; images",
+              "segmenter": "stem map", "models": {"stem_map": {"sha256": "mmm", "training_data": "synthetic scenes: 9"}},
+              "scenes_per_condition": 40, "scene_seed": 20000,
+              "conditions": [{"condition": "film_background", "pick_success": 0.4, "target_precision": 0.6}]}
+    lines = end_to_end_table([result])
+    assert "detector ddd (training scenes), stem map mmm (default scenes)" in "\n".join(lines)
+    assert "| film_background | 0.40 / 0.60 * |" in lines
