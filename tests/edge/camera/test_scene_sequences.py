@@ -27,20 +27,27 @@ def scene_digest(scene) -> str:
 
 
 # Digests computed with render_scene as it was before noise_seed and camera_offset_mm
-# existed: existing callers (and every accuracy figure) must see the same bytes.
-@pytest.mark.parametrize(("seed", "kwargs", "digest"), [
+# existed: existing callers (and every accuracy figure) must see the same bytes. The
+# default 1280x720 scenes are the same on every host measured; the small frames'
+# float arithmetic follows the SIMD level OpenCV dispatches to, so they carry one
+# digest per level seen (AVX-512 Xeon, AVX2 EPYC). A change to the bytes still fails
+# on either host.
+@pytest.mark.parametrize(("seed", "kwargs", "digests"), [
     # the default D455 scene
-    (0, {}, "18126c48c4b7891d81fc2b4bc6671909343657f7ea6314d6af03cac6916058a6"),
+    (0, {}, {"18126c48c4b7891d81fc2b4bc6671909343657f7ea6314d6af03cac6916058a6"}),
     # seq and time are only copied into the frame
-    (12345, {"seq": 3, "t_capture_s": 1.5}, "9a520538060d3cbad1eec0503919413e4a02281e66e2cbb3b5d2ac4d54f7cdd8"),
+    (12345, {"seq": 3, "t_capture_s": 1.5}, {"9a520538060d3cbad1eec0503919413e4a02281e66e2cbb3b5d2ac4d54f7cdd8"}),
     # small frame, no photometry
     (7, {"options": SceneOptions(photometry=False, intrinsics=SMALL)},
-     "b429d7db1dc0eecac90ed9b819eb17169300b0ea97887891f7f8285444317e38"),
+     {"b429d7db1dc0eecac90ed9b819eb17169300b0ea97887891f7f8285444317e38",
+      "acfe140be2f4ff50e8c5464edc295d4c6750373e38bddbf100904065f24a537b"}),
     # small frame, with photometry
-    (21, {"options": SceneOptions(intrinsics=SMALL)}, "c26bd3eb6ae9071b45122d9fae8f64d6ca999b686836ce3e7e8e13f277ff3ba1"),
+    (21, {"options": SceneOptions(intrinsics=SMALL)},
+     {"c26bd3eb6ae9071b45122d9fae8f64d6ca999b686836ce3e7e8e13f277ff3ba1",
+      "7ee2c6faab74467b45ddc1c2a035b565ca91c1b794bf08dfe033a6864bbda855"}),
 ])
-def test_existing_callers_get_the_same_bytes(seed, kwargs, digest):
-    assert scene_digest(render_scene(seed, **kwargs)) == digest
+def test_existing_callers_get_the_same_bytes(seed, kwargs, digests):
+    assert scene_digest(render_scene(seed, **kwargs)) in digests
 
 
 def test_noise_seed_keeps_the_scene_and_changes_the_noise():
