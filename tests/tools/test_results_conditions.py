@@ -87,3 +87,19 @@ def test_end_to_end_table_pairs_the_detector_with_the_picking_model():
     lines = end_to_end_table([result])
     assert "detector ddd (training scenes), stem map mmm (default scenes)" in "\n".join(lines)
     assert "| film_background | 0.40 / 0.60 * |" in lines
+
+
+def test_a_run_on_other_inputs_leaves_the_pages_alone(tmp_path, monkeypatch):
+    import json
+
+    from tomato_edge_tools import results_doc
+
+    page = tmp_path / "README.md"
+    page.write_text(f"x\n{results_doc.EMBED_BEGIN}\nkept\n{results_doc.EMBED_END}\n")
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "in").mkdir()
+    (tmp_path / "in" / "b.json").write_text(json.dumps({"n_rois": 1, "repeat": 1, "lean_ms_p50": 1.0}))
+    assert results_doc.main([str(tmp_path / "in"), "--out", str(tmp_path / "r.md")]) == 0
+    assert "kept" in page.read_text()                                  # not named, not touched
+    assert results_doc.main([str(tmp_path / "in"), "--out", str(tmp_path / "r.md"), "--embed", str(page)]) == 0
+    assert "kept" not in page.read_text()                              # named: updated
