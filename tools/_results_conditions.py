@@ -72,6 +72,13 @@ def _mark(condition: str, profile: str) -> str:
     return " *" if unseen(condition, profile) else ""
 
 
+def _cells(columns: dict, fmt) -> dict[str, list[str]]:
+    """{condition: one cell per column}: ``fmt(row)`` and the unseen mark, or empty where a column lacks it."""
+    return {condition: ["" if (r := rows.get(condition)) is None else fmt(r) + _mark(condition, r["_profile"])
+                        for rows in columns.values()]
+            for condition in _conditions(columns)}
+
+
 def _table(title: str, intro: str, heads: list[str], cells: dict[str, list[str]]) -> list[str]:
     lines = [title, "", intro, "", "| condition | " + " | ".join(heads) + " |", "|" + "---|" * (len(heads) + 1)]
     for condition, row in cells.items():
@@ -84,15 +91,7 @@ def picking_table(results: list[dict]) -> list[str]:
     columns = picking_columns(results)
     if not columns:
         return []
-    keys = list(columns)
-    cells = {}
-    for condition in _conditions(columns):
-        row = []
-        for segmenter, label in keys:
-            r = columns[(segmenter, label)].get(condition)
-            row.append("" if r is None else f"{r['pick_success']:.2f} / {r['depth_within_2_5mm']:.2f}"
-                       + _mark(condition, r["_profile"]))
-        cells[condition] = row
+    cells = _cells(columns, lambda r: f"{r['pick_success']:.2f} / {r['depth_within_2_5mm']:.2f}")
     counts = sorted({r.get("count_per_condition") for r in results if r.get("conditions")})
     seeds = sorted({r.get("seed") for r in results if r.get("conditions")})
     intro = (f"`tomato-edge eval picking --conditions all --count {'/'.join(map(str, counts))} "
@@ -100,7 +99,7 @@ def picking_table(results: list[dict]) -> list[str]:
              "Columns are the segmenter and its learned model (sha256, and the scenes it was trained on); "
              "`*` marks a condition that model's training never showed. Held out of the training profile: "
              + ", ".join(HELD_OUT) + ".")
-    heads = [f"{segmenter}, {label}" for segmenter, label in keys]
+    heads = [f"{segmenter}, {label}" for segmenter, label in columns]
     return _table("## Picking by condition (`tomato-edge eval picking --conditions all`)", intro, heads, cells)
 
 
@@ -109,14 +108,7 @@ def detection_table(results: list[dict]) -> list[str]:
     columns = detection_columns(results)
     if not columns:
         return []
-    cells = {}
-    for condition in _conditions(columns):
-        row = []
-        for rows in columns.values():
-            r = rows.get(condition)
-            row.append("" if r is None else f"{r['mAP50']:.3f} ({r['precision']:.2f}, {r['recall']:.2f})"
-                       + _mark(condition, r["_profile"]))
-        cells[condition] = row
+    cells = _cells(columns, lambda r: f"{r['mAP50']:.3f} ({r['precision']:.2f}, {r['recall']:.2f})")
     scenes = sorted({r["scenes_per_condition"] for r in results})
     seeds = sorted({r["scene_seed"] for r in results})
     intro = (f"`tomato-edge model eval --model M --conditions all --scenes {'/'.join(map(str, scenes))} "
@@ -139,11 +131,7 @@ def end_to_end_table(results: list[dict]) -> list[str]:
         profile = trained_on_profile(result.get("trained_on", ""))
         for row in result["conditions"]:
             columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": profile}
-    cells = {}
-    for condition in _conditions(columns):
-        cells[condition] = ["" if (r := rows.get(condition)) is None else
-                            f"{r['pick_success']:.2f} / {r['target_precision']:.2f}" + _mark(condition, r["_profile"])
-                            for rows in columns.values()]
+    cells = _cells(columns, lambda r: f"{r['pick_success']:.2f} / {r['target_precision']:.2f}")
     scenes = sorted({r["scenes_per_condition"] for r in results})
     seeds = sorted({r["scene_seed"] for r in results})
     intro = (f"`tomato-edge eval end-to-end --conditions all --scenes {'/'.join(map(str, scenes))} --scene-seed "
