@@ -47,11 +47,10 @@ def scene_options(args) -> tuple[list, list]:
 
     A usage error names an unknown condition.
     """
-    from edge.sim.conditions import condition
+    from edge.sim.conditions import mix
 
     try:
-        return ([condition(n) for n in args.condition.split("+")],
-                [condition(n) for n in (args.val_condition or args.condition).split("+")])
+        return mix(args.condition), mix(args.val_condition or args.condition)
     except ValueError as e:
         raise SystemExit(f"--condition: {e}") from None
 

@@ -76,6 +76,36 @@ def condition(name: str) -> SceneOptions:
     return CONDITIONS[name]
 
 
+def mix(name: str) -> list[SceneOptions]:
+    """The profiles of ``name`` joined by ``+`` (``"default+training"``), each resolved by :func:`condition`.
+
+    A mixed set takes its scenes from each profile in turn (:func:`mix_member`).
+
+    Examples
+    --------
+    >>> [o.colour_cast for o in mix("default+hps_cast")]
+    [None, 'hps']
+    """
+    names = name.split("+")
+    if "" in names:
+        raise ValueError(f"empty profile name in {name!r}")
+    return [condition(n) for n in names]
+
+
+def mix_member(index: int, profiles: int) -> int:
+    """Which of ``profiles`` mixed profiles scene ``index`` of a data set is drawn from.
+
+    Blocks of ten scenes take turns, so that every split of the 8:1:1 train/val/test
+    cut (``index % 10``) holds each profile in the same share.
+
+    Examples
+    --------
+    >>> [mix_member(i, 2) for i in (0, 9, 10, 19, 20)]
+    [0, 0, 1, 1, 0]
+    """
+    return (index // 10) % profiles
+
+
 def condition_names(requested: list[str] | None, *, all_: bool = False) -> list[str]:
     """The conditions a command asked for: every one with ``all_``, else ``requested`` in order, once each.
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from edge.sim.conditions import condition
+from edge.sim.conditions import mix, mix_member
 from edge.sim.dataset import prepare, scene_seed, write_scene
 
 logger = logging.getLogger(__name__)
@@ -26,11 +26,17 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="also save the first N scenes as PNGs with the ground truth drawn on")
     p.add_argument("--condition", default="default", metavar="NAME",
                    help="scene profile: default, 'training' (what the shipped models learn from), or a "
-                        "held-out condition or 'randomised' of edge.sim.conditions")
+                        "held-out condition or 'randomised' of edge.sim.conditions; profiles joined by '+' "
+                        "(default+training) take turns in blocks of ten scenes, each split holding each alike")
+
+
+def _options(condition_name: str, index: int):
+    profiles = mix(condition_name)
+    return profiles[mix_member(index, len(profiles))]
 
 
 def _one(out: Path, seed: int, condition_name: str, index: int) -> int:
-    return write_scene(out, index, seed, condition(condition_name))
+    return write_scene(out, index, seed, _options(condition_name, index))
 
 
 def main(args: argparse.Namespace) -> int:
@@ -39,7 +45,7 @@ def main(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise SystemExit("tomato-edge synth: --workers must be at least 1")
     try:
-        options = condition(args.condition)
+        mix(args.condition)
     except ValueError as e:
         raise SystemExit(f"tomato-edge synth: --condition: {e}") from None
     out = prepare(args.out, made_by={"condition": args.condition, "seed": args.seed, "count": args.count})
@@ -65,6 +71,7 @@ def main(args: argparse.Namespace) -> int:
         pdir = out / "preview"
         pdir.mkdir(exist_ok=True)
         for i in range(min(args.preview, args.count)):
-            cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(render_scene(scene_seed(args.seed, i), options)))
+            scene = render_scene(scene_seed(args.seed, i), _options(args.condition, i))
+            cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(scene))
     print(f"wrote {args.count} scenes with {labelled} labelled stems to {out} (data.yaml inside)")
     return 0

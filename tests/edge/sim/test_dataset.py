@@ -82,3 +82,30 @@ def test_data_yaml_says_which_scenes_made_it_and_the_card_repeats_it(dataset):
 
     assert "synthetic scenes (default), 20 from seed 3; images: train 16" in training_data(
         {"data": str(dataset / "data.yaml")})
+
+
+def test_a_mixed_profile_takes_blocks_of_ten_from_each(dataset, tmp_path):
+    """``default+hps_cast``: scenes 0-9 are the default set's own, 10-19 the cast's, so every split holds both."""
+    from edge.sim.conditions import condition
+    from edge.sim.dataset import scene_seed
+    from edge.sim.scene import render_scene
+
+    assert main(["synth", "--out", str(tmp_path), "--count", "20", "--seed", "3", "--condition",
+                 "default+hps_cast"]) == 0
+    for rel in ("gt/train/scene_000001.json", "gt/val/scene_000008.json", "gt/test/scene_000009.json"):
+        assert (tmp_path / rel).read_text() == (dataset / rel).read_text()
+    for rel in ("gt/train/scene_000011.json", "gt/val/scene_000018.json"):
+        assert (tmp_path / rel).read_text() != (dataset / rel).read_text()
+    cast = cv2.imread(str(tmp_path / "images/train/scene_000012.jpg"))
+    expected = render_scene(scene_seed(3, 12), condition("hps_cast"), seq=12).frame.bgr
+    assert np.abs(cast.astype(int) - expected.astype(int)).mean() < 3  # JPEG, not another scene
+    assert yaml.safe_load((tmp_path / "data.yaml").read_text())["synth"]["condition"] == "default+hps_cast"
+
+
+@pytest.mark.parametrize("name", ["default+", "default+nosuch"])
+def test_a_bad_mixed_profile_is_refused_before_anything_is_written(tmp_path, capsys, name):
+    from edge.errors import EX_USAGE
+
+    assert main(["synth", "--out", str(tmp_path / "x"), "--count", "2", "--condition", name]) == EX_USAGE
+    assert "--condition" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
