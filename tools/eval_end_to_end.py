@@ -27,6 +27,7 @@ import time
 
 import numpy as np
 
+from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
 from tomato_edge_tools.eval_picking import (
     ON_MASK_PX,
     WITHIN_3D_MM,
@@ -45,10 +46,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--config", default=None, help="YAML config whose detector, picking and geometry are used")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override a picking field, e.g. --set stem_map=null (repeatable)")
-    parser.add_argument("--condition", action="append", default=[], metavar="NAME",
-                        help="score this held-out condition of edge.sim.conditions (repeatable)")
-    parser.add_argument("--conditions", choices=["all"], default=None,
-                        help="'all': the default scenes and every held-out condition, one row each")
+    add_condition_arguments(parser, scored="the scenes")
     parser.add_argument("--json", action="store_true", help="print only the JSON summary on stdout")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
 
@@ -114,17 +112,10 @@ def main(args) -> int:
     from tqdm import tqdm
 
     from edge.detect import build_detector
-    from edge.sim.conditions import condition_names
-
     if args.scenes < 1:
         print("tomato-edge eval end-to-end: --scenes must be >= 1", file=sys.stderr)
         return 64
-    try:
-        names = list(dict.fromkeys((["default"] if args.conditions or not args.condition else [])
-                                   + condition_names(args.condition, all_=bool(args.conditions))))
-    except ValueError as e:
-        print(f"tomato-edge eval end-to-end: --condition: {e}", file=sys.stderr)
-        return 64
+    names = requested_conditions(args)
     config = build_config(args)
     detector = build_detector(config.detector)
     t0 = time.perf_counter()

@@ -41,6 +41,8 @@ from collections import Counter
 
 import numpy as np
 
+from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
+
 logger = logging.getLogger(__name__)
 
 ON_MASK_PX = 2.0
@@ -64,11 +66,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--box-jitter", type=float, default=0.0,
                         help="move each edge of the true boxes by up to this share of the box's size, at random, "
                              "as a detector's boxes would differ (default 0: the true boxes)")
-    parser.add_argument("--condition", action="append", default=[], metavar="NAME",
-                        help="score the stems of this held-out condition apart (repeatable; 'default' is the "
-                             "default scenes; names: edge.sim.conditions)")
-    parser.add_argument("--conditions", choices=["all"], default=None,
-                        help="'all': the default scenes and every held-out condition")
+    add_condition_arguments(parser, scored="the stems")
     parser.add_argument("--variant", action="append", default=[], metavar="'LABEL: KEY=VALUE ...'",
                         help="with conditions: also run the path with these picking overrides on top of the "
                              "configuration, e.g. 'kmeans: stem_map=null' (repeatable)")
@@ -353,15 +351,7 @@ def condition_table(rows: list[dict]) -> str:
 
 
 def _main_conditions(args) -> int:
-    from edge.sim.conditions import condition_names
-
-    try:
-        names = (["default"] if args.conditions else []) + condition_names(args.condition,
-                                                                            all_=bool(args.conditions))
-        names = list(dict.fromkeys(names))
-    except ValueError as e:
-        print(f"tomato-edge eval picking: --condition: {e}", file=sys.stderr)
-        return 64
+    names = requested_conditions(args)
     config = build_config(args)
     variants = [("config", config)]
     for text in args.variant:

@@ -43,6 +43,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.errors import ConfigError
+from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
 from tomato_edge_tools._eval_data import DataSet, load_data_yaml, read_labels, xywhn_to_xyxy
 from tomato_edge_tools._eval_metrics import DetectionStats
 
@@ -81,11 +82,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "in frame pixels as the appliance reports them")
     parser.add_argument("--limit", type=int, default=None,
                         help="evaluate only the first N images of the split (quick checks)")
-    parser.add_argument("--condition", action="append", default=[], metavar="NAME",
-                        help="score synthetic scenes of this held-out condition apart, rendered on the fly "
-                             "(repeatable; 'default' is the default scenes; names: edge.sim.conditions)")
-    parser.add_argument("--conditions", choices=["all"], default=None,
-                        help="'all': the default scenes and every held-out condition")
+    add_condition_arguments(parser, scored="synthetic scenes, rendered on the fly,")
     parser.add_argument("--scenes", type=int, default=30, help="scenes per condition (default: 30)")
     parser.add_argument("--scene-seed", type=int, default=20000,
                         help="seed of each condition's first scene (default: 20000)")
@@ -397,13 +394,10 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
 
 
 def _main_conditions(args: argparse.Namespace) -> int:
-    from edge.sim.conditions import condition_names
-
     try:
-        names = list(dict.fromkeys((["default"] if args.conditions else [])
-                                   + condition_names(args.condition, all_=bool(args.conditions))))
-    except ValueError as e:
-        raise ConfigError(f"--condition: {e}") from None
+        names = requested_conditions(args)
+    except SystemExit as e:  # this command reports every bad option as a configuration error
+        raise ConfigError(str(e.code)) from None
     t0 = time.perf_counter()
     rows = evaluate_conditions(args.model, names, scenes=args.scenes, seed=args.scene_seed, backend=args.backend,
                                threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,

@@ -182,3 +182,9 @@ def test_eval_picking_condition_errors(capsys):
     assert main(["eval", "picking", "--count", "1", "--condition", "backlit", "--variant", "stem_map=null",
                  "--no-progress"]) == 64
     assert "LABEL: KEY=VALUE" in capsys.readouterr().err
+
+
+def test_an_unknown_condition_is_a_usage_error_naming_the_known_ones(capsys):
+    assert main(["eval", "picking", "--condition", "dusk", "--count", "1"]) == 64
+    err = capsys.readouterr().err
+    assert "no condition 'dusk'" in err and "backlit" in err

@@ -299,3 +299,4 @@ def test_eval_conditions_bad_arguments_exit_78(tmp_path, capsys, extra, message)
     model.write_bytes(b"\x08" * 100)
     assert cli.main(["model", "eval", "--model", str(model), *extra]) == EX_CONFIG
     assert message in capsys.readouterr().err
+
