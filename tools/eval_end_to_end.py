@@ -34,6 +34,7 @@ from tomato_edge_tools.eval_picking import (
     _mask_distance_px,
     build_config,
     learned_provenance,
+    share,
 )
 
 #: A box matches a true stem from this IoU (the detection benchmarks' mAP50).
@@ -98,9 +99,6 @@ def evaluate_condition(name: str, detector, config, scenes: int, seed: int, bar)
         totals["detections"] += len(dets)
         totals["stems_detected"] += stems_detected(scene, dets)
         bar.update()
-
-    def share(x: int, d: int) -> float:
-        return round(x / d, 4) if d else 0.0
 
     return {"condition": name, "scenes": scenes, **totals,
             "pick_success": share(totals["picked"], totals["stems"]),

@@ -50,6 +50,11 @@ WITHIN_3D_MM = 10.0
 DZ_MM = 2.5
 
 
+def share(count: int, of: int) -> float:
+    """``count / of`` to 4 places; 0.0 for an empty set (no stems, no targets: nothing succeeded)."""
+    return round(count / of, 4) if of else 0.0
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--count", type=int, default=500, help="labelled stems to evaluate (default 500)")
     parser.add_argument("--seed", type=int, default=1000, help="seed of the first scene (default 1000)")
@@ -218,9 +223,6 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
     bar.close()
     dz_a = np.asarray(dz)
     t_a = np.asarray(times, dtype=np.float64)
-
-    def share(x: int, d: int) -> float:
-        return round(x / d, 4) if d else 0.0
 
     return {
         "n_stems": n,
