@@ -20,8 +20,13 @@ def _lines(out: str) -> list[dict]:
     return [json.loads(line) for line in out.strip().splitlines() if line.startswith("{")]
 
 
-def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(capsys):
-    assert main(["run", "--demo", "--frames", "6"]) == 0
+def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(tmp_path, capsys):
+    # Paced below what the loop manages on a loaded machine, so that it takes every
+    # frame: the capture thread keeps only the latest, and a loop that skips frames sees
+    # too few of a scene for a track to confirm (the shipped model finds one stem there).
+    cfg = tmp_path / "paced.yaml"
+    cfg.write_text("camera: {fps: 2}\n")
+    assert main(["run", "--demo", "--frames", "6", "--config", str(cfg)]) == 0
     lines = _lines(capsys.readouterr().out)
     frames = [x for x in lines if "seq" in x]
     received = [x["controller_received"] for x in lines if "controller_received" in x]
