@@ -45,8 +45,14 @@ class RollingStats:
         return float(np.percentile(np.fromiter(values, float), q)) if values else float("nan")
 
     def latest_latency_ms(self) -> float:
+        """The last frame's latency for the controller's status, never below 0 (0 before any frame).
+
+        A recording played without real time keeps its recorded intervals
+        (:mod:`edge.camera.playback`), so a frame can be stamped ahead of the host's
+        clock; the wire's status carries no negative latency.
+        """
         values = self._ms["latency"]
-        return values[-1] if values else 0.0
+        return max(0.0, values[-1]) if values else 0.0
 
     def summary(self) -> dict:
         """fps, latency p50/p99 and each stage's p50/p99, in ms, rounded for logs and JSON."""

@@ -21,11 +21,13 @@ def _lines(out: str) -> list[dict]:
 
 
 def test_demo_runs_the_shipped_model_and_the_controller_gets_what_was_published(tmp_path, capsys):
-    # Paced below what the loop manages on a loaded machine, so that it takes every
-    # frame: the capture thread keeps only the latest, and a loop that skips frames sees
-    # too few of a scene for a track to confirm (the shipped model finds one stem there).
+    # On a loaded machine the loop falls behind the camera: the capture thread keeps only
+    # the latest frame, so the loop sees fewer frames of each scene, further apart, and
+    # a track unseen for tracking.max_age_s is dropped before it confirms (the shipped
+    # model finds one stem in these scenes). Pacing the camera at 5 fps and a longer age
+    # keep the test on what it checks: what was published reaches the controller.
     cfg = tmp_path / "paced.yaml"
-    cfg.write_text("camera: {fps: 2}\n")
+    cfg.write_text("camera: {fps: 5}\ntracking: {max_age_s: 5.0}\n")
     assert main(["run", "--demo", "--frames", "6", "--config", str(cfg)]) == 0
     lines = _lines(capsys.readouterr().out)
     frames = [x for x in lines if "seq" in x]

@@ -92,3 +92,16 @@ def test_closing_a_lossless_slot_releases_a_waiting_writer():
     slot.close()
     t.join(2)
     assert not t.is_alive()
+
+
+def test_a_frame_stamped_ahead_of_the_clock_reports_no_negative_latency_to_the_controller():
+    """A recording played without real time keeps its recorded intervals, so a frame's capture time
+    can run ahead of the host's clock; the status the wire carries must still encode."""
+    from firmware_link.messages import State
+    from firmware_link.targets import status_values
+
+    st = RollingStats(window=10)
+    st.add({}, 12.0)
+    st.add({}, -94.6)
+    assert st.latest_latency_ms() == 0.0
+    status_values(State.PAUSED, 0, 18.2, st.latest_latency_ms())   # raised TargetValueError before
