@@ -45,7 +45,7 @@ from edge.operator.inputs import StillInput, still_frame
 from edge.types import Detections, Frame, Intrinsics, PickResult, PickStatus
 from tomato_edge_tools._eval_data import load_data_yaml, read_labels, xywhn_to_xyxy
 from tomato_edge_tools._eval_metrics import DetectionStats, box_iou, match_predictions
-from tomato_edge_tools.eval_picking import DZ_MM, ON_MASK_PX, WITHIN_3D_MM, _mask_distance_px
+from tomato_edge_tools.eval_picking import DZ_MM, ON_MASK_PX, WITHIN_3D_MM, mask_distance_px
 
 logger = logging.getLogger(__name__)
 
@@ -180,7 +180,7 @@ def stem_outcome(truth: TruthStem, res: PickResult | None) -> StemOutcome:
         return StemOutcome("ok", "picked (no 3-D truth)")
     err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
     dist = float(np.linalg.norm(err))
-    on_mask = truth.mask is None or _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
+    on_mask = truth.mask is None or mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
     kind = "ok" if on_mask and dist <= WITHIN_3D_MM else "off"
     note = f"{dist:.1f} mm off in 3-D, dz {err[2]:+.1f} mm" + ("" if on_mask else ", point off the stem")
     return StemOutcome(kind, note, float(err[2]))

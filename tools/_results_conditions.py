@@ -34,15 +34,20 @@ def _model_label(sha: str, training_data: str) -> str:
     return f"{sha} ({trained_on_profile(training_data)} scenes)"
 
 
+def _picking_model(models: dict | None) -> tuple[str, str]:
+    """(label, training profile) of the learned picking model an eval ran with (``models``: its provenance)."""
+    model = next(iter((models or {}).values()), None)
+    if model is None:
+        return "no learned model", "default"
+    return _model_label(model["sha256"], model["training_data"]), trained_on_profile(model["training_data"])
+
+
 def picking_columns(results: list[dict]) -> dict[tuple[str, str], dict[str, dict]]:
     """{(segmenter and variant, model label): {condition: row}} over every per-condition eval picking result."""
     columns: dict[tuple[str, str], dict[str, dict]] = {}
     for result in results:
         for row in result.get("conditions", []):
-            models = row.get("models") or {}
-            model = next(iter(models.values()), None)
-            label = _model_label(model["sha256"], model["training_data"]) if model else "no learned model"
-            profile = trained_on_profile(model["training_data"]) if model else "default"
+            label, profile = _picking_model(row.get("models"))
             variant = row["segmenter"] if row.get("variant", "config") == "config" else \
                 f"{row['segmenter']} ({row['variant']})"
             columns.setdefault((variant, label), {})[row["condition"]] = {**row, "_profile": profile}
@@ -125,8 +130,7 @@ def end_to_end_table(results: list[dict]) -> list[str]:
     columns: dict[str, dict[str, dict]] = {}
     for result in results:
         det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""))
-        model = next(iter((result.get("models") or {}).values()), None)
-        pick = _model_label(model["sha256"], model["training_data"]) if model else "no learned model"
+        pick, _ = _picking_model(result.get("models"))
         label = f"detector {det}, {result['segmenter']} {pick}"
         profile = trained_on_profile(result.get("trained_on", ""))
         for row in result["conditions"]:

@@ -31,9 +31,9 @@ from tomato_edge_tools._condition_args import add_condition_arguments, requested
 from tomato_edge_tools.eval_picking import (
     ON_MASK_PX,
     WITHIN_3D_MM,
-    _mask_distance_px,
     build_config,
     learned_provenance,
+    mask_distance_px,
     share,
 )
 
@@ -65,7 +65,7 @@ def score_scene(scene, results) -> dict[str, int]:
         sent += 1
         for i, truth in enumerate(stems):
             err = float(np.linalg.norm(np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)))
-            if not picked[i] and _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX and err <= WITHIN_3D_MM:
+            if not picked[i] and mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX and err <= WITHIN_3D_MM:
                 picked[i] = True
                 good += 1
                 break
@@ -99,7 +99,6 @@ def evaluate_condition(name: str, detector, config, scenes: int, seed: int, bar)
         totals["detections"] += len(dets)
         totals["stems_detected"] += stems_detected(scene, dets)
         bar.update()
-
     return {"condition": name, "scenes": scenes, **totals,
             "pick_success": share(totals["picked"], totals["stems"]),
             "target_precision": share(totals["good_targets"], totals["targets"]),
@@ -110,9 +109,9 @@ def main(args) -> int:
     from tqdm import tqdm
 
     from edge.detect import build_detector
+
     if args.scenes < 1:
-        print("tomato-edge eval end-to-end: --scenes must be >= 1", file=sys.stderr)
-        return 64
+        raise SystemExit("--scenes must be >= 1")
     names = requested_conditions(args)
     config = build_config(args)
     detector = build_detector(config.detector)

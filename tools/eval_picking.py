@@ -126,7 +126,8 @@ def iter_stems(count: int, seed: int, options, *, max_scenes: int | None = None)
             yield scene, stems
 
 
-def _mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
+def mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
+    """Pixels from (u, v) to the nearest pixel of ``mask``; inf for an empty mask (the on-mask test)."""
     rows, cols = np.nonzero(mask)
     if rows.size == 0:
         return float("inf")
@@ -209,7 +210,7 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
                     per_stem.write(json.dumps(_stem_record(scene, index, truth, res, None, None)) + "\n")
                 continue
             rules[res.rule] += 1
-            near_px = _mask_distance_px(truth.mask, *res.uv_px)
+            near_px = mask_distance_px(truth.mask, *res.uv_px)
             near = near_px <= ON_MASK_PX
             err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
             if per_stem is not None:

@@ -47,7 +47,7 @@ from tomato_edge_tools.eval_picking import (
     DZ_MM,
     ON_MASK_PX,
     WITHIN_3D_MM,
-    _mask_distance_px,
+    mask_distance_px,
     scene_options,
 )
 
@@ -103,7 +103,7 @@ def apply(T: np.ndarray, xyz) -> np.ndarray:
 def score(truth, uv, xyz_cam) -> tuple[bool, bool, float]:
     """(on mask, within 10 mm, |dz|) of one point against its stem, as ``eval picking`` scores it."""
     err = np.asarray(xyz_cam, dtype=np.float64) - np.asarray(truth.pick_xyz_cam_mm)
-    near = _mask_distance_px(truth.mask, float(uv[0]), float(uv[1])) <= ON_MASK_PX
+    near = mask_distance_px(truth.mask, float(uv[0]), float(uv[1])) <= ON_MASK_PX
     return near, float(np.linalg.norm(err)) <= WITHIN_3D_MM, abs(float(err[2]))
 
 

@@ -179,9 +179,7 @@ def render(by_kind: dict[str, list[dict]]) -> str:
         lines += eval_table(by_kind["eval_picking"])
     if by_kind.get("bench_picking"):
         lines += bench_table(by_kind["bench_picking"])
-    lines += picking_table(by_kind.get("eval_picking", []))
-    lines += detection_table(by_kind.get("model_eval_conditions", []))
-    lines += end_to_end_table(by_kind.get("eval_end_to_end", []))
+    lines += condition_tables(by_kind)
     if by_kind.get("bench_synth"):
         lines += synth_table(by_kind["bench_synth"])
     return "\n".join(lines).rstrip() + "\n"
@@ -195,10 +193,15 @@ DEFAULT_INPUTS = [Path("results"), Path("results/conditions")]
 EMBED_PAGES = (Path("README.md"), Path("models/README.md"))
 
 
+def condition_tables(by_kind: dict[str, list[dict]]) -> list[str]:
+    """The per-condition tables' lines: picking, detection, end to end."""
+    return (picking_table(by_kind.get("eval_picking", [])) + detection_table(by_kind.get("model_eval_conditions", []))
+            + end_to_end_table(by_kind.get("eval_end_to_end", [])))
+
+
 def condition_section(by_kind: dict[str, list[dict]]) -> str:
     """The per-condition tables alone, a level below the page's own headings."""
-    lines = (picking_table(by_kind.get("eval_picking", [])) + detection_table(by_kind.get("model_eval_conditions", []))
-             + end_to_end_table(by_kind.get("eval_end_to_end", [])))
+    lines = condition_tables(by_kind)
     return "\n".join("#" + line if line.startswith("## ") else line for line in lines).rstrip() + "\n"
 
 

@@ -99,8 +99,8 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
     from tomato_edge_tools.eval_picking import (
         ON_MASK_PX,
         WITHIN_3D_MM,
-        _mask_distance_px,
         iter_stems,
+        mask_distance_px,
     )
 
     picking, geo = config.picking, config.geometry
@@ -150,7 +150,7 @@ def collect(count: int, seed: int, config, candidates: int, *, progress: bool = 
                 res = pick_one(scene.frame, truth.box_xyxy_px, 1.0, picking, geo, T, segmenter=cand)
                 if res.uv_px is None:
                     continue
-                on_stem[j] = _mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
+                on_stem[j] = mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX
                 if on_stem[j] and res.status is PickStatus.OK:
                     err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
                     success[j] = float(np.linalg.norm(err)) <= WITHIN_3D_MM

@@ -219,7 +219,7 @@ def predict(net, patches: np.ndarray, batch: int = 256) -> np.ndarray:
 def validation_metrics(prob: np.ndarray, val: dict, threshold: float) -> dict[str, float]:
     """The card's figures (see the module notes) from the validation maps ``prob`` (n, P, P)."""
     from edge.picking.stem_map import centre_pixel, map_to_box, mask_from_map
-    from tomato_edge_tools.eval_picking import ON_MASK_PX, _mask_distance_px
+    from tomato_edge_tools.eval_picking import ON_MASK_PX, mask_distance_px
 
     ious, on_stem = [], []
     for p, truth, row in zip(prob, val["box_masks"], val["centre_rows"], strict=True):
@@ -231,7 +231,7 @@ def validation_metrics(prob: np.ndarray, val: dict, threshold: float) -> dict[st
             union = (mask | truth).sum()
             ious.append(float((mask & truth).sum() / union) if union else 0.0)
         v, u = centre_pixel(prob_box, row)
-        on_stem.append(_mask_distance_px(truth, u, v) <= ON_MASK_PX)
+        on_stem.append(mask_distance_px(truth, u, v) <= ON_MASK_PX)
     return {"val_iou_median": round(float(np.median(ious)), 4) if ious else 0.0,
             "val_centre_on_stem": round(float(np.mean(on_stem)), 4) if on_stem else 0.0,
             "val_stems": len(ious)}

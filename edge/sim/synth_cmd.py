@@ -13,6 +13,7 @@ from tqdm import tqdm
 
 from edge.sim.conditions import mix, mix_member
 from edge.sim.dataset import prepare, scene_seed, write_scene
+from edge.sim.scene import SceneOptions
 
 logger = logging.getLogger(__name__)
 
@@ -30,13 +31,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "(default+training) take turns in blocks of ten scenes, each split holding each alike")
 
 
-def _options(condition_name: str, index: int):
-    profiles = mix(condition_name)
+def _options(profiles: list[SceneOptions], index: int) -> SceneOptions:
     return profiles[mix_member(index, len(profiles))]
 
 
-def _one(out: Path, seed: int, condition_name: str, index: int) -> int:
-    return write_scene(out, index, seed, _options(condition_name, index))
+def _one(out: Path, seed: int, profiles: list[SceneOptions], index: int) -> int:
+    return write_scene(out, index, seed, _options(profiles, index))
 
 
 def main(args: argparse.Namespace) -> int:
@@ -45,11 +45,11 @@ def main(args: argparse.Namespace) -> int:
     if args.workers < 1:
         raise SystemExit("tomato-edge synth: --workers must be at least 1")
     try:
-        mix(args.condition)
+        profiles = mix(args.condition)
     except ValueError as e:
         raise SystemExit(f"tomato-edge synth: --condition: {e}") from None
     out = prepare(args.out, made_by={"condition": args.condition, "seed": args.seed, "count": args.count})
-    work = partial(_one, out, args.seed, args.condition)
+    work = partial(_one, out, args.seed, profiles)
     labelled = 0
     with tqdm(total=args.count, desc="synth", unit="scene") as bar:
         if args.workers == 1:
@@ -71,7 +71,7 @@ def main(args: argparse.Namespace) -> int:
         pdir = out / "preview"
         pdir.mkdir(exist_ok=True)
         for i in range(min(args.preview, args.count)):
-            scene = render_scene(scene_seed(args.seed, i), _options(args.condition, i))
+            scene = render_scene(scene_seed(args.seed, i), _options(profiles, i))
             cv2.imwrite(str(pdir / f"scene_{i:06d}.png"), draw_truth(scene))
     print(f"wrote {args.count} scenes with {labelled} labelled stems to {out} (data.yaml inside)")
     return 0
