@@ -42,8 +42,10 @@ def correlated_noise(z: np.ndarray, sigma_scale: float, rng: np.random.Generator
     # Bilinear upsampling of unit normals lowers their RMS to about 0.6; undo it.
     field = cv2.resize(rng.standard_normal((gh, gw)).astype(np.float32), (w, h),
                        interpolation=cv2.INTER_LINEAR) * np.float32(1.6 * sigma_scale)
-    valid = z > 0
-    z += np.where(valid, field * z * z, np.float32(0.0))
+    # Invalid pixels (0) stay 0: their error term is field * 0 * 0.
+    field *= z
+    field *= z
+    z += field
 
 
 def stereo_occlusion(z: np.ndarray, true_mm: np.ndarray, focal_px: float, baseline_mm: float) -> None:
@@ -88,7 +90,7 @@ def edge_fattening(z: np.ndarray, rng: np.random.Generator, *, width_px: int = 2
     where = cv2.resize(rng.random((max(h // 16, 2), max(w // 16, 2))).astype(np.float32), (w, h),
                        interpolation=cv2.INTER_LINEAR) < 0.7
     take = (z > 0) & (near < 1e8) & (z - near > edge_mm) & where
-    z[take] = near[take]
+    np.copyto(z, near, where=take)
 
 
 def patch_field(rng: np.random.Generator, shape: tuple[int, int], scale_px: float = 12.0) -> np.ndarray:

@@ -86,12 +86,20 @@ def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStruc
         unit = bank_crop(rng, h, w, 1).astype(np.float32)
         unit -= 128.0
         unit *= np.float32(model.subpixel_px / (model.focal_px * model.baseline_mm) / 16.0)
-        z += unit * z * z
-    z[(z < model.min_z_mm) | (z > model.max_z_mm)] = 0.0
+        unit *= z
+        unit *= z
+        z += unit
+    _out_of_range(z, model)
     if _has_extras(model):
         _extras(z, true_mm, ids, thin, model, rng if extra_rng is None else extra_rng)
-        z[(z < model.min_z_mm) | (z > model.max_z_mm)] = 0.0
-    return np.clip(np.round(z), 0, 65535).astype(np.uint16)
+        _out_of_range(z, model)
+    np.round(z, out=z)
+    return np.clip(z, 0, 65535, out=z).astype(np.uint16)
+
+
+def _out_of_range(z: np.ndarray, model: DepthModel) -> None:
+    """Zero, in place, what lies nearer than min-Z or beyond the range."""
+    np.copyto(z, np.float32(0.0), where=(z < model.min_z_mm) | (z > model.max_z_mm))
 
 
 def _has_extras(model: DepthModel) -> bool:

@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 import cv2
 import numpy as np
 
-from edge.sim.photometry import Lighting
+from edge.sim.photometry import Lighting, smooth_upsample
 
 #: White-balance gains (B, G, R) of grow lights the camera's auto white balance
 #: only half corrects: high-pressure sodium is orange, red-blue LED magenta.
@@ -78,7 +78,6 @@ def relight(light: Lighting, rng: np.random.Generator, *, light_kind: str | None
 def camera_effects(bgr: np.ndarray, depth_true_mm: np.ndarray, fx: Effects, rng: np.random.Generator) -> np.ndarray:
     """Apply ``fx`` to a lit uint8 BGR image; returns a new image."""
     out = bgr
-    h, w = out.shape[:2]
     if fx.hard_shadows:
         out = _hard_shadows(out, rng)
     if fx.glare > 0:
@@ -87,36 +86,54 @@ def camera_effects(bgr: np.ndarray, depth_true_mm: np.ndarray, fx: Effects, rng:
         r = int(np.ceil(fx.defocus_px))
         k = np.zeros((2 * r + 1, 2 * r + 1), np.float32)
         cv2.circle(k, (r, r), r, 1.0, -1)
-        out = cv2.filter2D(out, -1, k / k.sum())
+        out = _filter_u8(out, k / k.sum())
     if fx.motion_px > 0:
         out = _motion_blur(out, fx.motion_px, float(rng.uniform(0, np.pi)))
     if fx.chroma_sigma > 0:
-        ycc = cv2.cvtColor(out, cv2.COLOR_BGR2YCrCb)
-        small = rng.standard_normal((h // 4, w // 4, 3)).astype(np.float32) * np.float32(fx.chroma_sigma)
-        small[..., 0] = 0.0   # luma keeps its own noise; only the colour wanders
-        noise = cv2.resize(small, (w, h), interpolation=cv2.INTER_LINEAR)
-        out = cv2.cvtColor(cv2.add(ycc, noise, dtype=cv2.CV_8U), cv2.COLOR_YCrCb2BGR)
+        out = _chroma_noise(out, fx.chroma_sigma, rng)
     return out
 
 
-def _hard_shadows(bgr: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    """Sharp-edged patches of sun and shade: the canopy's shadows in direct sun."""
+def _chroma_noise(bgr: np.ndarray, sigma: float, rng: np.random.Generator) -> np.ndarray:
+    """Low-frequency noise in the colour (Cr, Cb) only, luma untouched, added in BGR.
+
+    Drawn on a grid of a quarter of the image's side and upsampled, as YCrCb noise
+    whose BGR effect is the inverse of OpenCV's YCrCb transform (B = 1.773 Cb,
+    R = 1.403 Cr, G = -0.714 Cr - 0.344 Cb), so the image is never converted.
+    """
     h, w = bgr.shape[:2]
-    field = cv2.resize(rng.random((12, 20)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
-    shade = np.where(field < rng.uniform(0.35, 0.6), np.float32(0.45), np.float32(1.25))
+    ycc = rng.standard_normal((h // 4, w // 4, 3)).astype(np.float32) * np.float32(sigma)
+    cr, cb = ycc[..., 1], ycc[..., 2]   # the luma draw is not used: luma keeps its own noise
+    delta = np.stack([1.773 * cb, -0.714 * cr - 0.344 * cb, 1.403 * cr], axis=-1).astype(np.float32)
+    delta = cv2.resize(delta, (w, h), interpolation=cv2.INTER_LINEAR)
+    return cv2.add(bgr, delta, dtype=cv2.CV_8U)
+
+
+def _hard_shadows(bgr: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Sharp-edged patches of sun and shade: the canopy's shadows in direct sun.
+
+    The gain (0.45 in shade, 1.25 in sun, blurred over 1.5 px at the edges) is held
+    in hundredths in uint8, so every full-size step runs in uint8.
+    """
+    h, w = bgr.shape[:2]
+    field = smooth_upsample(rng.random((12, 20)).astype(np.float32), (w, h))
+    shade = np.where(field < rng.uniform(0.35, 0.6), np.uint8(45), np.uint8(125))
     shade = cv2.GaussianBlur(shade, (0, 0), 1.5)
-    return cv2.multiply(bgr, cv2.merge([shade, shade, shade]), dtype=cv2.CV_8U)
+    return cv2.multiply(bgr, cv2.cvtColor(shade, cv2.COLOR_GRAY2BGR), scale=0.01)
 
 
 def _glare(bgr: np.ndarray, depth_true_mm: np.ndarray, veil: float) -> np.ndarray:
-    """Veiling glare and bloom around the bright sky, as when the camera faces the sun."""
+    """Veiling glare and bloom around the bright sky, as when the camera faces the sun.
+
+    The bloom is smooth, so it is made at an eighth of the image's side, rounded to
+    grey levels there and upsampled in uint8.
+    """
     h, w = bgr.shape[:2]
     small = cv2.resize(bgr, (w // 8, h // 8), interpolation=cv2.INTER_AREA).astype(np.float32)
     bright = np.clip(small - 180.0, 0.0, None)
-    bloom = cv2.GaussianBlur(bright, (0, 0), 6.0) * 1.5
-    bloom = cv2.resize(bloom, (w, h), interpolation=cv2.INTER_LINEAR)
-    bloom += np.float32(veil)
-    return cv2.add(bgr, cv2.merge([bloom[..., 0], bloom[..., 1], bloom[..., 2]]), dtype=cv2.CV_8U)
+    bloom = cv2.GaussianBlur(bright, (0, 0), 6.0) * 1.5 + np.float32(veil)
+    bloom = cv2.resize(cv2.convertScaleAbs(bloom), (w, h), interpolation=cv2.INTER_LINEAR)
+    return cv2.add(bgr, bloom)
 
 
 def _motion_blur(bgr: np.ndarray, length_px: float, angle_rad: float) -> np.ndarray:
@@ -125,4 +142,14 @@ def _motion_blur(bgr: np.ndarray, length_px: float, angle_rad: float) -> np.ndar
     c = n // 2
     dx, dy = np.cos(angle_rad) * c, np.sin(angle_rad) * c
     cv2.line(k, (int(round(c - dx)), int(round(c - dy))), (int(round(c + dx)), int(round(c + dy))), 1.0, 1)
-    return cv2.filter2D(bgr, -1, k / k.sum())
+    return _filter_u8(bgr, k / k.sum())
+
+
+def _filter_u8(bgr: np.ndarray, kernel: np.ndarray) -> np.ndarray:
+    """``cv2.filter2D`` of a uint8 image through float32, about twice as fast as in uint8.
+
+    OpenCV's uint8 path for kernels of 5x5 and more is slower than converting,
+    filtering in float32 (vectorised) and converting back; results agree to one
+    grey level (rounding).
+    """
+    return cv2.convertScaleAbs(cv2.filter2D(bgr.astype(np.float32), -1, kernel))

@@ -61,21 +61,45 @@ def bank_crop(rng: np.random.Generator, h: int, w: int, channels: int) -> np.nda
     return bank[r:r + h, c:c + w]
 
 
+def smooth_upsample(small: np.ndarray, size_wh: tuple[int, int]) -> np.ndarray:
+    """A small random field upsampled smoothly to ``size_wh``: bicubic to a quarter, then bilinear.
+
+    OpenCV's bicubic resize from a grid of a few cells to a full frame costs several
+    times the bilinear; past a quarter of the frame's side bilinear is as smooth to
+    the eye. The default scenes' own lighting field keeps its one bicubic step.
+    """
+    w, h = size_wh
+    quarter = cv2.resize(small, (max(w // 4, 1), max(h // 4, 1)), interpolation=cv2.INTER_CUBIC)
+    return cv2.resize(quarter, (w, h), interpolation=cv2.INTER_LINEAR)
+
+
 def apply_lighting(bgr: np.ndarray, depth_true_mm: np.ndarray, light: Lighting,
-                   rng: np.random.Generator) -> np.ndarray:
+                   rng: np.random.Generator, *, fast: bool = False) -> np.ndarray:
+    """``bgr`` as the colour sensor records it under ``light``; a new uint8 image.
+
+    ``fast`` (the randomised scenes) upsamples the illumination field with
+    :func:`smooth_upsample` and applies the gain in 64ths in uint8; the default,
+    every scene with randomisation off, keeps the float steps whose bytes are pinned.
+    Both draw the same numbers from ``rng``.
+    """
     h, w = bgr.shape[:2]
     # Low-frequency illumination field: sun gives contrasty patches of light and
     # shade through the canopy, cloud a flat, dimmer light.
     small = rng.random((9, 16)).astype(np.float32)
     small = (0.65 + 0.7 * small) if light.sunny else (0.85 + 0.2 * small)
-    field = cv2.resize(small, (w, h), interpolation=cv2.INTER_CUBIC)
+    field = smooth_upsample(small, (w, h)) if fast else cv2.resize(small, (w, h), interpolation=cv2.INTER_CUBIC)
     if light.backlight:
         # Against the light, the plants are in their own shadow and the glass glows.
         near = (depth_true_mm > 0) & (depth_true_mm < 1500)
         field = np.where(near, field * np.float32(0.55), np.float32(1.6))
     gain = np.asarray(light.wb_gain_bgr, np.float32) * light.exposure
-    field3 = cv2.merge([field * gain[0], field * gain[1], field * gain[2]])
-    out = cv2.multiply(bgr, field3, dtype=cv2.CV_8U)
+    if fast:
+        # Gains past 255/64 (about 4) saturate, far beyond any light drawn here.
+        field3 = cv2.merge([cv2.convertScaleAbs(field, alpha=64.0 * float(g)) for g in gain])
+        out = cv2.multiply(bgr, field3, scale=1.0 / 64.0)
+    else:
+        field3 = cv2.merge([field * gain[0], field * gain[1], field * gain[2]])
+        out = cv2.multiply(bgr, field3, dtype=cv2.CV_8U)
     if light.blur_sigma_px > 0:
         cv2.GaussianBlur(out, (0, 0), light.blur_sigma_px, dst=out)
     if light.noise_sigma > 0:

@@ -16,7 +16,7 @@ VINE_BGR = np.array([62.0, 128.0, 88.0])   # a mid green of stems and vines
 
 
 def jitter_colour(rng: np.random.Generator, base: np.ndarray, spread: float) -> tuple[float, float, float]:
-    return tuple(float(c) for c in np.clip(base * rng.uniform(1 - spread, 1 + spread, 3), 0, 255))
+    return tuple(min(max(float(c), 0.0), 255.0) for c in base * rng.uniform(1 - spread, 1 + spread, 3))
 
 
 def bezier(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, n: int) -> np.ndarray:

@@ -16,7 +16,7 @@ import cv2
 import numpy as np
 
 from edge.sim import plants
-from edge.sim.photometry import bank_crop
+from edge.sim.photometry import bank_crop, smooth_upsample
 from edge.sim.render import Canvas
 
 #: Stem colours (BGR) from fresh green through yellow-green to an old, brown peduncle.
@@ -129,14 +129,16 @@ def recolour_background(cv: Canvas, family: str, rng: np.random.Generator) -> No
     if family == "film":
         level = rng.uniform(215, 250)
         cv.bgr[gaps] = np.uint8(level)
-        rows = np.linspace(0.75, 1.05, h, dtype=np.float32)[:, None, None]
-        cv.bgr[:] = np.clip(cv.bgr.astype(np.float32) * 0.6 + 0.4 * level * rows, 0, 255).astype(np.uint8)
+        # 0.6 of the scene and 0.4 of a pale wash that brightens towards the floor.
+        rows = np.clip(level * np.linspace(0.75, 1.05, h), 0, 255).astype(np.uint8)
+        wash = np.ascontiguousarray(np.broadcast_to(rows[:, None, None], cv.bgr.shape))
+        cv2.addWeighted(cv.bgr, 0.6, wash, 0.4, 0.0, dst=cv.bgr)
     elif family == "dense":
-        tone = cv2.resize(rng.random((18, 32)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+        tone = smooth_upsample(rng.random((18, 32)).astype(np.float32), (w, h))
         leaf = np.array([30, 75, 40], np.float32) * rng.uniform(0.6, 1.1)
         cv.bgr[gaps] = np.clip((0.5 + tone[gaps])[:, None] * leaf, 0, 255).astype(np.uint8)
     else:
-        cv.bgr[:] = (cv.bgr.astype(np.float32) * rng.uniform(0.08, 0.25)).astype(np.uint8)
+        cv2.convertScaleAbs(cv.bgr, dst=cv.bgr, alpha=float(rng.uniform(0.08, 0.25)))
 
 
 def texture(cv: Canvas, kind_of_id: list[str], rng: np.random.Generator) -> None:
@@ -150,10 +152,12 @@ def texture(cv: Canvas, kind_of_id: list[str], rng: np.random.Generator) -> None
     lut_m = np.array([TEXTURE.get(k, (0.0, 0.0))[0] for k in kind_of_id], np.float32)
     lut_g = np.array([TEXTURE.get(k, (0.0, 0.0))[1] for k in kind_of_id], np.float32)
     ids = cv.ids
-    mottle = cv2.resize(rng.random((45, 80)).astype(np.float32), (w, h), interpolation=cv2.INTER_CUBIC)
+    mottle = smooth_upsample(rng.random((45, 80)).astype(np.float32), (w, h))
     grain = bank_crop(rng, h, w, 1).astype(np.float32)
     # factor = 1 + 2 m (mottle - 0.5) + g (grain - 128) / 32, with m and g by each pixel's kind.
     factor = cv2.multiply(np.take(2.0 * lut_m, ids), mottle - np.float32(0.5))
     factor += cv2.multiply(np.take(lut_g / 32.0, ids), grain - np.float32(128.0))
     factor += np.float32(1.0)
-    cv.bgr[:] = cv2.multiply(cv.bgr, cv2.merge([factor, factor, factor]), dtype=cv2.CV_8U)
+    # The gain in 64ths, in uint8 (it stays well inside 0..4), so the full-colour step runs in uint8.
+    gain = cv2.cvtColor(cv2.convertScaleAbs(factor, alpha=64.0), cv2.COLOR_GRAY2BGR)
+    cv2.multiply(cv.bgr, gain, dst=cv.bgr, scale=1.0 / 64.0)

@@ -10,12 +10,13 @@ integer rounding would quantise their width.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
-from edge.sim.camera_model import project_points
+from edge.sim.camera_model import project_point, project_points
 from edge.types import Intrinsics
 
 _SHIFT = 4
@@ -51,20 +52,20 @@ def draw_tube(cv: Canvas, axis_mm: np.ndarray, radius_mm: float, bgr: tuple[floa
     uv = project_points(axis_mm, cv.intr)
     if not np.all(np.isfinite(uv)):
         return
-    z = axis_mm[:, 2]
-    fx = cv.intr.fx_px
-    pts = _fixed(uv)
+    # Plain Python numbers: a tube is a few segments and NumPy scalars cost more than the lines.
+    z = axis_mm[:, 2].tolist()
+    zm = [0.5 * (z[i] + z[i + 1]) for i in range(len(z) - 1)]
+    pts = [tuple(p) for p in _fixed(uv).tolist()]
     base = np.asarray(bgr, dtype=np.float64)
     for frac, dfrac, shade in zip(_RING_FRAC, _RING_DEPTH, _RING_SHADE, strict=True):
-        colour = tuple(float(c) for c in np.clip(base * shade, 0, 255))
-        for i in range(len(pts) - 1):
-            zm = 0.5 * (z[i] + z[i + 1])
-            thick = max(1, int(round(2.0 * radius_mm * frac * fx / zm)))
+        colour = tuple(min(max(float(c), 0.0), 255.0) for c in base * shade)
+        for i, m in enumerate(zm):
+            thick = max(1, int(round(2.0 * radius_mm * frac * cv.intr.fx_px / m)))
             if frac < 1.0 and thick < 2:
                 break  # sub-pixel rings add nothing but cost
-            p, q = tuple(pts[i]), tuple(pts[i + 1])
+            p, q = pts[i], pts[i + 1]
             cv2.line(cv.bgr, p, q, colour, thick, cv2.LINE_8, _SHIFT)
-            cv2.line(cv.depth_mm, p, q, float(zm - radius_mm * dfrac), thick, cv2.LINE_8, _SHIFT)
+            cv2.line(cv.depth_mm, p, q, float(m - radius_mm * dfrac), thick, cv2.LINE_8, _SHIFT)
             cv2.line(cv.ids, p, q, int(obj_id), thick, cv2.LINE_8, _SHIFT)
 
 
@@ -86,26 +87,26 @@ def draw_sphere(cv: Canvas, centre_mm: np.ndarray, radius_mm: float, bgr: tuple[
                 obj_id: int, light_dir: np.ndarray) -> None:
     """A shaded sphere with a specular highlight; true per-pixel depth."""
     c = np.asarray(centre_mm, dtype=np.float64)
-    uv = project_points(c[None], cv.intr)[0]
-    if not np.all(np.isfinite(uv)):
+    u, v = project_point(float(c[0]), float(c[1]), float(c[2]), cv.intr)
+    if not (math.isfinite(u) and math.isfinite(v)):
         return
     rpx = radius_mm * cv.intr.fx_px / c[2]
     h, w = cv.depth_mm.shape
-    x0, x1 = int(np.floor(uv[0] - rpx)), int(np.ceil(uv[0] + rpx)) + 1
-    y0, y1 = int(np.floor(uv[1] - rpx)), int(np.ceil(uv[1] + rpx)) + 1
+    x0, x1 = math.floor(u - rpx), math.ceil(u + rpx) + 1
+    y0, y1 = math.floor(v - rpx), math.ceil(v + rpx) + 1
     cx0, cx1, cy0, cy1 = max(x0, 0), min(x1, w), max(y0, 0), min(y1, h)
     if cx0 >= cx1 or cy0 >= cy1:
         return
-    yy, xx = np.mgrid[cy0:cy1, cx0:cx1].astype(np.float32)
-    nx = (xx - uv[0]) / rpx
-    ny = (yy - uv[1]) / rpx
+    # Pixel offsets from the centre in radii, as a row and a column broadcast over the box.
+    nx = (np.arange(cx0, cx1, dtype=np.float32)[None, :] - np.float64(u)) / rpx
+    ny = (np.arange(cy0, cy1, dtype=np.float32)[:, None] - np.float64(v)) / rpx
     d2 = nx * nx + ny * ny
     inside = d2 <= 1.0
-    nz = np.sqrt(np.clip(1.0 - d2, 0.0, 1.0))
-    lam = np.clip(-(nx * light_dir[0] + ny * light_dir[1]) + nz * light_dir[2], 0.0, 1.0)
-    spec = np.clip(lam, 0, 1) ** 24 * 110.0
+    nz = np.sqrt(np.minimum(np.maximum(1.0 - d2, 0.0), 1.0))
+    lam = np.minimum(np.maximum(-(nx * light_dir[0] + ny * light_dir[1]) + nz * light_dir[2], 0.0), 1.0)
+    spec = lam ** 24 * 110.0
     shade = 0.35 + 0.65 * lam
-    col = np.clip(np.asarray(bgr, np.float32)[None, None, :] * shade[..., None] + spec[..., None], 0, 255)
+    col = np.minimum(np.maximum(np.asarray(bgr, np.float32)[None, None, :] * shade[..., None] + spec[..., None], 0), 255)
     sl = (slice(cy0, cy1), slice(cx0, cx1))
     cv.bgr[sl][inside] = col[inside].astype(np.uint8)
     cv.depth_mm[sl][inside] = (c[2] - radius_mm * nz[inside]).astype(np.float32)

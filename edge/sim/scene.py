@@ -384,7 +384,7 @@ def _photometry(bgr_raw: np.ndarray, depth_true: np.ndarray, light: Lighting, op
         light, fx = relight(light, rr, light_kind=opts.light, cast=opts.colour_cast,
                             exposure_range=opts.exposure_range, optics=opts.optics)
         quiet = replace(light, noise_sigma=0.0, jpeg_quality=100)
-        lit = camera_effects(apply_lighting(bgr_raw, depth_true, quiet, rng), depth_true, fx, rr)
+        lit = camera_effects(apply_lighting(bgr_raw, depth_true, quiet, rng, fast=True), depth_true, fx, rr)
         bgr = _sensor_noise(lit, light, noise_rng)
     elif noise_seed is None:
         bgr = apply_lighting(bgr_raw, depth_true, light, rng)
