@@ -307,14 +307,29 @@ def condition_options(name: str, args):
                    flying_pixels=base.flying_pixels and not getattr(args, "no_flying", False))
 
 
+class _Tagged:
+    """A ``per_stem`` file whose every line also says which condition and variant it came from."""
+
+    def __init__(self, out, **tags) -> None:
+        self._out, self._tags = out, tags
+
+    def write(self, line: str) -> None:
+        self._out.write(json.dumps({**self._tags, **json.loads(line)}) + "\n")
+
+
 def evaluate_conditions(names: list[str], variants: list[tuple[str, object]], count: int, seed: int, args,
-                        *, progress: bool = False) -> list[dict]:
-    """One row per (variant, condition): the condition's stems scored with the variant's config."""
+                        *, progress: bool = False, per_stem=None) -> list[dict]:
+    """One row per (variant, condition): the condition's stems scored with the variant's config.
+
+    ``per_stem``, an open text file, gets every stem's line (:func:`_stem_record`) with
+    its ``condition`` and ``variant``.
+    """
     rows = []
     for label, config in variants:
         for name in names:
+            tagged = None if per_stem is None else _Tagged(per_stem, condition=name, variant=label)
             res = evaluate(count, seed, config, condition_options(name, args), progress=progress,
-                           box_jitter=args.box_jitter)
+                           box_jitter=args.box_jitter, per_stem=tagged)
             row = {"variant": label, "condition": name, "segmenter": _segmenter(config.picking),
                    "models": learned_provenance(config.picking)}
             row.update({k: res[k] for k in CONDITION_KEYS})
@@ -362,8 +377,12 @@ def _main_conditions(args) -> int:
         extra = argparse.Namespace(**{**vars(args), "set": list(args.set) + sets})
         variants.append((label, build_config(extra)))
     t0 = time.perf_counter()
-    rows = evaluate_conditions(names, variants, args.count, args.seed, args, progress=not args.no_progress)
+    with open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext() as per_stem:
+        rows = evaluate_conditions(names, variants, args.count, args.seed, args, progress=not args.no_progress,
+                                   per_stem=per_stem)
     out = {k: rows[0][k] for k in CONDITION_KEYS}
+    if args.per_stem:
+        out["per_stem"] = args.per_stem
     out.update(seed=args.seed, box_jitter=args.box_jitter, count_per_condition=args.count,
                config={k: v for k, v in config.picking.model_dump().items() if k != "debug_dir"},
                variants={label: sets for label, sets in (parse_variant(t) for t in args.variant)},

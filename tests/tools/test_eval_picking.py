@@ -188,3 +188,20 @@ def test_an_unknown_condition_is_a_usage_error_naming_the_known_ones(capsys):
     assert main(["eval", "picking", "--condition", "dusk", "--count", "1"]) == 64
     err = capsys.readouterr().err
     assert "no condition 'dusk'" in err and "backlit" in err
+
+
+def test_eval_picking_per_stem_with_conditions_tags_every_line(capsys, tmp_path):
+    path = tmp_path / "stems.jsonl"
+    assert main(["eval", "picking", "--count", "2", "--seed", "4000", "--json", "--no-progress",
+                 "--condition", "default", "--condition", "thin_stems",
+                 "--variant", "kmeans: stem_map=null", "--per-stem", str(path)]) == 0
+    d = last_json(capsys.readouterr().out)
+    lines = [json.loads(s) for s in path.read_text().splitlines()]
+    assert d["per_stem"] == str(path)
+    tags = [(r["variant"], r["condition"]) for r in lines]
+    assert sorted(set(tags)) == [("config", "default"), ("config", "thin_stems"),
+                                 ("kmeans", "default"), ("kmeans", "thin_stems")]
+    for row in d["conditions"]:
+        mine = [r for r in lines if (r["variant"], r["condition"]) == (row["variant"], row["condition"])]
+        assert len(mine) == row["n_stems"]
+        assert sum(r["status"] == "ok" for r in mine) == row["status_counts"]["ok"]
