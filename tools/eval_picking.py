@@ -172,10 +172,11 @@ def jitter_box(box, image_hw: tuple[int, int], share: float, rng: np.random.Gene
 
 
 def evaluate(count: int, seed: int, config, options, *, progress: bool = True, per_stem=None,
-             box_jitter: float = 0.0) -> dict:
+             per_stem_tags: dict | None = None, box_jitter: float = 0.0) -> dict:
     """Run the picking path on ``count`` labelled synthetic stems and summarise it.
 
-    ``per_stem``, an open text file, gets one JSON line per stem (:func:`_stem_record`).
+    ``per_stem``, an open text file, gets one JSON line per stem (:func:`_stem_record`),
+    led by ``per_stem_tags`` when given (which condition and variant it came from).
     ``box_jitter`` > 0 moves each true box by :func:`jitter_box` (drawn from ``seed``)
     before the path sees it, as a detector's boxes would differ; the truth is unchanged.
     """
@@ -184,6 +185,7 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
     from edge.picking import pick
     from edge.types import Detections, PickStatus
 
+    tags = per_stem_tags or {}
     status = Counter()
     rules = Counter()
     n = success = on_mask = within = fallback = eroded_skip = with_depth = d1_used = 0
@@ -207,14 +209,14 @@ def evaluate(count: int, seed: int, config, options, *, progress: bool = True, p
                 d1_used += res.depth_source == "D1"
             if res.status is not PickStatus.OK:
                 if per_stem is not None:
-                    per_stem.write(json.dumps(_stem_record(scene, index, truth, res, None, None)) + "\n")
+                    per_stem.write(json.dumps({**tags, **_stem_record(scene, index, truth, res, None, None)}) + "\n")
                 continue
             rules[res.rule] += 1
             near_px = mask_distance_px(truth.mask, *res.uv_px)
             near = near_px <= ON_MASK_PX
             err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
             if per_stem is not None:
-                per_stem.write(json.dumps(_stem_record(scene, index, truth, res, near_px, err)) + "\n")
+                per_stem.write(json.dumps({**tags, **_stem_record(scene, index, truth, res, near_px, err)}) + "\n")
             close = float(np.linalg.norm(err)) <= WITHIN_3D_MM
             on_mask += near
             within += close
@@ -307,16 +309,6 @@ def condition_options(name: str, args):
                    flying_pixels=base.flying_pixels and not getattr(args, "no_flying", False))
 
 
-class _Tagged:
-    """A ``per_stem`` file whose every line also says which condition and variant it came from."""
-
-    def __init__(self, out, **tags) -> None:
-        self._out, self._tags = out, tags
-
-    def write(self, line: str) -> None:
-        self._out.write(json.dumps({**self._tags, **json.loads(line)}) + "\n")
-
-
 def evaluate_conditions(names: list[str], variants: list[tuple[str, object]], count: int, seed: int, args,
                         *, progress: bool = False, per_stem=None) -> list[dict]:
     """One row per (variant, condition): the condition's stems scored with the variant's config.
@@ -327,9 +319,9 @@ def evaluate_conditions(names: list[str], variants: list[tuple[str, object]], co
     rows = []
     for label, config in variants:
         for name in names:
-            tagged = None if per_stem is None else _Tagged(per_stem, condition=name, variant=label)
             res = evaluate(count, seed, config, condition_options(name, args), progress=progress,
-                           box_jitter=args.box_jitter, per_stem=tagged)
+                           box_jitter=args.box_jitter, per_stem=per_stem,
+                           per_stem_tags={"condition": name, "variant": label})
             row = {"variant": label, "condition": name, "segmenter": _segmenter(config.picking),
                    "models": learned_provenance(config.picking)}
             row.update({k: res[k] for k in CONDITION_KEYS})

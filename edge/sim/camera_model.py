@@ -28,22 +28,14 @@ D455_COLOUR_1280x720 = Intrinsics(
 def project_points(xyz_cam_mm: np.ndarray, intr: Intrinsics = D455_COLOUR_1280x720) -> np.ndarray:
     """Project camera-frame points (N, 3) in mm to pixels (N, 2) as (u, v).
 
-    Points at or behind the camera (Z <= 1 mm) come out as NaN. The renderer calls
-    this for every primitive, a few points at a time, so it is written for few
-    NumPy calls (the arithmetic, and so every bit of the result, is as before).
+    Points at or behind the camera (Z <= 1 mm) come out as NaN.
     """
     p = np.asarray(xyz_cam_mm, dtype=np.float64).reshape(-1, 3)
     z = p[:, 2:3]
     behind = z[:, 0] <= 1.0
     xy = p[:, :2] / np.where(behind[:, None], 1.0, z)
-    if intr.model == "brown_conrady":
-        k1, k2, p1, p2, k3 = intr.coeffs
-        x, y = xy[:, 0], xy[:, 1]
-        r2 = x * x + y * y
-        f = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2
-        xy = np.stack([x * f + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-                       y * f + 2 * p2 * x * y + p1 * (r2 + 2 * y * y)], axis=1)
-    uv = xy * np.array([intr.fx_px, intr.fy_px]) + np.array([intr.cx_px, intr.cy_px])
+    x, y = _distorted(xy[:, 0], xy[:, 1], intr)
+    uv = np.stack([x * intr.fx_px + intr.cx_px, y * intr.fy_px + intr.cy_px], axis=1)
     uv[behind] = np.nan
     return uv
 
@@ -57,11 +49,20 @@ def project_point(x_mm: float, y_mm: float, z_mm: float,
     """
     if z_mm <= 1.0:
         return math.nan, math.nan
-    x, y = x_mm / z_mm, y_mm / z_mm
-    if intr.model == "brown_conrady":
-        k1, k2, p1, p2, k3 = intr.coeffs
-        r2 = x * x + y * y
-        f = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2
-        x, y = (x * f + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-                y * f + 2 * p2 * x * y + p1 * (r2 + 2 * y * y))
+    x, y = _distorted(x_mm / z_mm, y_mm / z_mm, intr)
     return x * intr.fx_px + intr.cx_px, y * intr.fy_px + intr.cy_px
+
+
+def _distorted(x, y, intr: Intrinsics):
+    """Normalised coordinates through the Brown-Conrady model (unchanged for any other).
+
+    Only ``+`` and ``*``, so it takes floats or arrays alike and gives the same bits
+    for both (:func:`project_point` is :func:`project_points` for one point).
+    """
+    if intr.model != "brown_conrady":
+        return x, y
+    k1, k2, p1, p2, k3 = intr.coeffs
+    r2 = x * x + y * y
+    f = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2
+    return (x * f + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
+            y * f + 2 * p2 * x * y + p1 * (r2 + 2 * y * y))

@@ -102,7 +102,7 @@ def draw_sphere(cv: Canvas, centre_mm: np.ndarray, radius_mm: float, bgr: tuple[
     ny = (np.arange(cy0, cy1, dtype=np.float32)[:, None] - np.float64(v)) / rpx
     d2 = nx * nx + ny * ny
     inside = d2 <= 1.0
-    nz = np.sqrt(np.minimum(np.maximum(1.0 - d2, 0.0), 1.0))
+    nz = np.sqrt(np.maximum(1.0 - d2, 0.0))   # d2 >= 0, so at most 1
     lam = np.minimum(np.maximum(-(nx * light_dir[0] + ny * light_dir[1]) + nz * light_dir[2], 0.0), 1.0)
     spec = lam ** 24 * 110.0
     shade = 0.35 + 0.65 * lam
