@@ -33,6 +33,9 @@ D1_STATISTICS = frozenset({"mean", "median", "surface", "along_stem"})
 #: Depths near the point that must agree with D (the point's own among them) for D to
 #: be kept against a D1 that none of them agrees with (see secondary_extraction).
 MIN_SUPPORT_PX = 3
+#: Depths beside the stem near the point that must agree with D for D to count as the
+#: background read through the stem, whatever the support check says (secondary_extraction).
+MIN_BESIDE_PX = 2
 #: Stem depths near the point that D1 needs to be trusted, with point_depth's trust_px.
 MIN_TRUSTED = 3
 #: How a result with too little of the stem's own depth says so (PickResult.reason).
@@ -266,7 +269,8 @@ def d1_estimate(depths_n1: np.ndarray, *, statistic: str = "mean", s_px: np.ndar
 def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
                          window_mm: tuple[float, float], d1_statistic: str = "mean",
                          s_px: np.ndarray | None = None, trim_mm: float = 2.0,
-                         d_behind_mm: float | None = None, near_mm: np.ndarray | None = None) -> DepthResult:
+                         d_behind_mm: float | None = None, near_mm: np.ndarray | None = None,
+                         beside_mm: np.ndarray | None = None) -> DepthResult:
     """Choose between the point's depth D and the mask's depth D1 (paper section 2.3.7).
 
     Parameters
@@ -292,6 +296,10 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
         Beyond the paper: the valid depths of the D1 pixels near the point. A D behind
         D1 (by ``d_behind_mm``) is still kept when none of them lies within ``trim_mm``
         of D1 while at least ``MIN_SUPPORT_PX`` lie within it of D (see the notes).
+    beside_mm : (b,) float, optional
+        Beyond the paper: the valid depths of pixels beside the stem near the point. D
+        is never kept by the support check when ``MIN_BESIDE_PX`` of them lie within
+        ``trim_mm`` of it (see the notes).
 
     Returns
     -------
@@ -306,6 +314,13 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     kept when none of ``near_mm`` lies within ``trim_mm`` of D1 and at least
     ``MIN_SUPPORT_PX`` lie within it of D (one agreeing depth could be a flying
     pixel). Where D is a hole there is nothing to fall back on, and D1 is used.
+
+    The support check cannot tell that case from its opposite: a patch of see-through
+    around the point, where D and its neighbours all read the background and D1,
+    fitted on the stem's depths further along, is right. The surface beside the stem
+    tells them apart: the background read through the stem shows beside it too,
+    while the stem's own depth does not (beyond the pixel or two it is fattened
+    into). So a D that ``beside_mm`` shows is taken as seen through.
 
     Examples
     --------
@@ -329,26 +344,36 @@ def secondary_extraction(d_mm: float, depths_n1: np.ndarray, *, k_mm: float,
     if d1 is None:
         return DepthResult(d, "D", d, None, 0)
     seen_through = (d is not None and d_behind_mm is not None and d - d1 > d_behind_mm
-                    and not _supports_d_over_d1(near_mm, d, d1, trim_mm))
+                    and not _supports_d_over_d1(near_mm, d, d1, trim_mm, beside_mm))
     if d is None or abs(d1 - d) > k_mm or seen_through:
         return DepthResult(d1, "D1", d, d1, n)
     return DepthResult(d, "D", d, d1, n)
 
 
-def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm: float) -> bool:
-    """Whether the depths near the point back D and none backs D1 (secondary_extraction's notes)."""
+def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm: float,
+                        beside_mm: np.ndarray | None = None) -> bool:
+    """Whether the depths near the point back D, none backs D1, and D is not also beside the stem.
+
+    See secondary_extraction's notes.
+    """
     if near_mm is None:
         return False
     near = np.asarray(near_mm, dtype=np.float64)
-    return (not np.any(np.abs(near - d1) <= tol_mm)
-            and int(np.count_nonzero(np.abs(near - d) <= tol_mm)) >= MIN_SUPPORT_PX)
+    if beside_mm is not None and _count_within(beside_mm, d, tol_mm) >= MIN_BESIDE_PX:
+        return False
+    return not np.any(np.abs(near - d1) <= tol_mm) and _count_within(near, d, tol_mm) >= MIN_SUPPORT_PX
+
+
+def _count_within(values, centre: float, tol: float) -> int:
+    return int(np.count_nonzero(np.abs(np.asarray(values, dtype=np.float64) - centre) <= tol))
 
 
 def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *,
                 direction: tuple[float, float], k_mm: float, window_mm: tuple[float, float],
                 d1_statistic: str = "mean", trim_mm: float = 2.0, d_behind_mm: float | None = None,
                 support_px: int | None = None, half_rows_px: int | None = None,
-                trust_px: float | None = None, min_trusted: int = MIN_TRUSTED) -> DepthResult:
+                trust_px: float | None = None, min_trusted: int = MIN_TRUSTED,
+                beside_mask: np.ndarray | None = None) -> DepthResult:
     """The picking point's depth: D at ``(u, v)`` against D1 from the mask's depths (section 2.3.7).
 
     Parameters
@@ -367,6 +392,8 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     support_px : int, optional
         Half side of the square window around the point whose valid D1 depths are
         the ``near_mm`` of :func:`secondary_extraction`; None leaves the check out.
+    beside_mask : (H, W) bool, optional
+        Pixels beside the stem; those of them in the same window give ``beside_mm``.
     half_rows_px : int, optional
         Keep only the mask's rows within this many of the point; None keeps all.
     trust_px : float, optional
@@ -415,13 +442,25 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     near_mm = None
     if support_px is not None:
         near_mm = n1[(np.abs(rows_n1 - v) <= support_px) & (np.abs(cols_n1 - u) <= support_px)]
+    beside_mm = None
+    if support_px is not None and beside_mask is not None:
+        beside_mm = _window_depths(depth_roi_mm, beside_mask, u, v, support_px, window_mm)
     res = secondary_extraction(float(depth_roi_mm[v, u]), n1, k_mm=k_mm, window_mm=window_mm,
                                d1_statistic=d1_statistic, s_px=s_px, trim_mm=trim_mm,
-                               d_behind_mm=d_behind_mm, near_mm=near_mm)
+                               d_behind_mm=d_behind_mm, near_mm=near_mm, beside_mm=beside_mm)
     res = replace(res, n_mask_px=int(rows.size))
     if trust_px is not None and res.source == "D1":
         return _trusted(res, n1, s_px, trim_mm, trust_px, min_trusted)
     return res
+
+
+def _window_depths(depth_mm: np.ndarray, mask: np.ndarray, u: int, v: int, half_px: int,
+                   window_mm: tuple[float, float]) -> np.ndarray:
+    """Valid depths of ``mask``'s pixels in the square of half side ``half_px`` around (u, v)."""
+    rows = slice(max(v - half_px, 0), v + half_px + 1)
+    cols = slice(max(u - half_px, 0), u + half_px + 1)
+    z = depth_mm[rows, cols][mask[rows, cols]]
+    return z[(z >= window_mm[0]) & (z <= window_mm[1])].astype(np.float32)
 
 
 def _trusted(res: DepthResult, n1: np.ndarray, s_px: np.ndarray, trim_mm: float, trust_px: float,

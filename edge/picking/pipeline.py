@@ -29,6 +29,7 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+import cv2
 import numpy as np
 
 from edge.errors import PickingError
@@ -114,7 +115,18 @@ def _depth(roi: Roi, th: _Thinned, stem_mask: np.ndarray, direction, picking: Pi
                        k_mm=picking.secondary_k_mm, window_mm=picking.depth_window_mm,
                        d1_statistic=picking.d1_statistic, trim_mm=picking.d1_trim_mm,
                        d_behind_mm=picking.d_behind_mm, support_px=picking.d1_support_px,
-                       half_rows_px=picking.d1_half_rows_px, trust_px=picking.d1_trust_px)
+                       half_rows_px=picking.d1_half_rows_px, trust_px=picking.d1_trust_px,
+                       beside_mask=_beside_ring(stem_mask, picking.d_beside_ring_px))
+
+
+def _beside_ring(stem_mask: np.ndarray, ring_px: tuple[int, int] | None) -> np.ndarray | None:
+    """Pixels ``ring_px[0]`` to ``ring_px[1]`` (chessboard) from the stem's piece; None when unset."""
+    if ring_px is None:
+        return None
+    piece = stem_mask.view(np.uint8)
+    inner = cv2.dilate(piece, np.ones((2 * ring_px[0] - 1,) * 2, np.uint8))
+    outer = cv2.dilate(piece, np.ones((2 * ring_px[1] + 1,) * 2, np.uint8))
+    return (outer != 0) & (inner == 0)
 
 
 def _camera_point(frame: Frame, uv_px, depth_mm: float, stem_mask: np.ndarray, th: _Thinned, direction,

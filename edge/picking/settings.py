@@ -27,6 +27,7 @@ PAPER_LITERAL: dict[str, Any] = {
     "d1_statistic": "mean",
     "d_behind_mm": None,
     "d1_support_px": None,
+    "d_beside_ring_px": None,
     "surface_to_axis": False,
 }
 
@@ -62,6 +63,7 @@ class PickingConfig(BaseModel):
     d1_trim_mm: float = Field(2.0, gt=0, le=100, description="For d1_statistic 'surface': a depth more than this behind the fitted line is dropped as seen through the stem.")
     d_behind_mm: float | None = Field(3.0, gt=0, le=1000, description="Beyond the paper: a D more than this behind D1 is taken as seen through the stem and D1 is used. Unset applies the paper's k rule alone.")
     d1_support_px: int | None = Field(4, ge=1, le=50, description="Beyond the paper: a D behind D1 (d_behind_mm) is kept when none of the piece's valid depths within this many pixels of the point (a square window) lies within d1_trim_mm of D1 and at least three lie within it of D: D1 was pulled forward by a nearer leaf or vine in the piece (edge.picking.depth.secondary_extraction). Unset takes D1 whenever D is behind it.")
+    d_beside_ring_px: tuple[int, int] | None = Field((2, 3), description="Beyond the paper, with d1_support_px: pixels this many pixels from the stem's piece (a ring, nearest and farthest, chessboard distance) within d1_support_px of the point are the surface beside the stem. When at least two of them lie within d1_trim_mm of D, D is the background read through the stem (it shows beside the stem too), and the support check does not keep it against D1 (edge.picking.depth.secondary_extraction). The ring starts two pixels out, past the stem's own depth fattened into its edge. Unset: the support check alone.")
     surface_to_axis: bool = Field(True, description="Move the point from the stem's visible surface to its axis by the radius estimated from the mask width, the depth and fx.")
     stem_radius_mm: tuple[float, float] | None = Field((1.0, 2.5), description="Range the estimated stem radius is clipped to before the surface-to-axis shift (peduncles are 2-5 mm thick); unset uses the estimate as it is.")
     debug_dir: str | None = Field(None, description="When set, debug images of every step (like the paper's Fig. 8 and Fig. 9) are written here (slow; never on the appliance).")
@@ -82,4 +84,7 @@ class PickingConfig(BaseModel):
         lo, hi = self.depth_window_mm
         if not 0 < lo < hi <= 65535:
             raise ValueError(f"depth_window_mm must be 0 < min < max <= 65535, got {self.depth_window_mm}")
+        ring = self.d_beside_ring_px
+        if ring is not None and not 1 <= ring[0] <= ring[1] <= 16:
+            raise ValueError(f"d_beside_ring_px must be [nearest, farthest] with 1 <= nearest <= farthest <= 16, got {list(ring)}")
         return self

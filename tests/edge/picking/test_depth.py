@@ -133,6 +133,39 @@ def test_depths_near_the_point_can_keep_d_against_an_unsupported_d1():
     assert secondary_extraction(600.0, n1, k_mm=215.68, window_mm=WINDOW, near_mm=near_d).source == "D"
 
 
+def test_a_d_that_shows_beside_the_stem_too_is_not_kept_by_the_support_check():
+    n1 = np.array([560.0] * 20 + [600.0] * 10)
+    near_d = np.array([600.0, 601.0, 599.0, 640.0])
+    kw = dict(k_mm=215.68, window_mm=WINDOW, d_behind_mm=3.0, near_mm=near_d)
+    # Two depths beside the stem agree with D: D is the background read through it.
+    seen = secondary_extraction(600.0, n1, beside_mm=np.array([600.5, 599.0, 700.0]), **kw)
+    assert seen.source == "D1" and seen.depth_mm == pytest.approx(d1_estimate(n1))
+    # One agreeing depth beside (a flying pixel, say), or the surface beside at another depth: D kept.
+    assert secondary_extraction(600.0, n1, beside_mm=np.array([600.5, 700.0]), **kw).source == "D"
+    assert secondary_extraction(600.0, n1, beside_mm=np.array([700.0] * 5), **kw).source == "D"
+    assert secondary_extraction(600.0, n1, beside_mm=np.array([]), **kw).source == "D"
+
+
+def test_point_depth_reads_beside_the_stem_only_near_the_point():
+    # A stem (columns 3-5) at 600 mm, its rows 16-24 around the point (row 20) reading the
+    # background at 640 mm through it; the background beside the stem is at 640 mm.
+    depth = np.full((41, 9), 640, np.uint16)
+    depth[:, 3:6] = 600
+    depth[16:25, 3:6] = 640
+    mask = np.zeros((41, 9), bool)
+    mask[:, 3:6] = True
+    beside = np.zeros_like(mask)
+    beside[:, [0, 8]] = True
+    kw = dict(direction=(0.0, 1.0), k_mm=215.68, window_mm=WINDOW, d1_statistic="surface",
+              d_behind_mm=3.0, support_px=4)
+    assert point_depth(depth, mask, 4, 20, **kw).source == "D"          # the support check alone keeps 640
+    seen = point_depth(depth, mask, 4, 20, beside_mask=beside, **kw)
+    assert seen.source == "D1" and seen.depth_mm == 600.0
+    # The same surface beside the stem, but only away from the point: D kept.
+    depth[10:31, [0, 8]] = 700
+    assert point_depth(depth, mask, 4, 20, beside_mask=beside, **kw).source == "D"
+
+
 def test_along_stem_depth_follows_a_curving_stem_where_one_line_cannot():
     # A stem bending away in depth on one side of the point: one global line is
     # pulled by the far end, the local fit is not.

@@ -300,6 +300,26 @@ def test_d_is_kept_against_a_d1_pulled_forward_by_a_nearer_part_of_the_piece():
     assert paper.depth_source == "D1" and paper.depth_mm == pytest.approx(kept.debug["D1_mm"])
 
 
+def test_d_read_through_the_stem_from_the_surface_beside_it_is_not_kept():
+    # The background 40 mm behind the stem, and read through the stem around the point.
+    f = make_frame(bg_depth=640)
+    stem = f.depth_mm == 600
+    around_point = np.zeros_like(stem)
+    around_point[50:71] = True
+    f.depth_mm[stem & around_point] = 640
+    dets = Detections.from_boxes([STEM_BOX])
+    r = run(f, dets, config(surface_to_axis=False))[0]
+    assert r.status is PickStatus.OK and r.depth_source == "D1" and r.depth_mm == pytest.approx(600.0, abs=1.0)
+    support_alone = run(f, dets, config(surface_to_axis=False, d_beside_ring_px=None))[0]
+    assert support_alone.depth_source == "D" and support_alone.depth_mm == 640.0
+
+
+@pytest.mark.parametrize("ring", [[0, 3], [3, 2], [2, 17]])
+def test_the_beside_ring_must_be_in_order(ring):
+    with pytest.raises(ValueError, match="d_beside_ring_px"):
+        PickingConfig(d_beside_ring_px=ring)
+
+
 def test_a_stem_whose_depth_is_too_thin_gets_a_status_not_a_guess_when_asked():
     from dataclasses import replace
 
