@@ -22,6 +22,7 @@ from __future__ import annotations
 import logging
 from dataclasses import dataclass, replace
 
+import cv2
 import numpy as np
 
 from edge.picking.point import principal_axis
@@ -358,10 +359,9 @@ def _supports_d_over_d1(near_mm: np.ndarray | None, d: float, d1: float, tol_mm:
     """
     if near_mm is None:
         return False
-    near = np.asarray(near_mm, dtype=np.float64)
     if beside_mm is not None and _count_within(beside_mm, d, tol_mm) >= MIN_BESIDE_PX:
         return False
-    return not np.any(np.abs(near - d1) <= tol_mm) and _count_within(near, d, tol_mm) >= MIN_SUPPORT_PX
+    return _count_within(near_mm, d1, tol_mm) == 0 and _count_within(near_mm, d, tol_mm) >= MIN_SUPPORT_PX
 
 
 def _count_within(values, centre: float, tol: float) -> int:
@@ -373,7 +373,7 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
                 d1_statistic: str = "mean", trim_mm: float = 2.0, d_behind_mm: float | None = None,
                 support_px: int | None = None, half_rows_px: int | None = None,
                 trust_px: float | None = None, min_trusted: int = MIN_TRUSTED,
-                beside_mask: np.ndarray | None = None) -> DepthResult:
+                piece_mask: np.ndarray | None = None, beside_ring_px: tuple[int, int] | None = None) -> DepthResult:
     """The picking point's depth: D at ``(u, v)`` against D1 from the mask's depths (section 2.3.7).
 
     Parameters
@@ -392,8 +392,12 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     support_px : int, optional
         Half side of the square window around the point whose valid D1 depths are
         the ``near_mm`` of :func:`secondary_extraction`; None leaves the check out.
-    beside_mask : (H, W) bool, optional
-        Pixels beside the stem; those of them in the same window give ``beside_mm``.
+    piece_mask : (H, W) bool, optional
+        The stem's piece; with ``beside_ring_px`` and ``support_px``, the valid depths
+        ``beside_ring_px`` pixels from it in the same window are the ``beside_mm`` of
+        :func:`secondary_extraction` (:func:`beside_depths`), read only where D is valid.
+    beside_ring_px : (int, int), optional
+        Nearest and farthest distance of the ring beside the stem; None leaves it out.
     half_rows_px : int, optional
         Keep only the mask's rows within this many of the point; None keeps all.
     trust_px : float, optional
@@ -442,10 +446,12 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     near_mm = None
     if support_px is not None:
         near_mm = n1[(np.abs(rows_n1 - v) <= support_px) & (np.abs(cols_n1 - u) <= support_px)]
+    d_mm = float(depth_roi_mm[v, u])
     beside_mm = None
-    if support_px is not None and beside_mask is not None:
-        beside_mm = _window_depths(depth_roi_mm, beside_mask, u, v, support_px, window_mm)
-    res = secondary_extraction(float(depth_roi_mm[v, u]), n1, k_mm=k_mm, window_mm=window_mm,
+    if support_px is not None and piece_mask is not None and beside_ring_px is not None and lo <= d_mm <= hi:
+        beside_mm = beside_depths(depth_roi_mm, piece_mask, u, v, half_px=support_px, ring_px=beside_ring_px,
+                                  window_mm=window_mm)
+    res = secondary_extraction(d_mm, n1, k_mm=k_mm, window_mm=window_mm,
                                d1_statistic=d1_statistic, s_px=s_px, trim_mm=trim_mm,
                                d_behind_mm=d_behind_mm, near_mm=near_mm, beside_mm=beside_mm)
     res = replace(res, n_mask_px=int(rows.size))
@@ -454,13 +460,33 @@ def point_depth(depth_roi_mm: np.ndarray, d1_mask: np.ndarray, u: int, v: int, *
     return res
 
 
-def _window_depths(depth_mm: np.ndarray, mask: np.ndarray, u: int, v: int, half_px: int,
-                   window_mm: tuple[float, float]) -> np.ndarray:
-    """Valid depths of ``mask``'s pixels in the square of half side ``half_px`` around (u, v)."""
-    rows = slice(max(v - half_px, 0), v + half_px + 1)
-    cols = slice(max(u - half_px, 0), u + half_px + 1)
-    z = depth_mm[rows, cols][mask[rows, cols]]
-    return z[(z >= window_mm[0]) & (z <= window_mm[1])].astype(np.float32)
+def beside_depths(depth_mm: np.ndarray, piece_mask: np.ndarray, u: int, v: int, *, half_px: int,
+                  ring_px: tuple[int, int], window_mm: tuple[float, float]) -> np.ndarray:
+    """Valid depths ``ring_px[0]`` to ``ring_px[1]`` pixels (chessboard) from the piece, near (u, v).
+
+    Only the square of half side ``half_px`` around the point is read; the dilations
+    run on that square and the ring's width around it, not on the whole ROI.
+
+    Examples
+    --------
+    >>> d = np.full((9, 9), 700, np.uint16); d[:, 4] = 600
+    >>> m = np.zeros((9, 9), bool); m[:, 4] = True
+    >>> beside_depths(d, m, 4, 4, half_px=1, ring_px=(2, 3), window_mm=(400, 1000)).size
+    0
+    >>> beside_depths(d, m, 4, 4, half_px=2, ring_px=(2, 3), window_mm=(400, 1000)).tolist()
+    [700.0, 700.0, 700.0, 700.0, 700.0, 700.0, 700.0, 700.0, 700.0, 700.0]
+    """
+    near_px, far_px = ring_px
+    pad = half_px + far_px
+    r0, c0 = max(v - pad, 0), max(u - pad, 0)
+    piece = np.ascontiguousarray(piece_mask[r0:v + pad + 1, c0:u + pad + 1], dtype=np.uint8)
+    inner = cv2.dilate(piece, np.ones((2 * near_px - 1,) * 2, np.uint8))
+    outer = cv2.dilate(piece, np.ones((2 * far_px + 1,) * 2, np.uint8))
+    ring = (outer != 0) & (inner == 0)
+    # The point's square, in the crop's coordinates.
+    rows = slice(max(v - half_px, 0) - r0, v + half_px + 1 - r0)
+    cols = slice(max(u - half_px, 0) - c0, u + half_px + 1 - c0)
+    return valid_depths(depth_mm[r0:v + pad + 1, c0:u + pad + 1][rows, cols], ring[rows, cols], window_mm)
 
 
 def _trusted(res: DepthResult, n1: np.ndarray, s_px: np.ndarray, trim_mm: float, trust_px: float,

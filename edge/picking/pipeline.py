@@ -29,7 +29,6 @@ import time
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-import cv2
 import numpy as np
 
 from edge.errors import PickingError
@@ -116,30 +115,7 @@ def _depth(roi: Roi, th: _Thinned, stem_mask: np.ndarray, direction, picking: Pi
                        d1_statistic=picking.d1_statistic, trim_mm=picking.d1_trim_mm,
                        d_behind_mm=picking.d_behind_mm, support_px=picking.d1_support_px,
                        half_rows_px=picking.d1_half_rows_px, trust_px=picking.d1_trust_px,
-                       beside_mask=_beside_ring(stem_mask, picking.d_beside_ring_px, th.point.u, th.point.v,
-                                                picking.d1_support_px))
-
-
-def _beside_ring(stem_mask: np.ndarray, ring_px: tuple[int, int] | None, u: int, v: int,
-                 half_px: int | None) -> np.ndarray | None:
-    """Pixels ``ring_px[0]`` to ``ring_px[1]`` (chessboard) from the stem's piece, near (u, v).
-
-    Only the square of half side ``half_px`` around the point is filled, all that
-    point_depth reads of it; the dilations run on that square and the ring's width
-    around it, not on the whole ROI. None when either setting is unset.
-    """
-    if ring_px is None or half_px is None:
-        return None
-    near_px, far_px = ring_px
-    pad = half_px + far_px
-    rows = slice(max(v - pad, 0), v + pad + 1)
-    cols = slice(max(u - pad, 0), u + pad + 1)
-    piece = np.ascontiguousarray(stem_mask[rows, cols], dtype=np.uint8)
-    inner = cv2.dilate(piece, np.ones((2 * near_px - 1,) * 2, np.uint8))
-    outer = cv2.dilate(piece, np.ones((2 * far_px + 1,) * 2, np.uint8))
-    ring = np.zeros_like(stem_mask, dtype=bool)
-    ring[rows, cols] = (outer != 0) & (inner == 0)
-    return ring
+                       piece_mask=stem_mask, beside_ring_px=picking.d_beside_ring_px)
 
 
 def _camera_point(frame: Frame, uv_px, depth_mm: float, stem_mask: np.ndarray, th: _Thinned, direction,

@@ -154,16 +154,15 @@ def test_point_depth_reads_beside_the_stem_only_near_the_point():
     depth[16:25, 3:6] = 640
     mask = np.zeros((41, 9), bool)
     mask[:, 3:6] = True
-    beside = np.zeros_like(mask)
-    beside[:, [0, 8]] = True
     kw = dict(direction=(0.0, 1.0), k_mm=215.68, window_mm=WINDOW, d1_statistic="surface",
               d_behind_mm=3.0, support_px=4)
+    ring = dict(piece_mask=mask, beside_ring_px=(2, 3))                   # columns 0-1 and 7-8
     assert point_depth(depth, mask, 4, 20, **kw).source == "D"          # the support check alone keeps 640
-    seen = point_depth(depth, mask, 4, 20, beside_mask=beside, **kw)
+    seen = point_depth(depth, mask, 4, 20, **ring, **kw)
     assert seen.source == "D1" and seen.depth_mm == 600.0
     # The same surface beside the stem, but only away from the point: D kept.
-    depth[10:31, [0, 8]] = 700
-    assert point_depth(depth, mask, 4, 20, beside_mask=beside, **kw).source == "D"
+    depth[10:31, [0, 1, 7, 8]] = 700
+    assert point_depth(depth, mask, 4, 20, **ring, **kw).source == "D"
 
 
 def test_along_stem_depth_follows_a_curving_stem_where_one_line_cannot():
