@@ -61,8 +61,11 @@ def select_calibration_images(ds: DataSet, split: str, count: int, *, seed: int 
     return sorted(images[i] for i in pick)
 
 
-def calibration_tensor(image: str | Path, imgsz: int, pad_value: int = 114) -> np.ndarray:
+def calibration_tensor(image: str | Path, imgsz: int, pad_value: int = 114,
+                       balance_bgr: tuple[float, float, float] | None = None) -> np.ndarray:
     """One image as the runtime's network input: (1, 3, imgsz, imgsz) float32.
+
+    ``balance_bgr`` is the card's grey-world target (None: plain ``x/255``).
 
     Raises
     ------
@@ -77,12 +80,13 @@ def calibration_tensor(image: str | Path, imgsz: int, pad_value: int = 114) -> n
     if bgr is None:
         raise ConfigError(f"calibration image {image} cannot be read")
     tensor = np.zeros((1, 3, imgsz, imgsz), np.float32)
-    InputWriter(tensor, pad_value=pad_value).write(bgr)
+    InputWriter(tensor, pad_value=pad_value, balance_bgr=balance_bgr).write(bgr)
     return tensor
 
 
 def iter_tensors(images: list[Path], imgsz: int, pad_value: int = 114, *, desc: str = "calibration",
-                 progress: bool = True) -> Iterator[np.ndarray]:
+                 progress: bool = True, balance_bgr: tuple[float, float, float] | None = None
+                 ) -> Iterator[np.ndarray]:
     """Yield :func:`calibration_tensor` of each image, with a progress bar on stderr."""
     import sys
 
@@ -90,4 +94,4 @@ def iter_tensors(images: list[Path], imgsz: int, pad_value: int = 114, *, desc: 
 
     for image in tqdm(images, desc=desc, unit="img", file=sys.stderr, disable=not progress,
                       dynamic_ncols=True):
-        yield calibration_tensor(image, imgsz, pad_value)
+        yield calibration_tensor(image, imgsz, pad_value, balance_bgr)

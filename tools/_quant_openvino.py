@@ -49,7 +49,7 @@ def onnx_to_ir(onnx_path: Path, xml_path: Path) -> Path:
 
 
 def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: int, pad_value: int,
-                      progress: bool = True) -> DecodeScope:
+                      progress: bool = True, balance_bgr: tuple[float, float, float] | None = None) -> DecodeScope:
     """Write the NNCF INT8 IR of ``fp32`` (ONNX or IR) to ``out_xml``.
 
     Parameters
@@ -62,6 +62,8 @@ def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: i
         Calibration images.
     imgsz, pad_value : int
         From the FP32 card: the letterbox the runtime applies.
+    balance_bgr : three floats, optional
+        From the FP32 card: the grey-world target of its frames (None: plain).
     progress : bool
         Unused: NNCF draws its own progress bars (statistics collection, bias
         correction) and has no switch for them.
@@ -89,7 +91,7 @@ def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: i
     scope = openvino_decode_scope(model)
     logger.info("OpenVINO INT8: %d decode nodes kept float (%s)", len(scope.names),
                 ", ".join(sorted(set(scope.types.values()))))
-    dataset = nncf.Dataset(images, lambda path: calibration_tensor(path, imgsz, pad_value))
+    dataset = nncf.Dataset(images, lambda path: calibration_tensor(path, imgsz, pad_value, balance_bgr))
     try:
         quantised = nncf.quantize(
             model, dataset, preset=nncf.QuantizationPreset.MIXED, target_device=nncf.TargetDevice.CPU,

@@ -53,7 +53,8 @@ def prepare_onnx(fp32: Path, out: Path) -> DecodeScope:
 
 
 def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: int, pad_value: int,
-                         workdir: Path, progress: bool = True) -> DecodeScope:
+                         workdir: Path, progress: bool = True,
+                         balance_bgr: tuple[float, float, float] | None = None) -> DecodeScope:
     """Write the INT8 QDQ model of ``fp32`` to ``out``.
 
     Parameters
@@ -66,6 +67,8 @@ def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: in
         Calibration images.
     imgsz, pad_value : int
         From the FP32 card: the letterbox the runtime applies.
+    balance_bgr : three floats, optional
+        From the FP32 card: the grey-world target of its frames (None: plain).
     workdir : Path
         Scratch folder (pre-processed and augmented models).
     progress : bool
@@ -105,7 +108,7 @@ def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: in
         def get_next(self):
             if self._it is None:
                 self._it = iter_tensors(images, imgsz, pad_value, desc="calibration (onnxruntime)",
-                                        progress=progress)
+                                        progress=progress, balance_bgr=balance_bgr)
             t = next(self._it, None)
             return None if t is None else {input_name: t}
 

@@ -7,6 +7,11 @@ at 640x384 its 5x5 grid no longer divides the 12-row stride-32 map. So validatio
 which picks ``best.pt`` and reports the final metrics, uses square letterboxed images,
 for FastMLCA and the plain YOLOv8 baseline alike.
 
+Frames are grey-world balanced (:mod:`edge.detect.colour`) in training and validation
+when the trainer's ``normalisation`` names a balance; the choice is written into the model's
+own YAML dict (key ``normalisation``), which travels in every checkpoint, so that a
+resumed run keeps it and ``model export`` writes it on the card.
+
 Imports ultralytics at module level: import this module only when training.
 """
 
@@ -14,21 +19,69 @@ from __future__ import annotations
 
 import logging
 from copy import copy
+from unittest import mock
 
-from ultralytics.data import build_yolo_dataset
+from ultralytics.data import YOLODataset, build, build_yolo_dataset
 from ultralytics.models.yolo.detect import DetectionTrainer
 from ultralytics.utils.torch_utils import unwrap_model
+
+from edge.detect.colour import PLAIN, balance_target, grey_world
 
 logger = logging.getLogger(__name__)
 
 
+class GreyWorldDataset(YOLODataset):
+    """``YOLODataset`` whose images are grey-world balanced to ``target_bgr`` as they are read (and so cached)."""
+
+    target_bgr: tuple[float, float, float]
+
+    def load_image(self, i: int, rect_mode: bool = True, resize_short: bool = False):
+        if self.ims[i] is not None:   # cached in RAM: balanced when it was read
+            return super().load_image(i, rect_mode, resize_short)
+        im, hw0, hw = super().load_image(i, rect_mode, resize_short)
+        im = grey_world(im, self.target_bgr)
+        if self.ims[i] is not None:   # kept in the mosaic buffer by the call above
+            self.ims[i] = im
+        return im, hw0, hw
+
+
+def model_normalisation(model) -> str:
+    """The ``normalisation`` a detection model was trained with (its YAML dict's key)."""
+    name = unwrap_model(model).yaml.get("normalisation", PLAIN)
+    balance_target(name, source="the model")   # refuses one this code does not implement
+    return name
+
+
 class StemTrainer(DetectionTrainer):
-    """``DetectionTrainer`` whose validation set is letterboxed to the square ``imgsz``."""
+    """``DetectionTrainer`` whose validation set is letterboxed to the square ``imgsz``.
+
+    ``normalisation`` (a class attribute, see :func:`stem_trainer`) is that of a new
+    run; a run resumed from a checkpoint keeps the checkpoint's.
+    """
+
+    normalisation: str = PLAIN
+
+    def get_model(self, cfg=None, weights=None, verbose: bool = True):
+        model = super().get_model(cfg, weights, verbose)
+        if not (isinstance(cfg, dict) and "normalisation" in cfg):   # a resumed run's YAML has it
+            model.yaml["normalisation"] = self.normalisation
+        logger.info("input normalisation: %s", model.yaml["normalisation"])
+        return model
 
     def build_dataset(self, img_path: str, mode: str = "train", batch: int | None = None):
-        if mode == "train":
-            return super().build_dataset(img_path, mode, batch)
-        gs = max(int(unwrap_model(self.model).stride.max()), 32)
-        cfg = copy(self.args)
-        cfg.rect = False  # ultralytics ORs cfg.rect in; --rect is for the training batches only
-        return build_yolo_dataset(cfg, img_path, batch, self.data, mode=mode, rect=False, stride=gs)
+        target = balance_target(model_normalisation(self.model))
+        dataset_class = YOLODataset if target is None else type(
+            "GreyWorldDataset", (GreyWorldDataset,), {"target_bgr": target})
+        with mock.patch.object(build, "YOLODataset", dataset_class):
+            if mode == "train":
+                return super().build_dataset(img_path, mode, batch)
+            gs = max(int(unwrap_model(self.model).stride.max()), 32)
+            cfg = copy(self.args)
+            cfg.rect = False  # ultralytics ORs cfg.rect in; --rect is for the training batches only
+            return build_yolo_dataset(cfg, img_path, batch, self.data, mode=mode, rect=False, stride=gs)
+
+
+def stem_trainer(normalisation: str) -> type[StemTrainer]:
+    """A :class:`StemTrainer` class whose new runs train with ``normalisation``."""
+    balance_target(normalisation, source="--colour-balance")
+    return type("StemTrainer", (StemTrainer,), {"normalisation": normalisation})

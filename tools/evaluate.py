@@ -55,6 +55,8 @@ EVAL_IOU = 0.7
 EVAL_MAX_DET = 300
 
 BOX_SPACES = ("input", "image")
+#: ``--colour-balance`` choices: those of ``detector.colour_balance``.
+COLOUR_BALANCES = ("model", "grey_world", "none")
 
 #: Artefact suffix -> the backend that runs it when --backend is auto.
 AUTO_BACKEND = {".onnx": "onnxruntime", ".xml": "openvino"}
@@ -71,6 +73,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="runtime backend; auto: onnxruntime for .onnx, openvino for .xml")
     parser.add_argument("--threads", type=int, default=2, help="runtime intra-op threads (default: 2)")
     parser.add_argument("--device", default="CPU", help="OpenVINO device (default: CPU)")
+    parser.add_argument("--colour-balance", choices=COLOUR_BALANCES, default="model",
+                        help="detector.colour_balance: the card's normalisation (default), grey_world "
+                             "(frames balanced to the simulator's, for a plain model too) or none (plain x/255)")
     parser.add_argument("--conf", type=float, default=EVAL_CONF,
                         help=f"score threshold (default: {EVAL_CONF}, as ultralytics val)")
     parser.add_argument("--iou", type=float, default=EVAL_IOU,
@@ -122,7 +127,8 @@ def _check_thresholds(conf: float, iou: float, max_det: int, threads: int) -> No
 
 
 def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = "CPU",
-                  conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET):
+                  conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
+                  colour_balance: str = "model"):
     """The runtime's detector for ``model``, with evaluation thresholds.
 
     Raises
@@ -139,7 +145,7 @@ def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = 
         disable_openvino_telemetry()
     cfg = DetectorConfig(backend=backend, model_path=str(model), threads=threads, device=device,
                          conf_threshold=conf, iou_threshold=iou, max_detections=max_det,
-                         warmup_runs=1)
+                         colour_balance=colour_balance, warmup_runs=1)
     return build_detector(cfg)
 
 
@@ -178,7 +184,8 @@ def score_image(detector, stats: DetectionStats, bgr: np.ndarray, cls: np.ndarra
 def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str = "val",
                    backend: str = "auto", threads: int = 2, device: str = "CPU",
                    conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
-                   boxes: str = "input", limit: int | None = None, progress: bool = True) -> dict:
+                   boxes: str = "input", limit: int | None = None, progress: bool = True,
+                   colour_balance: str = "model") -> dict:
     """Run ``model`` over a split with the runtime's detector and score it.
 
     Parameters
@@ -191,7 +198,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         "train", "val" or "test".
     backend : str
         "auto", "onnxruntime" or "openvino".
-    threads, device
+    threads, device, colour_balance
         Runtime settings (see ``DetectorConfig``).
     conf, iou, max_det
         Decode and NMS settings; the defaults are ultralytics' val defaults.
@@ -228,7 +235,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     ds = data if isinstance(data, DataSet) else load_data_yaml(data)
     images = _first_images(ds, split, limit)
     detector = open_detector(model, backend, threads=threads, device=device, conf=conf, iou=iou,
-                             max_det=max_det)
+                             max_det=max_det, colour_balance=colour_balance)
     card = detector.card
     _check_classes(card, ds, model)
 
@@ -257,6 +264,9 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         "split": split,
         "data": str(ds.yaml_path),
         "imgsz": card.imgsz,
+        "normalisation": card.normalisation,
+        "colour_balance": colour_balance,
+        "input_normalisation": detector.input_normalisation,
         "conf": conf,
         "iou": iou,
         "boxes": boxes,
@@ -323,7 +333,7 @@ def main(args: argparse.Namespace) -> int:
     result = evaluate_model(model, data, split=args.split, backend=args.backend,
                             threads=args.threads, device=args.device, conf=args.conf,
                             iou=args.iou, max_det=args.max_det, boxes=args.boxes, limit=args.limit,
-                            progress=not args.no_progress)
+                            progress=not args.no_progress, colour_balance=args.colour_balance)
     if not args.json:
         print(f"{model.name} on {data.yaml_path.name}/{args.split}: {result['images']} images, "
               f"{result['labels']} labels | P {result['precision']:.4f}  R {result['recall']:.4f}  "
@@ -341,7 +351,7 @@ def metrics_for_card(result: dict) -> dict[str, float]:
 def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30, seed: int = 20000,
                         backend: str = "auto", threads: int = 2, device: str = "CPU", conf: float = EVAL_CONF,
                         iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET, boxes: str = "input",
-                        progress: bool = True) -> list[dict]:
+                        progress: bool = True, colour_balance: str = "model") -> list[dict]:
     """Score ``model`` on ``scenes`` rendered scenes of each condition, apart.
 
     Parameters
@@ -353,7 +363,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
     scenes, seed : int
         Scenes per condition, from seed ``seed`` upwards (the same scenes' layout for
         every condition).
-    backend, threads, device, conf, iou, max_det, boxes
+    backend, threads, device, conf, iou, max_det, boxes, colour_balance
         As :func:`evaluate_model`.
     progress : bool
         Show a progress bar on stderr.
@@ -375,7 +385,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
     _check_thresholds(conf, iou, max_det, threads)
     options = {n: condition(n) for n in names}
     detector = open_detector(Path(model), resolve_backend(Path(model), backend), threads=threads, device=device,
-                             conf=conf, iou=iou, max_det=max_det)
+                             conf=conf, iou=iou, max_det=max_det, colour_balance=colour_balance)
     nc = len(detector.card.class_names)
     rows = []
     bar = tqdm(total=scenes * len(names), desc=f"eval {Path(model).name} conditions", unit="img",
@@ -401,13 +411,16 @@ def _main_conditions(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     rows = evaluate_conditions(args.model, names, scenes=args.scenes, seed=args.scene_seed, backend=args.backend,
                                threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,
-                               max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress)
+                               max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress,
+                               colour_balance=args.colour_balance)
     out = {k: rows[0][k] for k in ("precision", "recall", "mAP50", "mAP50_95", "images", "labels")}
     from edge.detect.card import load_card
 
     card = load_card(args.model)
     out.update(model=str(args.model), model_sha256=card.sha256[:12], trained_on=card.training_data,
                backend=resolve_backend(Path(args.model), args.backend),
+               normalisation=card.normalisation, colour_balance=args.colour_balance,
+               input_normalisation=input_normalisation(card, args.colour_balance, args.model),
                scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes, conditions=rows,
                seconds=round(time.perf_counter() - t0, 2))
     if not args.json:
@@ -416,6 +429,16 @@ def _main_conditions(args: argparse.Namespace) -> int:
                   f"R {r['recall']:.4f}  mAP50 {r['mAP50']:.4f}  mAP50-95 {r['mAP50_95']:.4f}")
     print(json.dumps(_rounded(out)))
     return 0
+
+
+def input_normalisation(card, colour_balance: str, source) -> str:
+    """What the detector feeds its network for this card and ``--colour-balance``, as a card names it."""
+    from edge.detect.colour import PLAIN, grey_world_name
+    from edge.detect.settings import DetectorConfig
+    from edge.detect.yolo import input_balance
+
+    target = input_balance(card, DetectorConfig(colour_balance=colour_balance), source=source)
+    return PLAIN if target is None else grey_world_name(target)
 
 
 def _rounded(v):

@@ -35,6 +35,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from edge.detect.colour import NORMALISATIONS, PLAIN, balance_target
 from edge.errors import ConfigError, ModelError
 
 logger = logging.getLogger(__name__)
@@ -370,6 +371,22 @@ def check_card_slot(artefact: Path) -> None:
                           f"artefact's stem, so {artefact.name} needs another name or folder")
 
 
+def trained_normalisation(yolo) -> str:
+    """The input normalisation the weights were trained with (``model train --colour-balance``).
+
+    Raises
+    ------
+    ConfigError
+        A normalisation this code does not implement.
+    """
+    name = getattr(yolo.model, "yaml", {}).get("normalisation", PLAIN)
+    try:
+        balance_target(name, source="the checkpoint")
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
+    return name
+
+
 def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:
     """The card fields an export of ``yolo`` shares across formats (all but sha256 and format)."""
     ckpt = getattr(yolo, "ckpt", None) or {}
@@ -382,14 +399,20 @@ def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:
              f"weights) at imgsz {imgsz}"]
     if train_args.get("imgsz") not in (None, imgsz):
         notes.append(f"trained at imgsz {train_args.get('imgsz')}, exported at {imgsz}")
+    normalisation = trained_normalisation(yolo)
+    command = training_command(train_args)
+    flag = {v: k for k, v in NORMALISATIONS.items()}.get(normalisation)
+    if command and flag not in (None, "none"):
+        command += f" --colour-balance {flag}"
     return {
         "name": None,
         "arch": arch_name(yolo),
         "imgsz": imgsz,
+        "normalisation": normalisation,
         "class_names": [str(names[i]) for i in range(len(names))],
         "strides": [int(s) for s in head.stride.tolist()],
         "training_data": training_data(train_args),
-        "training_command": training_command(train_args),
+        "training_command": command,
         "notes": "; ".join(notes),
     }
 

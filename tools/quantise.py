@@ -31,6 +31,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from edge.detect.colour import balance_target
 from edge.errors import ConfigError
 from tomato_edge_tools._quant_calib import DEFAULT_CALIB_IMAGES
 
@@ -152,15 +153,16 @@ def _move(artefact: Path, dest: Path) -> Path:
 
 
 def _quantise(backend: str, fp32: Path, out: Path, images: list[Path], *, imgsz: int, pad: int,
-              workdir: Path, progress: bool):
+              balance_bgr, workdir: Path, progress: bool):
     if backend == "onnxruntime":
         from tomato_edge_tools._quant_ort import quantise_onnxruntime
 
         return quantise_onnxruntime(fp32, out, images, imgsz=imgsz, pad_value=pad, workdir=workdir,
-                                    progress=progress)
+                                    progress=progress, balance_bgr=balance_bgr)
     from tomato_edge_tools._quant_openvino import quantise_openvino
 
-    return quantise_openvino(fp32, out, images, imgsz=imgsz, pad_value=pad, progress=progress)
+    return quantise_openvino(fp32, out, images, imgsz=imgsz, pad_value=pad, progress=progress,
+                             balance_bgr=balance_bgr)
 
 
 def _int8_card(fp32_card, artefact: Path, *, metrics: dict, notes: str):
@@ -187,6 +189,10 @@ def main(args: argparse.Namespace) -> int:
 
     fp32 = Path(args.model)
     card = load_card(fp32)  # ModelError when the card is missing or the hash differs
+    try:
+        balance = balance_target(card.normalisation, source=f"model card of {fp32}")
+    except ValueError as e:
+        raise ConfigError(str(e)) from None
     if card.precision != "fp32":
         raise ConfigError(f"--model {str(fp32)!r} is an {card.precision} artefact (its card says so); "
                           f"quantise the FP32 export")
@@ -206,7 +212,8 @@ def main(args: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory(dir=out.parent, prefix=f".{out.stem}-") as tmp:
         tmp_art = Path(tmp) / out.name
         scope = _quantise(args.backend, fp32, tmp_art, images, imgsz=card.imgsz,
-                          pad=card.letterbox_pad_value, workdir=Path(tmp), progress=progress)
+                          pad=card.letterbox_pad_value, balance_bgr=balance,
+                          workdir=Path(tmp), progress=progress)
         how = ("ONNX Runtime static QDQ, per-channel int8 weights, uint8 activations, MinMax"
                if args.backend == "onnxruntime" else "NNCF post-training quantisation, preset MIXED")
         base_notes = (f"INT8 from {fp32.name} (sha256 {card.sha256[:12]}): {how}; {len(scope.names)} "

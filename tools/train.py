@@ -17,6 +17,7 @@ from pathlib import Path
 
 import yaml
 
+from edge.detect.colour import NORMALISATIONS
 from edge.errors import ConfigError
 from tomato_edge_models.archs import ARCHS, arch_yaml, check_imgsz, imgsz_multiple
 
@@ -99,6 +100,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="write ultralytics' plots (labels, batches, curves); off by default, costs time")
     parser.add_argument("--amp", action=argparse.BooleanOptionalAction, default=True,
                         help="mixed precision on a GPU (default: on; ignored on a CPU)")
+    parser.add_argument("--colour-balance", choices=sorted(NORMALISATIONS), default="none",
+                        help="colour balance of the input of a new run: none (the paper's x/255) or "
+                             "grey_world (each frame's channel means made equal first, which divides a "
+                             "colour cast out); written into the checkpoint and the exported card, which "
+                             "the runtime follows (default: none)")
     parser.add_argument("--hyp", action="append", default=[], metavar="KEY=VALUE",
                         help="any other ultralytics training argument, e.g. --hyp nbs=16 "
                              "--hyp warmup_epochs=0.5 (repeatable; unknown keys are refused)")
@@ -229,7 +235,7 @@ def main(args: argparse.Namespace) -> int:
     from ultralytics import YOLO
 
     import tomato_edge_models.fastmlca  # noqa: F401 - registers C2f_Faster and MLCA
-    from tomato_edge_tools._ultralytics_trainer import StemTrainer
+    from tomato_edge_tools._ultralytics_trainer import stem_trainer
 
     overrides = _overrides(args, data, name)
     overrides.update(_extra_hyp(args.hyp))
@@ -250,7 +256,7 @@ def main(args: argparse.Namespace) -> int:
                     args.arch, yaml_path.name, args.imgsz, args.epochs, args.batch, args.seed)
         model = YOLO(str(yaml_path), task="detect")
     with offline_ultralytics(threads=threads):
-        metrics = model.train(trainer=StemTrainer, **overrides)
+        metrics = model.train(trainer=stem_trainer(NORMALISATIONS[args.colour_balance]), **overrides)
     summary = _summary(model.trainer, metrics)
     logger.info("best checkpoint: %s", summary["best"])
     print(json.dumps(summary))

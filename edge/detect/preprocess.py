@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from edge.detect.colour import grey_world_gains
+
 logger = logging.getLogger(__name__)
 
 _INV_255 = np.float32(1.0 / 255.0)
@@ -153,9 +155,13 @@ class InputWriter:
         Network input to fill: RGB, ``x / 255``, letterboxed.
     pad_value : int, optional
         Grey level of the padding before normalisation.
+    balance_bgr : three floats, optional
+        Grey-world balance target (:mod:`edge.detect.colour`): each frame's channels
+        are scaled to it as they are written, at no extra pass. None: plain ``x/255``.
     """
 
-    def __init__(self, tensor: np.ndarray, *, pad_value: int = 114) -> None:
+    def __init__(self, tensor: np.ndarray, *, pad_value: int = 114,
+                 balance_bgr: tuple[float, float, float] | None = None) -> None:
         if (tensor.ndim != 4 or tensor.shape[0] != 1 or tensor.shape[1] != 3
                 or tensor.shape[2] != tensor.shape[3] or tensor.dtype != np.float32):
             raise ValueError(f"tensor must be (1, 3, S, S) float32, got {tensor.shape} {tensor.dtype}")
@@ -164,6 +170,7 @@ class InputWriter:
         self.tensor = tensor
         self.imgsz = int(tensor.shape[2])
         self.pad_value = int(pad_value)
+        self.balance_bgr = balance_bgr
         self._geometry: LetterboxGeometry | None = None
         self._resized: np.ndarray | None = None
         self._planes: list[np.ndarray] = []
@@ -208,8 +215,18 @@ class InputWriter:
         # Split to contiguous planes first: scaling a strided channel view is about
         # twice as slow. Then cast and scale in place: np.multiply(uint8, f32, out=)
         # would allocate a cast buffer on every call.
+        scale = self._scales(src)
         cv2.split(src, self._planes)
-        for plane, dst in zip(self._planes, self._dst, strict=True):
+        for plane, dst, s in zip(self._planes, self._dst, scale, strict=True):
             np.copyto(dst, plane)
-            dst *= _INV_255
+            dst *= s
+            if s > _INV_255:   # a gain above 1 saturates, as it does on the uint8 frames of training
+                cv2.min(dst, 1.0, dst=dst)   # in place, strided views too; np.minimum is ~10x slower
         return geo
+
+    def _scales(self, src: np.ndarray) -> tuple[np.float32, np.float32, np.float32]:
+        """Per BGR plane, what its uint8 values are multiplied by: 1/255, times the balance's gain."""
+        if self.balance_bgr is None:
+            return (_INV_255,) * 3
+        gains = grey_world_gains(src, self.balance_bgr)
+        return tuple(np.float32(g) * _INV_255 for g in gains.tolist())

@@ -22,6 +22,8 @@ class DetectorConfig(BaseModel):
         None, ge=32, le=4096, description="Network input size the model must have, in pixels; a model card that says otherwise is refused. Unset: the card's.")
     class_names: list[str] | None = Field(
         None, description="Class names, in id order, the model must have; a model card that says otherwise is refused. Unset: the card's.")
+    colour_balance: Literal["model", "grey_world", "none"] = Field(
+        "model", description="Colour balance of the frames before the network. 'model': what the model card's normalisation says (a model trained on grey-world balanced frames gets them). 'grey_world': each frame's channel means are brought to the simulator's balance, which divides a colour cast out, for a model trained on plain frames too. 'none': plain frames, x/255 (the paper's way).")
     conf_threshold: float = Field(0.25, ge=0.0, le=1.0, description="Minimum class score kept.")
     iou_threshold: float = Field(0.45, ge=0.0, le=1.0, description="IoU above which NMS suppresses a box.")
     max_detections: int = Field(32, ge=1, le=300, description="Boxes kept per frame after NMS.")

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.detect.card import ModelCard, check_card_against_config, expected_anchors, load_card
+from edge.detect.colour import PLAIN, SIM_BALANCE_BGR, balance_target, grey_world_name
 from edge.detect.postprocess import postprocess
 from edge.detect.preprocess import InputWriter, LetterboxGeometry
 from edge.detect.protocol import InferenceEngine
@@ -26,8 +27,6 @@ logger = logging.getLogger(__name__)
 
 #: Builds the engine of one backend: (artefact, its card, config) -> engine.
 EngineOpener = Callable[[Path, ModelCard, DetectorConfig], InferenceEngine]
-
-_SUPPORTED_NORMALISATION = "x/255"
 
 
 class YoloDetector:
@@ -43,6 +42,8 @@ class YoloDetector:
         Thresholds and warm-up runs.
     source : path, optional
         The artefact, for messages.
+    balance_bgr : three floats, optional
+        Grey-world target of the frames (:func:`input_balance`); None: plain ``x/255``.
 
     Notes
     -----
@@ -53,7 +54,7 @@ class YoloDetector:
     """
 
     def __init__(self, engine: InferenceEngine, card: ModelCard, config: DetectorConfig, *,
-                 source: str | Path = "") -> None:
+                 source: str | Path = "", balance_bgr: tuple[float, float, float] | None = None) -> None:
         self.engine = engine
         self.card = card
         self.config = config
@@ -62,7 +63,10 @@ class YoloDetector:
         self.nc = len(card.class_names)
         if tuple(engine.input.shape) != (1, 3, card.imgsz, card.imgsz):
             raise ModelError(f"engine input {engine.input.shape} does not match card imgsz {card.imgsz}")
-        self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value)
+        self.balance_bgr = balance_bgr
+        #: What the frames get before the network, as a card names it (``x/255`` or a grey-world balance).
+        self.input_normalisation = PLAIN if balance_bgr is None else grey_world_name(balance_bgr)
+        self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value, balance_bgr=balance_bgr)
         self._expected_out = (1, 4 + self.nc, expected_anchors(card.imgsz, card.strides))
         self._warm_up(config.warmup_runs)
 
@@ -132,9 +136,34 @@ def open_yolo_detector(config: DetectorConfig, open_engine: EngineOpener,
         # The file was picked by detector.precision, so the config is what to fix.
         raise ModelConfigError(f"shipped model {path.name} has a {card.precision} card but "
                                f"detector.precision is {config.precision}")
-    if card.normalisation != _SUPPORTED_NORMALISATION:
-        raise ModelError(f"model card of {path} asks for normalisation {card.normalisation!r}; "
-                         f"only {_SUPPORTED_NORMALISATION!r} is implemented")
+    balance = input_balance(card, config, source=path)
     check_card_against_config(card, config, source=path)
     engine = open_engine(path, card, config)
-    return YoloDetector(engine, card, config, source=path)
+    return YoloDetector(engine, card, config, source=path, balance_bgr=balance)
+
+
+def input_balance(card: ModelCard, config: DetectorConfig, *, source: str | Path) -> tuple[float, float, float] | None:
+    """The grey-world target the frames get (None: plain ``x/255``), from the card and ``colour_balance``.
+
+    ``model`` follows the card; ``grey_world`` balances the frames of a model trained on
+    plain ones to the simulator's balance (a balanced model keeps its own target);
+    ``none`` feeds plain frames, to a balanced model too (with a warning: it was not
+    trained on them).
+
+    Raises
+    ------
+    ModelError
+        A normalisation this code does not implement.
+    """
+    try:
+        target = balance_target(card.normalisation, source=f"model card of {source}")
+    except ValueError as e:
+        raise ModelError(str(e)) from None
+    mode = config.colour_balance
+    if mode == "none" and target is not None:
+        logger.warning("detector.colour_balance none: %s was trained on grey-world balanced frames (%s)",
+                       Path(source).name, card.normalisation)
+        return None
+    if mode == "grey_world" and target is None:
+        return SIM_BALANCE_BGR
+    return target

@@ -253,3 +253,37 @@ def test_int8_name():
 
     assert int8_name(Path("a/stem_fastmlca_n_fp32.onnx")) == "stem_fastmlca_n_int8"
     assert int8_name(Path("a/custom.onnx")) == "custom_int8"
+
+
+def test_a_balanced_model_is_calibrated_on_balanced_frames_and_keeps_its_card(tiny_export, tiny_data, tmp_path,
+                                                                             copy_artefact, capsys, last_json,
+                                                                             monkeypatch):
+    """The calibration tensors are the balanced detector's input, and the INT8 card names the same balance."""
+    import cv2
+
+    from edge.artefacts import write_card
+    from edge.detect.colour import NORMALISATIONS
+    from edge.detect.registry import build_detector
+    from edge.detect.settings import DetectorConfig
+    from tomato_edge_tools import _quant_calib
+
+    balanced = copy_artefact(_fp32(tiny_export), tmp_path / "balanced")
+    write_card(balanced, load_card(balanced).model_copy(update={"normalisation": NORMALISATIONS["grey_world"]}))
+    fed = []
+    real = _quant_calib.calibration_tensor
+
+    def recording(image, imgsz, pad_value=114, balance_bgr=None):
+        t = real(image, imgsz, pad_value, balance_bgr)
+        fed.append((image, t))
+        return t
+
+    monkeypatch.setattr(_quant_calib, "calibration_tensor", recording)
+    rc, summary, err = _quantise(["--model", str(balanced), "--data", str(tiny_data), "--backend", "onnxruntime",
+                                  "--max-drop", "100", "--calib-images", "4"], capsys, last_json)
+    assert rc == 0, err[-3000:]
+    assert load_card(summary["model"]).normalisation == NORMALISATIONS["grey_world"]
+    det = build_detector(DetectorConfig(backend="onnxruntime", model_path=str(balanced), precision="fp32"))
+    assert len(fed) == 4
+    for image, tensor in fed:
+        det.preprocess(cv2.imread(str(image)))
+        np.testing.assert_array_equal(tensor, det.engine.input)

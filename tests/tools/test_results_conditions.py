@@ -49,6 +49,17 @@ def test_detection_table_has_a_column_per_model():
     assert "--scenes 40 --scene-seed 20000" in "\n".join(lines)
 
 
+def test_a_detector_fed_grey_world_balanced_frames_is_a_column_of_its_own():
+    plain = {"model": "models/m.xml", "backend": "openvino", "model_sha256": "ccc",
+             "trained_on": "synthetic scenes (training)", "scenes_per_condition": 40, "scene_seed": 20000,
+             "conditions": [{"condition": "led_cast", "mAP50": 0.5, "precision": 0.6, "recall": 0.7}]}
+    balanced = {**plain, "input_normalisation": "grey_world(0.835:1.234:0.931),x/255",
+                "conditions": [{"condition": "led_cast", "mAP50": 0.8, "precision": 0.8, "recall": 0.8}]}
+    head = detection_table([plain, balanced])[4]
+    assert "ccc (training scenes) |" in head and "ccc (training scenes, grey-world input) |" in head
+    assert "| led_cast | 0.500 (0.60, 0.70) * | 0.800 (0.80, 0.80) * |" in detection_table([plain, balanced])
+
+
 def test_no_per_condition_result_gives_no_table():
     assert picking_table([{"n_stems": 3}]) == [] and detection_table([]) == []
 
