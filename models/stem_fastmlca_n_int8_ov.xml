@@ -69,7 +69,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_327979" type="Const" version="opset1">
+		<layer id="7" name="Constant_327983" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 3, 3, 3" offset="67208" size="432" />
 			<output>
 				<port id="0" precision="I8">
@@ -80,7 +80,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_327980" type="Convert" version="opset1">
+		<layer id="8" name="Convert_327984" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -99,7 +99,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_327981" type="Const" version="opset1">
+		<layer id="9" name="Constant_327985" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="67640" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -261,7 +261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_327983" type="Const" version="opset1">
+		<layer id="20" name="Constant_327987" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="67776" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -272,7 +272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_327984" type="Convert" version="opset1">
+		<layer id="21" name="Convert_327988" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -291,7 +291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_327985" type="Const" version="opset1">
+		<layer id="22" name="Constant_327989" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="72384" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -453,7 +453,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_327987" type="Const" version="opset1">
+		<layer id="33" name="Constant_327991" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 32, 1, 1" offset="72648" size="1024" />
 			<output>
 				<port id="0" precision="I8">
@@ -464,7 +464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_327988" type="Convert" version="opset1">
+		<layer id="34" name="Convert_327992" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -483,7 +483,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_327989" type="Const" version="opset1">
+		<layer id="35" name="Constant_327993" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="73672" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -729,7 +729,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Constant_327991" type="Const" version="opset1">
+		<layer id="52" name="Constant_327995" type="Const" version="opset1">
 			<data element_type="i8" shape="4, 4, 3, 3" offset="73976" size="144" />
 			<output>
 				<port id="0" precision="I8">
@@ -740,7 +740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Convert_327992" type="Convert" version="opset1">
+		<layer id="53" name="Convert_327996" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -759,7 +759,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Constant_327993" type="Const" version="opset1">
+		<layer id="54" name="Constant_327997" type="Const" version="opset1">
 			<data element_type="f32" shape="4, 1, 1, 1" offset="74120" size="16" />
 			<output>
 				<port id="0" precision="FP32">
@@ -892,7 +892,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Constant_327995" type="Const" version="opset1">
+		<layer id="63" name="Constant_327999" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 1, 1" offset="74136" size="512" />
 			<output>
 				<port id="0" precision="I8">
@@ -903,7 +903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Convert_327996" type="Convert" version="opset1">
+		<layer id="64" name="Convert_328000" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -922,7 +922,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_327997" type="Const" version="opset1">
+		<layer id="65" name="Constant_328001" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="74648" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -1038,25 +1038,25 @@
 			</output>
 		</layer>
 		<layer id="71" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="74904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="72" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="74908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="73" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="74904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="74" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="74908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1084,8 +1084,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Constant_327999" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 32, 1, 1" offset="74904" size="512" />
+		<layer id="76" name="Constant_328003" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 32, 1, 1" offset="74912" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -1095,7 +1095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Convert_328000" type="Convert" version="opset1">
+		<layer id="77" name="Convert_328004" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1114,8 +1114,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Constant_328001" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="75416" size="64" />
+		<layer id="78" name="Constant_328005" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="75424" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -1176,25 +1176,25 @@
 			</output>
 		</layer>
 		<layer id="81" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75480" size="4" />
+			<data element_type="f32" shape="" offset="75488" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="82" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75484" size="4" />
+			<data element_type="f32" shape="" offset="75492" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="83" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75480" size="4" />
+			<data element_type="f32" shape="" offset="75488" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="84" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75484" size="4" />
+			<data element_type="f32" shape="" offset="75492" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1325,8 +1325,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Constant_328003" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 48, 1, 1" offset="75488" size="1536" />
+		<layer id="93" name="Constant_328007" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 48, 1, 1" offset="75496" size="1536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -1336,7 +1336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Convert_328004" type="Convert" version="opset1">
+		<layer id="94" name="Convert_328008" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1355,8 +1355,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_328005" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="77024" size="128" />
+		<layer id="95" name="Constant_328009" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="77032" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -1417,7 +1417,7 @@
 			</output>
 		</layer>
 		<layer id="98" name="Reshape_98" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="77152" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="77160" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1471,25 +1471,25 @@
 			</output>
 		</layer>
 		<layer id="101" name="/model.2/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="102" name="/model.2/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="103" name="/model.2/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="104" name="/model.2/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1517,8 +1517,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="Constant_328007" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 3, 3" offset="77280" size="18432" />
+		<layer id="106" name="Constant_328011" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 3, 3" offset="77288" size="18432" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1528,7 +1528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Convert_328008" type="Convert" version="opset1">
+		<layer id="107" name="Convert_328012" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1547,8 +1547,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_328009" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="95712" size="256" />
+		<layer id="108" name="Constant_328013" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="95720" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1609,7 +1609,7 @@
 			</output>
 		</layer>
 		<layer id="111" name="Reshape_115" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="95968" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="95976" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1663,25 +1663,25 @@
 			</output>
 		</layer>
 		<layer id="114" name="/model.3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96224" size="4" />
+			<data element_type="f32" shape="" offset="96232" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="115" name="/model.3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96228" size="4" />
+			<data element_type="f32" shape="" offset="96236" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="116" name="/model.3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96224" size="4" />
+			<data element_type="f32" shape="" offset="96232" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="117" name="/model.3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96228" size="4" />
+			<data element_type="f32" shape="" offset="96236" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1709,8 +1709,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Constant_328011" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="96232" size="4096" />
+		<layer id="119" name="Constant_328015" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="96240" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1720,7 +1720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Convert_328012" type="Convert" version="opset1">
+		<layer id="120" name="Convert_328016" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1739,8 +1739,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_328013" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="100328" size="256" />
+		<layer id="121" name="Constant_328017" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="100336" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1801,7 +1801,7 @@
 			</output>
 		</layer>
 		<layer id="124" name="Reshape_132" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="100584" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="100592" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1855,25 +1855,25 @@
 			</output>
 		</layer>
 		<layer id="127" name="/model.4/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="128" name="/model.4/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="129" name="/model.4/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="/model.4/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1908,7 +1908,7 @@
 			</output>
 		</layer>
 		<layer id="133" name="onnx::Split_163" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="100848" size="16" />
+			<data element_type="i64" shape="2" offset="100856" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_163">
 					<dim>2</dim>
@@ -1950,7 +1950,7 @@
 			</output>
 		</layer>
 		<layer id="136" name="onnx::Split_166" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="100864" size="16" />
+			<data element_type="i64" shape="2" offset="100872" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_166">
 					<dim>2</dim>
@@ -1985,8 +1985,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Constant_328015" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="100880" size="576" />
+		<layer id="138" name="Constant_328019" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="100888" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -1996,7 +1996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Convert_328016" type="Convert" version="opset1">
+		<layer id="139" name="Convert_328020" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2015,8 +2015,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Constant_328017" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="101456" size="32" />
+		<layer id="140" name="Constant_328021" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="101464" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2077,25 +2077,25 @@
 			</output>
 		</layer>
 		<layer id="143" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="144" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="145" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="146" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2148,8 +2148,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_328019" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="101488" size="2048" />
+		<layer id="149" name="Constant_328023" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="101496" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2159,7 +2159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_328020" type="Convert" version="opset1">
+		<layer id="150" name="Convert_328024" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2178,8 +2178,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_328021" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="103536" size="256" />
+		<layer id="151" name="Constant_328025" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="103544" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2240,7 +2240,7 @@
 			</output>
 		</layer>
 		<layer id="154" name="Reshape_159" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="103792" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="103800" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2294,25 +2294,25 @@
 			</output>
 		</layer>
 		<layer id="157" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104048" size="4" />
+			<data element_type="f32" shape="" offset="104056" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="158" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104052" size="4" />
+			<data element_type="f32" shape="" offset="104060" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104048" size="4" />
+			<data element_type="f32" shape="" offset="104056" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104052" size="4" />
+			<data element_type="f32" shape="" offset="104060" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2340,8 +2340,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Constant_328023" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="104056" size="2048" />
+		<layer id="162" name="Constant_328027" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="104064" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2351,7 +2351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Convert_328024" type="Convert" version="opset1">
+		<layer id="163" name="Convert_328028" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2370,8 +2370,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Constant_328025" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="106104" size="128" />
+		<layer id="164" name="Constant_328029" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="106112" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -2432,25 +2432,25 @@
 			</output>
 		</layer>
 		<layer id="167" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106232" size="4" />
+			<data element_type="f32" shape="" offset="106240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="168" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106236" size="4" />
+			<data element_type="f32" shape="" offset="106244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="169" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106232" size="4" />
+			<data element_type="f32" shape="" offset="106240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="170" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106236" size="4" />
+			<data element_type="f32" shape="" offset="106244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2504,25 +2504,25 @@
 			</output>
 		</layer>
 		<layer id="173" name="/model.4/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="/model.4/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="/model.4/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="176" name="/model.4/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2584,8 +2584,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_328027" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="106240" size="576" />
+		<layer id="180" name="Constant_328031" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="106248" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2595,7 +2595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_328028" type="Convert" version="opset1">
+		<layer id="181" name="Convert_328032" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2614,8 +2614,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_328029" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="106816" size="32" />
+		<layer id="182" name="Constant_328033" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="106824" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2676,25 +2676,25 @@
 			</output>
 		</layer>
 		<layer id="185" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="186" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="187" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="188" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2747,8 +2747,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_328031" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="106848" size="2048" />
+		<layer id="191" name="Constant_328035" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="106856" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2758,7 +2758,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Convert_328032" type="Convert" version="opset1">
+		<layer id="192" name="Convert_328036" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2777,8 +2777,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Constant_328033" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="108896" size="256" />
+		<layer id="193" name="Constant_328037" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="108904" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2839,7 +2839,7 @@
 			</output>
 		</layer>
 		<layer id="196" name="Reshape_186" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="109152" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="109160" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2893,25 +2893,25 @@
 			</output>
 		</layer>
 		<layer id="199" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109408" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="200" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109412" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="201" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109408" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="202" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109412" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2939,8 +2939,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_328035" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="109416" size="2048" />
+		<layer id="204" name="Constant_328039" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="109420" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2950,7 +2950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_328036" type="Convert" version="opset1">
+		<layer id="205" name="Convert_328040" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2969,8 +2969,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_328037" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="111464" size="128" />
+		<layer id="206" name="Constant_328041" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="111468" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -3031,25 +3031,25 @@
 			</output>
 		</layer>
 		<layer id="209" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111592" size="4" />
+			<data element_type="f32" shape="" offset="111596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="210" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111596" size="4" />
+			<data element_type="f32" shape="" offset="111600" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="211" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111592" size="4" />
+			<data element_type="f32" shape="" offset="111596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111596" size="4" />
+			<data element_type="f32" shape="" offset="111600" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3103,25 +3103,25 @@
 			</output>
 		</layer>
 		<layer id="215" name="/model.4/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="216" name="/model.4/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="217" name="/model.4/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100840" size="4" />
+			<data element_type="f32" shape="" offset="100848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="218" name="/model.4/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100844" size="4" />
+			<data element_type="f32" shape="" offset="100852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3186,8 +3186,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Constant_328039" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="111600" size="8192" />
+		<layer id="221" name="Constant_328043" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="111604" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -3197,7 +3197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Convert_328040" type="Convert" version="opset1">
+		<layer id="222" name="Convert_328044" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3216,8 +3216,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Constant_328041" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="119792" size="256" />
+		<layer id="223" name="Constant_328045" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="119796" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -3278,7 +3278,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_208" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="120048" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="120052" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3332,25 +3332,25 @@
 			</output>
 		</layer>
 		<layer id="229" name="/model.4/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120304" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="230" name="/model.4/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120308" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="231" name="/model.4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120304" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="232" name="/model.4/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120308" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3378,8 +3378,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Constant_328043" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3" offset="120312" size="73728" />
+		<layer id="234" name="Constant_328047" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 3, 3" offset="120308" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3389,7 +3389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Convert_328044" type="Convert" version="opset1">
+		<layer id="235" name="Convert_328048" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3408,8 +3408,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Constant_328045" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="194040" size="512" />
+		<layer id="236" name="Constant_328049" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="194036" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3470,7 +3470,7 @@
 			</output>
 		</layer>
 		<layer id="239" name="Reshape_225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="194552" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="194548" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3524,25 +3524,25 @@
 			</output>
 		</layer>
 		<layer id="242" name="/model.5/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="195064" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="243" name="/model.5/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="195068" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="244" name="/model.5/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="195064" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="/model.5/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="195068" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3570,8 +3570,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_328047" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="195072" size="16384" />
+		<layer id="247" name="Constant_328051" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 1, 1" offset="195060" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3581,7 +3581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Convert_328048" type="Convert" version="opset1">
+		<layer id="248" name="Convert_328052" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3600,8 +3600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Constant_328049" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="211456" size="512" />
+		<layer id="249" name="Constant_328053" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="211444" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3662,7 +3662,7 @@
 			</output>
 		</layer>
 		<layer id="252" name="Reshape_242" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="211968" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="211956" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3716,25 +3716,25 @@
 			</output>
 		</layer>
 		<layer id="255" name="/model.6/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="256" name="/model.6/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="258" name="/model.6/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3769,7 +3769,7 @@
 			</output>
 		</layer>
 		<layer id="261" name="onnx::Split_195" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212488" size="16" />
+			<data element_type="i64" shape="2" offset="212476" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_195">
 					<dim>2</dim>
@@ -3811,7 +3811,7 @@
 			</output>
 		</layer>
 		<layer id="264" name="onnx::Split_198" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212504" size="16" />
+			<data element_type="i64" shape="2" offset="212492" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_198">
 					<dim>2</dim>
@@ -3846,8 +3846,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="266" name="Constant_328051" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="212520" size="2304" />
+		<layer id="266" name="Constant_328055" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="212508" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -3857,7 +3857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="Convert_328052" type="Convert" version="opset1">
+		<layer id="267" name="Convert_328056" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3876,8 +3876,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_328053" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="214824" size="64" />
+		<layer id="268" name="Constant_328057" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="214812" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -3938,25 +3938,25 @@
 			</output>
 		</layer>
 		<layer id="271" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="274" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4009,8 +4009,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_328055" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="214888" size="8192" />
+		<layer id="277" name="Constant_328059" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="214876" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4020,7 +4020,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="Convert_328056" type="Convert" version="opset1">
+		<layer id="278" name="Convert_328060" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4039,8 +4039,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_328057" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="223080" size="512" />
+		<layer id="279" name="Constant_328061" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="223068" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4101,7 +4101,7 @@
 			</output>
 		</layer>
 		<layer id="282" name="Reshape_269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="223592" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="223580" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4155,25 +4155,25 @@
 			</output>
 		</layer>
 		<layer id="285" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="224092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="286" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="224096" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="224092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="288" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="224096" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4201,8 +4201,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_328059" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="224108" size="8192" />
+		<layer id="290" name="Constant_328063" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="224100" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4212,7 +4212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="Convert_328060" type="Convert" version="opset1">
+		<layer id="291" name="Convert_328064" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4231,8 +4231,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="Constant_328061" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="232300" size="256" />
+		<layer id="292" name="Constant_328065" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="232292" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4293,25 +4293,25 @@
 			</output>
 		</layer>
 		<layer id="295" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232556" size="4" />
+			<data element_type="f32" shape="" offset="232548" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="296" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232560" size="4" />
+			<data element_type="f32" shape="" offset="232552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232556" size="4" />
+			<data element_type="f32" shape="" offset="232548" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="298" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232560" size="4" />
+			<data element_type="f32" shape="" offset="232552" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4365,25 +4365,25 @@
 			</output>
 		</layer>
 		<layer id="301" name="/model.6/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="302" name="/model.6/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="304" name="/model.6/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4445,8 +4445,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="308" name="Constant_328063" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="232564" size="2304" />
+		<layer id="308" name="Constant_328067" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="232556" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -4456,7 +4456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="Convert_328064" type="Convert" version="opset1">
+		<layer id="309" name="Convert_328068" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4475,8 +4475,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_328065" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="234868" size="64" />
+		<layer id="310" name="Constant_328069" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="234860" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -4537,25 +4537,25 @@
 			</output>
 		</layer>
 		<layer id="313" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="314" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="316" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4608,8 +4608,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="319" name="Constant_328067" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="234932" size="8192" />
+		<layer id="319" name="Constant_328071" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="234924" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4619,7 +4619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="320" name="Convert_328068" type="Convert" version="opset1">
+		<layer id="320" name="Convert_328072" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4638,8 +4638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="Constant_328069" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="243124" size="512" />
+		<layer id="321" name="Constant_328073" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="243116" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4700,7 +4700,7 @@
 			</output>
 		</layer>
 		<layer id="324" name="Reshape_296" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="243636" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="243628" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4754,25 +4754,25 @@
 			</output>
 		</layer>
 		<layer id="327" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="244148" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="328" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="244152" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="329" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="244148" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="330" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="244152" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4800,8 +4800,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Constant_328071" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="244156" size="8192" />
+		<layer id="332" name="Constant_328075" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="244140" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4811,7 +4811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="333" name="Convert_328072" type="Convert" version="opset1">
+		<layer id="333" name="Convert_328076" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4830,8 +4830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_328073" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="252348" size="256" />
+		<layer id="334" name="Constant_328077" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="252332" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4892,25 +4892,25 @@
 			</output>
 		</layer>
 		<layer id="337" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252604" size="4" />
+			<data element_type="f32" shape="" offset="252588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="338" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252608" size="4" />
+			<data element_type="f32" shape="" offset="252592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="339" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252604" size="4" />
+			<data element_type="f32" shape="" offset="252588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="340" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252608" size="4" />
+			<data element_type="f32" shape="" offset="252592" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4964,25 +4964,25 @@
 			</output>
 		</layer>
 		<layer id="343" name="/model.6/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="344" name="/model.6/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212480" size="4" />
+			<data element_type="f32" shape="" offset="212468" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="346" name="/model.6/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212484" size="4" />
+			<data element_type="f32" shape="" offset="212472" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5047,8 +5047,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Constant_328075" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="252612" size="32768" />
+		<layer id="349" name="Constant_328079" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="252596" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5058,7 +5058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Convert_328076" type="Convert" version="opset1">
+		<layer id="350" name="Convert_328080" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5077,8 +5077,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Constant_328077" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="285380" size="512" />
+		<layer id="351" name="Constant_328081" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="285364" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5139,7 +5139,7 @@
 			</output>
 		</layer>
 		<layer id="354" name="Reshape_318" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="285892" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="285876" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5193,25 +5193,25 @@
 			</output>
 		</layer>
 		<layer id="357" name="/model.6/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="286388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="358" name="/model.6/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="286392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="359" name="/model.6/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="286388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/model.6/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="286392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5239,8 +5239,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_328079" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 3, 3" offset="286404" size="294912" />
+		<layer id="362" name="Constant_328083" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 3, 3" offset="286396" size="294912" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5250,7 +5250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Convert_328080" type="Convert" version="opset1">
+		<layer id="363" name="Convert_328084" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5269,8 +5269,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Constant_328081" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="581316" size="1024" />
+		<layer id="364" name="Constant_328085" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="581308" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5331,7 +5331,7 @@
 			</output>
 		</layer>
 		<layer id="367" name="Reshape_335" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="582340" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="582332" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5385,25 +5385,25 @@
 			</output>
 		</layer>
 		<layer id="370" name="/model.7/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="583364" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="371" name="/model.7/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="583368" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="372" name="/model.7/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="583364" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="373" name="/model.7/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="583368" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5431,8 +5431,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="375" name="Constant_328083" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 256, 1, 1" offset="583372" size="65536" />
+		<layer id="375" name="Constant_328087" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 256, 1, 1" offset="583356" size="65536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5442,7 +5442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="376" name="Convert_328084" type="Convert" version="opset1">
+		<layer id="376" name="Convert_328088" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5461,8 +5461,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="Constant_328085" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="648908" size="1024" />
+		<layer id="377" name="Constant_328089" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="648892" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5523,7 +5523,7 @@
 			</output>
 		</layer>
 		<layer id="380" name="Reshape_352" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="649932" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="649916" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5577,25 +5577,25 @@
 			</output>
 		</layer>
 		<layer id="383" name="/model.8/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="384" name="/model.8/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="385" name="/model.8/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="386" name="/model.8/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5630,7 +5630,7 @@
 			</output>
 		</layer>
 		<layer id="389" name="onnx::Split_227" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="650964" size="16" />
+			<data element_type="i64" shape="2" offset="650948" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_227">
 					<dim>2</dim>
@@ -5672,7 +5672,7 @@
 			</output>
 		</layer>
 		<layer id="392" name="onnx::Split_230" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="650980" size="16" />
+			<data element_type="i64" shape="2" offset="650964" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_230">
 					<dim>2</dim>
@@ -5707,8 +5707,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_328087" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="650996" size="9216" />
+		<layer id="394" name="Constant_328091" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="650980" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -5718,7 +5718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Convert_328088" type="Convert" version="opset1">
+		<layer id="395" name="Convert_328092" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5737,8 +5737,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_328089" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="660212" size="128" />
+		<layer id="396" name="Constant_328093" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="660196" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -5799,25 +5799,25 @@
 			</output>
 		</layer>
 		<layer id="399" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="400" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="401" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="402" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5870,8 +5870,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_328091" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="660340" size="32768" />
+		<layer id="405" name="Constant_328095" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="660324" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5881,7 +5881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="406" name="Convert_328092" type="Convert" version="opset1">
+		<layer id="406" name="Convert_328096" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5900,8 +5900,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_328093" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="693108" size="1024" />
+		<layer id="407" name="Constant_328097" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="693092" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5962,7 +5962,7 @@
 			</output>
 		</layer>
 		<layer id="410" name="Reshape_379" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="694132" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="694116" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6016,25 +6016,25 @@
 			</output>
 		</layer>
 		<layer id="413" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="695140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="414" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695156" size="4" />
+			<data element_type="f32" shape="" offset="695144" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="415" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="695140" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="416" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695156" size="4" />
+			<data element_type="f32" shape="" offset="695144" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6062,8 +6062,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_328095" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="695160" size="32768" />
+		<layer id="418" name="Constant_328099" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="695148" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6073,7 +6073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="419" name="Convert_328096" type="Convert" version="opset1">
+		<layer id="419" name="Convert_328100" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6092,8 +6092,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="420" name="Constant_328097" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="727928" size="512" />
+		<layer id="420" name="Constant_328101" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="727916" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6154,25 +6154,25 @@
 			</output>
 		</layer>
 		<layer id="423" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728440" size="4" />
+			<data element_type="f32" shape="" offset="728428" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="424" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728444" size="4" />
+			<data element_type="f32" shape="" offset="728432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="425" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728440" size="4" />
+			<data element_type="f32" shape="" offset="728428" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="426" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728444" size="4" />
+			<data element_type="f32" shape="" offset="728432" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6226,25 +6226,25 @@
 			</output>
 		</layer>
 		<layer id="429" name="/model.8/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="430" name="/model.8/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="431" name="/model.8/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650956" size="4" />
+			<data element_type="f32" shape="" offset="650940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="432" name="/model.8/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650960" size="4" />
+			<data element_type="f32" shape="" offset="650944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6303,8 +6303,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="435" name="Constant_328099" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="728448" size="98304" />
+		<layer id="435" name="Constant_328103" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="728436" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6314,7 +6314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="436" name="Convert_328100" type="Convert" version="opset1">
+		<layer id="436" name="Convert_328104" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6333,8 +6333,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="437" name="Constant_328101" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="826752" size="1024" />
+		<layer id="437" name="Constant_328105" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="826740" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6395,7 +6395,7 @@
 			</output>
 		</layer>
 		<layer id="440" name="Reshape_401" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="827776" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="827764" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6449,25 +6449,25 @@
 			</output>
 		</layer>
 		<layer id="443" name="/model.8/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828800" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="444" name="/model.8/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828804" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="445" name="/model.8/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828800" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="446" name="/model.8/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828804" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6495,8 +6495,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="448" name="Constant_328103" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="828808" size="32768" />
+		<layer id="448" name="Constant_328107" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="828792" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6506,7 +6506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="449" name="Convert_328104" type="Convert" version="opset1">
+		<layer id="449" name="Convert_328108" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6525,8 +6525,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="450" name="Constant_328105" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="861576" size="512" />
+		<layer id="450" name="Constant_328109" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="861560" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6587,7 +6587,7 @@
 			</output>
 		</layer>
 		<layer id="453" name="Reshape_418" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="862088" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="862072" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6641,25 +6641,25 @@
 			</output>
 		</layer>
 		<layer id="456" name="/model.9/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="862584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="457" name="/model.9/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862600" size="4" />
+			<data element_type="f32" shape="" offset="862588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="458" name="/model.9/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="862584" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="459" name="/model.9/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862600" size="4" />
+			<data element_type="f32" shape="" offset="862588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6799,8 +6799,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="465" name="Constant_328107" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 512, 1, 1" offset="862604" size="131072" />
+		<layer id="465" name="Constant_328111" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 512, 1, 1" offset="862592" size="131072" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6810,7 +6810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="466" name="Convert_328108" type="Convert" version="opset1">
+		<layer id="466" name="Convert_328112" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6829,8 +6829,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="467" name="Constant_328109" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="993676" size="1024" />
+		<layer id="467" name="Constant_328113" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="993664" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6891,7 +6891,7 @@
 			</output>
 		</layer>
 		<layer id="470" name="Reshape_439" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="994700" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="994688" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6945,25 +6945,25 @@
 			</output>
 		</layer>
 		<layer id="473" name="/model.9/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995712" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="474" name="/model.9/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995724" size="4" />
+			<data element_type="f32" shape="" offset="995716" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="475" name="/model.9/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995712" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="476" name="/model.9/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995724" size="4" />
+			<data element_type="f32" shape="" offset="995716" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7011,25 +7011,25 @@
 			</output>
 		</layer>
 		<layer id="479" name="/model.10/AveragePool/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995728" size="4" />
+			<data element_type="f32" shape="" offset="995720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="480" name="/model.10/AveragePool/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995732" size="4" />
+			<data element_type="f32" shape="" offset="995724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="481" name="/model.10/AveragePool/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995728" size="4" />
+			<data element_type="f32" shape="" offset="995720" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="482" name="/model.10/AveragePool/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995732" size="4" />
+			<data element_type="f32" shape="" offset="995724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7058,7 +7058,7 @@
 			</output>
 		</layer>
 		<layer id="484" name="/model.10/Concat_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995736" size="24" />
+			<data element_type="i64" shape="3" offset="995728" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_output_0">
 					<dim>3</dim>
@@ -7087,7 +7087,7 @@
 			</output>
 		</layer>
 		<layer id="486" name="Constant_450" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995760" size="24" />
+			<data element_type="i64" shape="3" offset="995752" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7114,7 +7114,7 @@
 			</output>
 		</layer>
 		<layer id="488" name="/model.10/Constant_4_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995784" size="24" />
+			<data element_type="i64" shape="3" offset="995776" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_4_output_0">
 					<dim>3</dim>
@@ -7141,8 +7141,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="490" name="Constant_328111" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="995808" size="5" />
+		<layer id="490" name="Constant_328115" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 1, 5" offset="995800" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7151,7 +7151,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Convert_328112" type="Convert" version="opset1">
+		<layer id="491" name="Convert_328116" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7168,8 +7168,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="492" name="Constant_328113" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995813" size="4" />
+		<layer id="492" name="Constant_328117" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1" offset="995805" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7223,7 +7223,7 @@
 			</output>
 		</layer>
 		<layer id="495" name="/model.10/Constant_5_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995817" size="24" />
+			<data element_type="i64" shape="3" offset="995809" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_5_output_0">
 					<dim>3</dim>
@@ -7251,7 +7251,7 @@
 			</output>
 		</layer>
 		<layer id="497" name="Constant_467" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995760" size="24" />
+			<data element_type="i64" shape="3" offset="995752" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7278,7 +7278,7 @@
 			</output>
 		</layer>
 		<layer id="499" name="/model.10/Constant_6_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995841" size="32" />
+			<data element_type="i64" shape="4" offset="995833" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_6_output_0">
 					<dim>4</dim>
@@ -7325,7 +7325,7 @@
 			</output>
 		</layer>
 		<layer id="502" name="Constant_6166" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="995873" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="995865" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7367,7 +7367,7 @@
 			</output>
 		</layer>
 		<layer id="505" name="/model.10/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995877" size="4" />
+			<data element_type="f32" shape="" offset="995869" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7379,7 +7379,7 @@
 			</output>
 		</layer>
 		<layer id="507" name="/model.10/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995877" size="4" />
+			<data element_type="f32" shape="" offset="995869" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7408,7 +7408,7 @@
 			</output>
 		</layer>
 		<layer id="509" name="Constant_444" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="995881" size="16" />
+			<data element_type="i64" shape="2" offset="995873" size="16" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>2</dim>
@@ -7436,25 +7436,25 @@
 			</output>
 		</layer>
 		<layer id="511" name="/model.10/ReduceMean/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995897" size="4" />
+			<data element_type="f32" shape="" offset="995889" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="512" name="/model.10/ReduceMean/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995901" size="4" />
+			<data element_type="f32" shape="" offset="995893" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="513" name="/model.10/ReduceMean/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995897" size="4" />
+			<data element_type="f32" shape="" offset="995889" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="514" name="/model.10/ReduceMean/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995901" size="4" />
+			<data element_type="f32" shape="" offset="995893" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7504,8 +7504,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Constant_328115" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="995905" size="5" />
+		<layer id="518" name="Constant_328119" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 1, 5" offset="995897" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7514,7 +7514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Convert_328116" type="Convert" version="opset1">
+		<layer id="519" name="Convert_328120" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7531,8 +7531,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="520" name="Constant_328117" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995910" size="4" />
+		<layer id="520" name="Constant_328121" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1" offset="995902" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7586,7 +7586,7 @@
 			</output>
 		</layer>
 		<layer id="523" name="/model.10/Constant_8_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995914" size="32" />
+			<data element_type="i64" shape="4" offset="995906" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_8_output_0">
 					<dim>4</dim>
@@ -7633,7 +7633,7 @@
 			</output>
 		</layer>
 		<layer id="526" name="Constant_6167" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="995873" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="995865" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7675,7 +7675,7 @@
 			</output>
 		</layer>
 		<layer id="529" name="/model.10/Mul_1/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995946" size="4" />
+			<data element_type="f32" shape="" offset="995938" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7687,7 +7687,7 @@
 			</output>
 		</layer>
 		<layer id="531" name="/model.10/Mul_1/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995946" size="4" />
+			<data element_type="f32" shape="" offset="995938" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7747,7 +7747,7 @@
 			</output>
 		</layer>
 		<layer id="535" name="/model.10/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995950" size="4" />
+			<data element_type="f32" shape="" offset="995942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7759,7 +7759,7 @@
 			</output>
 		</layer>
 		<layer id="537" name="/model.10/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995950" size="4" />
+			<data element_type="f32" shape="" offset="995942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7788,7 +7788,7 @@
 			</output>
 		</layer>
 		<layer id="539" name="/model.10/Concat_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995954" size="32" />
+			<data element_type="i64" shape="4" offset="995946" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_1_output_0">
 					<dim>4</dim>
@@ -7824,7 +7824,7 @@
 			</output>
 		</layer>
 		<layer id="542" name="/model.10/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995950" size="4" />
+			<data element_type="f32" shape="" offset="995942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7836,7 +7836,7 @@
 			</output>
 		</layer>
 		<layer id="544" name="/model.10/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995950" size="4" />
+			<data element_type="f32" shape="" offset="995942" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7890,25 +7890,25 @@
 			</output>
 		</layer>
 		<layer id="547" name="/model.10/Mul_2/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="548" name="/model.10/Mul_2/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="995982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="549" name="/model.10/Mul_2/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="550" name="/model.10/Mul_2/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="995982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7967,25 +7967,25 @@
 			</output>
 		</layer>
 		<layer id="554" name="/model.11/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="286388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="555" name="/model.11/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="286392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="556" name="/model.11/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="286388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/model.11/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="286392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8038,7 +8038,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="560" name="Constant_328119" type="Const" version="opset1">
+		<layer id="560" name="Constant_328123" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 384, 1, 1" offset="996002" size="49152" />
 			<output>
 				<port id="0" precision="I8">
@@ -8049,7 +8049,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="561" name="Convert_328120" type="Convert" version="opset1">
+		<layer id="561" name="Convert_328124" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8068,7 +8068,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="Constant_328121" type="Const" version="opset1">
+		<layer id="562" name="Constant_328125" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1045154" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8298,7 +8298,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="577" name="Constant_328123" type="Const" version="opset1">
+		<layer id="577" name="Constant_328127" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="1046186" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -8309,7 +8309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="578" name="Convert_328124" type="Convert" version="opset1">
+		<layer id="578" name="Convert_328128" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8328,7 +8328,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="579" name="Constant_328125" type="Const" version="opset1">
+		<layer id="579" name="Constant_328129" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="1048490" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8461,7 +8461,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="Constant_328127" type="Const" version="opset1">
+		<layer id="588" name="Constant_328131" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 64, 1, 1" offset="1048554" size="8192" />
 			<output>
 				<port id="0" precision="I8">
@@ -8472,7 +8472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Convert_328128" type="Convert" version="opset1">
+		<layer id="589" name="Convert_328132" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8491,7 +8491,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="Constant_328129" type="Const" version="opset1">
+		<layer id="590" name="Constant_328133" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1056746" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -8607,25 +8607,25 @@
 			</output>
 		</layer>
 		<layer id="596" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1057770" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="597" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="1057774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="598" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1057770" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="599" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="1057774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8653,8 +8653,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="Constant_328131" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1057770" size="8192" />
+		<layer id="601" name="Constant_328135" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1057778" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8664,7 +8664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="602" name="Convert_328132" type="Convert" version="opset1">
+		<layer id="602" name="Convert_328136" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8683,8 +8683,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_328133" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1065962" size="256" />
+		<layer id="603" name="Constant_328137" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1065970" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8745,25 +8745,25 @@
 			</output>
 		</layer>
 		<layer id="606" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066218" size="4" />
+			<data element_type="f32" shape="" offset="1066226" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066222" size="4" />
+			<data element_type="f32" shape="" offset="1066230" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066218" size="4" />
+			<data element_type="f32" shape="" offset="1066226" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="609" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066222" size="4" />
+			<data element_type="f32" shape="" offset="1066230" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8894,8 +8894,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="618" name="Constant_328135" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1066226" size="24576" />
+		<layer id="618" name="Constant_328139" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1066234" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8905,7 +8905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Convert_328136" type="Convert" version="opset1">
+		<layer id="619" name="Convert_328140" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8924,8 +8924,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Constant_328137" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1090802" size="512" />
+		<layer id="620" name="Constant_328141" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1090810" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8986,7 +8986,7 @@
 			</output>
 		</layer>
 		<layer id="623" name="Reshape_543" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1091314" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1091322" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9040,25 +9040,25 @@
 			</output>
 		</layer>
 		<layer id="626" name="/model.13/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091826" size="4" />
+			<data element_type="f32" shape="" offset="1091834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="627" name="/model.13/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091830" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091826" size="4" />
+			<data element_type="f32" shape="" offset="1091834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="629" name="/model.13/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091830" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9109,25 +9109,25 @@
 			</output>
 		</layer>
 		<layer id="632" name="/model.14/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120304" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="633" name="/model.14/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120308" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="634" name="/model.14/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120304" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="635" name="/model.14/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="120308" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9180,8 +9180,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Constant_328139" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 192, 1, 1" offset="1091834" size="12288" />
+		<layer id="638" name="Constant_328143" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 192, 1, 1" offset="1091842" size="12288" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9191,7 +9191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="639" name="Convert_328140" type="Convert" version="opset1">
+		<layer id="639" name="Convert_328144" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9210,8 +9210,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="Constant_328141" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1104122" size="256" />
+		<layer id="640" name="Constant_328145" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1104130" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9272,7 +9272,7 @@
 			</output>
 		</layer>
 		<layer id="643" name="Reshape_563" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1104378" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1104386" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9326,25 +9326,25 @@
 			</output>
 		</layer>
 		<layer id="646" name="/model.16/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="647" name="/model.16/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="649" name="/model.16/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9440,8 +9440,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="655" name="Constant_328143" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="1104642" size="576" />
+		<layer id="655" name="Constant_328147" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="1104650" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -9451,7 +9451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="656" name="Convert_328144" type="Convert" version="opset1">
+		<layer id="656" name="Convert_328148" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9470,8 +9470,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="657" name="Constant_328145" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="1105218" size="32" />
+		<layer id="657" name="Constant_328149" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="1105226" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -9532,25 +9532,25 @@
 			</output>
 		</layer>
 		<layer id="660" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="661" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="663" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9603,8 +9603,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_328147" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="1105250" size="2048" />
+		<layer id="666" name="Constant_328151" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="1105258" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9614,7 +9614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="Convert_328148" type="Convert" version="opset1">
+		<layer id="667" name="Convert_328152" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9633,8 +9633,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_328149" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1107298" size="256" />
+		<layer id="668" name="Constant_328153" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1107306" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9695,7 +9695,7 @@
 			</output>
 		</layer>
 		<layer id="671" name="Reshape_588" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1107554" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1107562" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9749,25 +9749,25 @@
 			</output>
 		</layer>
 		<layer id="674" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1107810" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="675" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1107814" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="676" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1107810" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="677" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1107814" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9795,7 +9795,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_328151" type="Const" version="opset1">
+		<layer id="679" name="Constant_328155" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 64, 1, 1" offset="1107818" size="2048" />
 			<output>
 				<port id="0" precision="I8">
@@ -9806,7 +9806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="680" name="Convert_328152" type="Convert" version="opset1">
+		<layer id="680" name="Convert_328156" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9825,7 +9825,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Constant_328153" type="Const" version="opset1">
+		<layer id="681" name="Constant_328157" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="1109866" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -9959,25 +9959,25 @@
 			</output>
 		</layer>
 		<layer id="690" name="/model.16/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="691" name="/model.16/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104634" size="4" />
+			<data element_type="f32" shape="" offset="1104642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="693" name="/model.16/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104638" size="4" />
+			<data element_type="f32" shape="" offset="1104646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10036,7 +10036,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="696" name="Constant_328155" type="Const" version="opset1">
+		<layer id="696" name="Constant_328159" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 96, 1, 1" offset="1110002" size="6144" />
 			<output>
 				<port id="0" precision="I8">
@@ -10047,7 +10047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="697" name="Convert_328156" type="Convert" version="opset1">
+		<layer id="697" name="Convert_328160" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10066,7 +10066,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="698" name="Constant_328157" type="Const" version="opset1">
+		<layer id="698" name="Constant_328161" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1116146" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10182,25 +10182,25 @@
 			</output>
 		</layer>
 		<layer id="704" name="/model.16/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="705" name="/model.16/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="706" name="/model.16/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="707" name="/model.16/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="109416" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10228,7 +10228,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="709" name="Constant_328159" type="Const" version="opset1">
+		<layer id="709" name="Constant_328163" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1116658" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -10239,7 +10239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="710" name="Convert_328160" type="Convert" version="opset1">
+		<layer id="710" name="Convert_328164" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10258,7 +10258,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="711" name="Constant_328161" type="Const" version="opset1">
+		<layer id="711" name="Constant_328165" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1153522" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10374,25 +10374,25 @@
 			</output>
 		</layer>
 		<layer id="717" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="718" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="719" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="720" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10420,7 +10420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="Constant_328163" type="Const" version="opset1">
+		<layer id="722" name="Constant_328167" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1154034" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -10431,7 +10431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="Convert_328164" type="Convert" version="opset1">
+		<layer id="723" name="Convert_328168" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10450,7 +10450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="724" name="Constant_328165" type="Const" version="opset1">
+		<layer id="724" name="Constant_328169" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1190898" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10612,7 +10612,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="735" name="Constant_328167" type="Const" version="opset1">
+		<layer id="735" name="Constant_328171" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 1, 1" offset="1191418" size="4096" />
 			<output>
 				<port id="0" precision="I8">
@@ -10623,7 +10623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Convert_328168" type="Convert" version="opset1">
+		<layer id="736" name="Convert_328172" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10642,7 +10642,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="Constant_328169" type="Const" version="opset1">
+		<layer id="737" name="Constant_328173" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1195514" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10768,7 +10768,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="744" name="Constant_328171" type="Const" version="opset1">
+		<layer id="744" name="Constant_328175" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1196050" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -10779,7 +10779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="Convert_328172" type="Convert" version="opset1">
+		<layer id="745" name="Convert_328176" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10798,7 +10798,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="746" name="Constant_328173" type="Const" version="opset1">
+		<layer id="746" name="Constant_328177" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1232914" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10914,25 +10914,25 @@
 			</output>
 		</layer>
 		<layer id="752" name="/model.17/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091826" size="4" />
+			<data element_type="f32" shape="" offset="1091834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="753" name="/model.17/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091830" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091826" size="4" />
+			<data element_type="f32" shape="" offset="1091834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="755" name="/model.17/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091830" size="4" />
+			<data element_type="f32" shape="" offset="1091838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10985,7 +10985,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Constant_328175" type="Const" version="opset1">
+		<layer id="758" name="Constant_328179" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 192, 1, 1" offset="1233426" size="24576" />
 			<output>
 				<port id="0" precision="I8">
@@ -10996,7 +10996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Convert_328176" type="Convert" version="opset1">
+		<layer id="759" name="Convert_328180" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11015,7 +11015,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="760" name="Constant_328177" type="Const" version="opset1">
+		<layer id="760" name="Constant_328181" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1258002" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11245,7 +11245,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_328179" type="Const" version="opset1">
+		<layer id="775" name="Constant_328183" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 16, 3, 3" offset="1259034" size="2304" />
 			<output>
 				<port id="0" precision="I8">
@@ -11256,7 +11256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="776" name="Convert_328180" type="Convert" version="opset1">
+		<layer id="776" name="Convert_328184" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11275,7 +11275,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_328181" type="Const" version="opset1">
+		<layer id="777" name="Constant_328185" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="1261338" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11408,7 +11408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="786" name="Constant_328183" type="Const" version="opset1">
+		<layer id="786" name="Constant_328187" type="Const" version="opset1">
 			<data element_type="i8" shape="128, 64, 1, 1" offset="1261402" size="8192" />
 			<output>
 				<port id="0" precision="I8">
@@ -11419,7 +11419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="787" name="Convert_328184" type="Convert" version="opset1">
+		<layer id="787" name="Convert_328188" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11438,7 +11438,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="788" name="Constant_328185" type="Const" version="opset1">
+		<layer id="788" name="Constant_328189" type="Const" version="opset1">
 			<data element_type="f32" shape="128, 1, 1, 1" offset="1269594" size="512" />
 			<output>
 				<port id="0" precision="FP32">
@@ -11554,25 +11554,25 @@
 			</output>
 		</layer>
 		<layer id="794" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1270618" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="795" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1270622" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="796" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1270618" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="797" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1270622" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11600,8 +11600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_328187" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1270626" size="8192" />
+		<layer id="799" name="Constant_328191" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1270618" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -11611,7 +11611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="800" name="Convert_328188" type="Convert" version="opset1">
+		<layer id="800" name="Convert_328192" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11630,8 +11630,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_328189" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1278818" size="256" />
+		<layer id="801" name="Constant_328193" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1278810" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -11692,25 +11692,25 @@
 			</output>
 		</layer>
 		<layer id="804" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279074" size="4" />
+			<data element_type="f32" shape="" offset="1279066" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="805" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279078" size="4" />
+			<data element_type="f32" shape="" offset="1279070" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="806" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279074" size="4" />
+			<data element_type="f32" shape="" offset="1279066" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="807" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279078" size="4" />
+			<data element_type="f32" shape="" offset="1279070" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11841,8 +11841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="Constant_328191" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1279082" size="24576" />
+		<layer id="816" name="Constant_328195" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1279074" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11852,7 +11852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="Convert_328192" type="Convert" version="opset1">
+		<layer id="817" name="Convert_328196" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11871,8 +11871,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="Constant_328193" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1303658" size="512" />
+		<layer id="818" name="Constant_328197" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1303650" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11933,7 +11933,7 @@
 			</output>
 		</layer>
 		<layer id="821" name="Reshape_794" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1304170" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1304162" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11987,25 +11987,25 @@
 			</output>
 		</layer>
 		<layer id="824" name="/model.19/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1304674" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="825" name="/model.19/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1304678" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="826" name="/model.19/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1304674" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="827" name="/model.19/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1304678" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12033,7 +12033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="829" name="Constant_328195" type="Const" version="opset1">
+		<layer id="829" name="Constant_328199" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 128, 3, 3" offset="1304682" size="73728" />
 			<output>
 				<port id="0" precision="I8">
@@ -12044,7 +12044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Convert_328196" type="Convert" version="opset1">
+		<layer id="830" name="Convert_328200" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12063,7 +12063,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Constant_328197" type="Const" version="opset1">
+		<layer id="831" name="Constant_328201" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1378410" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -12179,25 +12179,25 @@
 			</output>
 		</layer>
 		<layer id="837" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="838" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378926" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="72640" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="840" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378926" size="4" />
+			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12225,8 +12225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="Constant_328199" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1378930" size="36864" />
+		<layer id="842" name="Constant_328203" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1378926" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12236,7 +12236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="Convert_328200" type="Convert" version="opset1">
+		<layer id="843" name="Convert_328204" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12255,8 +12255,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="Constant_328201" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1415794" size="256" />
+		<layer id="844" name="Constant_328205" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1415790" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12317,7 +12317,7 @@
 			</output>
 		</layer>
 		<layer id="847" name="Reshape_863" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1416050" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1416046" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12371,25 +12371,25 @@
 			</output>
 		</layer>
 		<layer id="850" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="851" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="852" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="853" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12417,8 +12417,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="855" name="Constant_328203" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1416306" size="4096" />
+		<layer id="855" name="Constant_328207" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1416302" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12428,7 +12428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="Convert_328204" type="Convert" version="opset1">
+		<layer id="856" name="Convert_328208" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12447,8 +12447,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Constant_328205" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1420402" size="256" />
+		<layer id="857" name="Constant_328209" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1420398" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12509,7 +12509,7 @@
 			</output>
 		</layer>
 		<layer id="860" name="Reshape_914" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1420658" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1420654" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12565,8 +12565,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_328207" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 3, 3" offset="1420914" size="147456" />
+		<layer id="863" name="Constant_328211" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 3, 3" offset="1420910" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -12576,7 +12576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="864" name="Convert_328208" type="Convert" version="opset1">
+		<layer id="864" name="Convert_328212" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12595,8 +12595,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_328209" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1568370" size="512" />
+		<layer id="865" name="Constant_328213" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1568366" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -12657,7 +12657,7 @@
 			</output>
 		</layer>
 		<layer id="868" name="Reshape_811" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1568882" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1568878" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12711,25 +12711,25 @@
 			</output>
 		</layer>
 		<layer id="871" name="/model.20/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="872" name="/model.20/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="995982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="873" name="/model.20/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="995978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="874" name="/model.20/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="995982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12782,8 +12782,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="877" name="Constant_328211" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1569394" size="98304" />
+		<layer id="877" name="Constant_328215" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1569390" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -12793,7 +12793,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="878" name="Convert_328212" type="Convert" version="opset1">
+		<layer id="878" name="Convert_328216" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12812,8 +12812,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_328213" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1667698" size="1024" />
+		<layer id="879" name="Constant_328217" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1667694" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -12874,7 +12874,7 @@
 			</output>
 		</layer>
 		<layer id="882" name="Reshape_893" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1668722" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1668718" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12928,25 +12928,25 @@
 			</output>
 		</layer>
 		<layer id="885" name="/model.22/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1669742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="886" name="/model.22/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="887" name="/model.22/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="887" name="/model.22/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="888" name="/model.22/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
+			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13042,8 +13042,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="894" name="Constant_328215" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="1669754" size="9216" />
+		<layer id="894" name="Constant_328219" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="1669750" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -13053,7 +13053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="895" name="Convert_328216" type="Convert" version="opset1">
+		<layer id="895" name="Convert_328220" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13072,8 +13072,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="896" name="Constant_328217" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1678970" size="128" />
+		<layer id="896" name="Constant_328221" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1678966" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -13134,25 +13134,25 @@
 			</output>
 		</layer>
 		<layer id="899" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1669742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="900" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="901" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="901" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="902" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
+			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13205,8 +13205,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="905" name="Constant_328219" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="1679098" size="32768" />
+		<layer id="905" name="Constant_328223" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="1679094" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13216,7 +13216,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="906" name="Convert_328220" type="Convert" version="opset1">
+		<layer id="906" name="Convert_328224" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13235,8 +13235,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="907" name="Constant_328221" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1711866" size="1024" />
+		<layer id="907" name="Constant_328225" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1711862" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13297,7 +13297,7 @@
 			</output>
 		</layer>
 		<layer id="910" name="Reshape_954" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1712890" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1712886" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13351,25 +13351,25 @@
 			</output>
 		</layer>
 		<layer id="913" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="914" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="915" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="916" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1378922" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13397,8 +13397,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="918" name="Constant_328223" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="1713914" size="32768" />
+		<layer id="918" name="Constant_328227" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="1713910" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -13408,7 +13408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="919" name="Convert_328224" type="Convert" version="opset1">
+		<layer id="919" name="Convert_328228" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13427,8 +13427,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="920" name="Constant_328225" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1746682" size="512" />
+		<layer id="920" name="Constant_328229" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1746678" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -13489,25 +13489,25 @@
 			</output>
 		</layer>
 		<layer id="923" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747194" size="4" />
+			<data element_type="f32" shape="" offset="1747190" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="924" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747198" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1747194" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1747190" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="926" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747198" size="4" />
+			<data element_type="f32" shape="" offset="1747194" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13561,25 +13561,25 @@
 			</output>
 		</layer>
 		<layer id="929" name="/model.22/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1669742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="930" name="/model.22/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="931" name="/model.22/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="931" name="/model.22/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="932" name="/model.22/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669750" size="4" />
+			<data element_type="f32" shape="" offset="1669746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13638,8 +13638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="Constant_328227" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1747202" size="98304" />
+		<layer id="935" name="Constant_328231" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1747198" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13649,7 +13649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="936" name="Convert_328228" type="Convert" version="opset1">
+		<layer id="936" name="Convert_328232" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13668,8 +13668,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="937" name="Constant_328229" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1845506" size="1024" />
+		<layer id="937" name="Constant_328233" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1845502" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13730,7 +13730,7 @@
 			</output>
 		</layer>
 		<layer id="940" name="Reshape_976" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1846530" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1846526" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13784,25 +13784,25 @@
 			</output>
 		</layer>
 		<layer id="943" name="/model.22/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1847550" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="944" name="/model.22/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1847554" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="945" name="/model.22/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="1847550" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="946" name="/model.22/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224104" size="4" />
+			<data element_type="f32" shape="" offset="1847554" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13830,8 +13830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="948" name="Constant_328231" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="1847554" size="147456" />
+		<layer id="948" name="Constant_328235" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="1847558" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -13841,7 +13841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="949" name="Convert_328232" type="Convert" version="opset1">
+		<layer id="949" name="Convert_328236" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13860,8 +13860,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="950" name="Constant_328233" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1995010" size="256" />
+		<layer id="950" name="Constant_328237" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1995014" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -13922,7 +13922,7 @@
 			</output>
 		</layer>
 		<layer id="953" name="Reshape_993" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1995266" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1995270" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13976,25 +13976,25 @@
 			</output>
 		</layer>
 		<layer id="956" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995522" size="4" />
+			<data element_type="f32" shape="" offset="1995526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="957" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="1995530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="958" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995522" size="4" />
+			<data element_type="f32" shape="" offset="1995526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="959" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="1995530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14022,8 +14022,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_328235" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1995530" size="36864" />
+		<layer id="961" name="Constant_328239" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1995534" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14033,7 +14033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="962" name="Convert_328236" type="Convert" version="opset1">
+		<layer id="962" name="Convert_328240" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14052,8 +14052,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_328237" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2032394" size="256" />
+		<layer id="963" name="Constant_328241" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2032398" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14114,7 +14114,7 @@
 			</output>
 		</layer>
 		<layer id="966" name="Reshape_1027" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2032650" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2032654" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14168,25 +14168,25 @@
 			</output>
 		</layer>
 		<layer id="969" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995522" size="4" />
+			<data element_type="f32" shape="" offset="2032910" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="970" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="2032914" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="971" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995522" size="4" />
+			<data element_type="f32" shape="" offset="2032910" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="972" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="2032914" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14214,8 +14214,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="974" name="Constant_328239" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="2032906" size="4096" />
+		<layer id="974" name="Constant_328243" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="2032918" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14225,7 +14225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="Convert_328240" type="Convert" version="opset1">
+		<layer id="975" name="Convert_328244" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14244,8 +14244,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="Constant_328241" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2037002" size="256" />
+		<layer id="976" name="Constant_328245" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2037014" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14306,7 +14306,7 @@
 			</output>
 		</layer>
 		<layer id="979" name="Reshape_1061" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2037258" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2037270" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14390,7 +14390,7 @@
 			</output>
 		</layer>
 		<layer id="983" name="/model.23/dfl/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2037514" size="32" />
+			<data element_type="i64" shape="4" offset="2037526" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_output_0">
 					<dim>4</dim>
@@ -14419,7 +14419,7 @@
 			</output>
 		</layer>
 		<layer id="985" name="Constant_1085" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2037546" size="32" />
+			<data element_type="i64" shape="4" offset="2037558" size="32" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -14467,7 +14467,7 @@
 			</output>
 		</layer>
 		<layer id="988" name="model.23.dfl.conv.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1" offset="2037578" size="64" />
+			<data element_type="f32" shape="1, 16, 1, 1" offset="2037590" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="model.23.dfl.conv.weight">
 					<dim>1</dim>
@@ -14503,7 +14503,7 @@
 			</output>
 		</layer>
 		<layer id="990" name="/model.23/dfl/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2037642" size="24" />
+			<data element_type="i64" shape="3" offset="2037654" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_1_output_0">
 					<dim>3</dim>
@@ -14532,7 +14532,7 @@
 			</output>
 		</layer>
 		<layer id="992" name="/model.10/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037666" size="8" />
+			<data element_type="i64" shape="1" offset="2037678" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_1_output_0">
 					<dim>1</dim>
@@ -14540,7 +14540,7 @@
 			</output>
 		</layer>
 		<layer id="993" name="/model.23/Mul_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037674" size="8" />
+			<data element_type="i64" shape="1" offset="2037686" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_output_0">
 					<dim>1</dim>
@@ -14616,7 +14616,7 @@
 			</output>
 		</layer>
 		<layer id="998" name="/model.23/Mul_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037682" size="8" />
+			<data element_type="i64" shape="1" offset="2037694" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_1_output_0">
 					<dim>1</dim>
@@ -14704,7 +14704,7 @@
 			</output>
 		</layer>
 		<layer id="1003" name="Constant_6168" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995873" size="4" />
+			<data element_type="f32" shape="1, 1, 1" offset="995865" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14780,7 +14780,7 @@
 			</output>
 		</layer>
 		<layer id="1007" name="Constant_6169" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 8400" offset="2037690" size="33600" />
+			<data element_type="f32" shape="1, 1, 8400" offset="2037702" size="33600" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14811,8 +14811,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1009" name="Constant_328243" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2071290" size="36864" />
+		<layer id="1009" name="Constant_328247" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2071302" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14822,7 +14822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1010" name="Convert_328244" type="Convert" version="opset1">
+		<layer id="1010" name="Convert_328248" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14841,8 +14841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1011" name="Constant_328245" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2108154" size="256" />
+		<layer id="1011" name="Constant_328249" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2108166" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14903,7 +14903,7 @@
 			</output>
 		</layer>
 		<layer id="1014" name="Reshape_657" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2108410" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2108422" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14957,25 +14957,25 @@
 			</output>
 		</layer>
 		<layer id="1017" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108666" size="4" />
+			<data element_type="f32" shape="" offset="2108678" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1018" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108670" size="4" />
+			<data element_type="f32" shape="" offset="2108682" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1019" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108666" size="4" />
+			<data element_type="f32" shape="" offset="2108678" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1020" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108670" size="4" />
+			<data element_type="f32" shape="" offset="2108682" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15003,8 +15003,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1022" name="Constant_328247" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2108674" size="36864" />
+		<layer id="1022" name="Constant_328251" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2108686" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15014,7 +15014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1023" name="Convert_328248" type="Convert" version="opset1">
+		<layer id="1023" name="Convert_328252" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15033,8 +15033,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1024" name="Constant_328249" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2145538" size="256" />
+		<layer id="1024" name="Constant_328253" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2145550" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15095,7 +15095,7 @@
 			</output>
 		</layer>
 		<layer id="1027" name="Reshape_694" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2145794" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2145806" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15149,25 +15149,25 @@
 			</output>
 		</layer>
 		<layer id="1030" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2146062" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1031" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2146066" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1032" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2146062" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1033" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2146066" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15195,8 +15195,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1035" name="Constant_328251" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2146050" size="64" />
+		<layer id="1035" name="Constant_328255" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2146070" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15206,7 +15206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1036" name="Convert_328252" type="Convert" version="opset1">
+		<layer id="1036" name="Convert_328256" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15225,8 +15225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="Constant_328253" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146114" size="4" />
+		<layer id="1037" name="Constant_328257" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2146134" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15287,7 +15287,7 @@
 			</output>
 		</layer>
 		<layer id="1040" name="Reshape_745" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146118" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2146138" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15323,7 +15323,7 @@
 			</output>
 		</layer>
 		<layer id="1042" name="/model.23/Constant_3_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2146122" size="24" />
+			<data element_type="i64" shape="3" offset="2146142" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_3_output_0">
 					<dim>3</dim>
@@ -15351,8 +15351,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1044" name="Constant_328255" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="2146146" size="73728" />
+		<layer id="1044" name="Constant_328259" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="2146166" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15362,7 +15362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1045" name="Convert_328256" type="Convert" version="opset1">
+		<layer id="1045" name="Convert_328260" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15381,8 +15381,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_328257" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2219874" size="256" />
+		<layer id="1046" name="Constant_328261" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2219894" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15443,7 +15443,7 @@
 			</output>
 		</layer>
 		<layer id="1049" name="Reshape_841" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2220130" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2220150" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15497,25 +15497,25 @@
 			</output>
 		</layer>
 		<layer id="1052" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1053" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220386" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1054" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1055" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220386" size="4" />
+			<data element_type="f32" shape="" offset="72644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15543,8 +15543,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1057" name="Constant_328259" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2220390" size="36864" />
+		<layer id="1057" name="Constant_328263" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2220406" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15554,7 +15554,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Convert_328260" type="Convert" version="opset1">
+		<layer id="1058" name="Convert_328264" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15573,8 +15573,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1059" name="Constant_328261" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2257254" size="256" />
+		<layer id="1059" name="Constant_328265" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2257270" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15635,7 +15635,7 @@
 			</output>
 		</layer>
 		<layer id="1062" name="Reshape_878" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2257510" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2257526" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15689,25 +15689,25 @@
 			</output>
 		</layer>
 		<layer id="1065" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1066" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220386" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1067" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1068" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2220386" size="4" />
+			<data element_type="f32" shape="" offset="828788" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15735,8 +15735,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1070" name="Constant_328263" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2257766" size="64" />
+		<layer id="1070" name="Constant_328267" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2257782" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15746,7 +15746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1071" name="Convert_328264" type="Convert" version="opset1">
+		<layer id="1071" name="Convert_328268" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15765,8 +15765,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1072" name="Constant_328265" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257830" size="4" />
+		<layer id="1072" name="Constant_328269" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2257846" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15827,7 +15827,7 @@
 			</output>
 		</layer>
 		<layer id="1075" name="Reshape_929" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257834" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2257850" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15883,8 +15883,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1078" name="Constant_328267" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="2257838" size="147456" />
+		<layer id="1078" name="Constant_328271" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="2257854" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15894,7 +15894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Convert_328268" type="Convert" version="opset1">
+		<layer id="1079" name="Convert_328272" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15913,8 +15913,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1080" name="Constant_328269" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2405294" size="256" />
+		<layer id="1080" name="Constant_328273" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2405310" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15975,7 +15975,7 @@
 			</output>
 		</layer>
 		<layer id="1083" name="Reshape_1008" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2405550" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2405566" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16029,25 +16029,25 @@
 			</output>
 		</layer>
 		<layer id="1086" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2405822" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1087" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2405826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1088" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="2405822" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1089" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="2405826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16075,8 +16075,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1091" name="Constant_328271" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2405806" size="36864" />
+		<layer id="1091" name="Constant_328275" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2405830" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -16086,7 +16086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1092" name="Convert_328272" type="Convert" version="opset1">
+		<layer id="1092" name="Convert_328276" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16105,8 +16105,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1093" name="Constant_328273" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2442670" size="256" />
+		<layer id="1093" name="Constant_328277" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2442694" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -16167,7 +16167,7 @@
 			</output>
 		</layer>
 		<layer id="1096" name="Reshape_1042" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2442926" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2442950" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16221,25 +16221,25 @@
 			</output>
 		</layer>
 		<layer id="1099" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443182" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1100" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443186" size="4" />
+			<data element_type="f32" shape="" offset="2443206" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1101" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443182" size="4" />
+			<data element_type="f32" shape="" offset="72640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1102" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443186" size="4" />
+			<data element_type="f32" shape="" offset="2443206" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16267,8 +16267,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="Constant_328275" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2443190" size="64" />
+		<layer id="1104" name="Constant_328279" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2443210" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -16278,7 +16278,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Convert_328276" type="Convert" version="opset1">
+		<layer id="1105" name="Convert_328280" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16297,8 +16297,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="Constant_328277" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443254" size="4" />
+		<layer id="1106" name="Constant_328281" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2443274" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16359,7 +16359,7 @@
 			</output>
 		</layer>
 		<layer id="1109" name="Reshape_1076" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443258" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2443278" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -17692,8 +17692,8 @@
 			<author value="Ultralytics" />
 			<batch value="1" />
 			<channels value="3" />
-			<date value="2026-12-22T08:47:44.743952+00:00" />
-			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix4000/data.yaml" />
+			<date value="2026-12-22T14:54:45.558681+00:00" />
+			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix6000/data.yaml" />
 			<docs value="https://docs.ultralytics.com" />
 			<end2end value="False" />
 			<head value="Detect" />

@@ -55,12 +55,22 @@ def picking_columns(results: list[dict]) -> dict[tuple[str, str], dict[str, dict
     return columns
 
 
+def _input_of(result: dict) -> str:
+    """The detector's input normalisation in a model eval result; older results name only the mode."""
+    if "input_normalisation" in result:
+        return result["input_normalisation"]
+    mode = result.get("colour_balance", "model")
+    if mode == "model":
+        return result.get("normalisation", "x/255")
+    return "grey_world" if mode == "grey_world" else "x/255"
+
+
 def detection_columns(results: list[dict]) -> dict[str, dict[str, dict]]:
     """{model label: {condition: row}} over every per-condition model eval result."""
     columns: dict[str, dict[str, dict]] = {}
     for result in results:
         label = f"{result['model'].rsplit('/', 1)[-1]} {result['backend']}, " + _model_label(
-            result.get("model_sha256", "?"), result.get("trained_on", ""), result.get("input_normalisation", "x/255"))
+            result.get("model_sha256", "?"), result.get("trained_on", ""), _input_of(result))
         for row in result["conditions"]:
             columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": trained_on_profile(
                 result.get("trained_on", ""))}

@@ -86,8 +86,8 @@ class YoloDetector:
         if not np.all(np.isfinite(raw)):
             raise ModelError(f"model {self.source} gives non-finite outputs on a grey frame: "
                              f"corrupt weights")
-        logger.info("detector ready: %s on %s, imgsz %d, %d classes, %d warm-up runs",
-                    Path(self.source).name, self.engine.name, self.imgsz, self.nc, runs)
+        logger.info("detector ready: %s on %s, imgsz %d, %d classes, input %s, %d warm-up runs",
+                    Path(self.source).name, self.engine.name, self.imgsz, self.nc, self.input_normalisation, runs)
 
     def preprocess(self, bgr: np.ndarray) -> LetterboxGeometry:
         """Letterbox ``bgr`` into the engine's input buffer."""

@@ -58,6 +58,8 @@ def test_a_detector_fed_grey_world_balanced_frames_is_a_column_of_its_own():
     head = detection_table([plain, balanced])[4]
     assert "ccc (training scenes) |" in head and "ccc (training scenes, grey-world input) |" in head
     assert "| led_cast | 0.500 (0.60, 0.70) * | 0.800 (0.80, 0.80) * |" in detection_table([plain, balanced])
+    older = {k: v for k, v in balanced.items() if k != "input_normalisation"} | {"colour_balance": "grey_world"}
+    assert "ccc (training scenes, grey-world input) |" in detection_table([plain, older])[4]   # named by its mode
 
 
 def test_no_per_condition_result_gives_no_table():
