@@ -157,7 +157,8 @@ class InputWriter:
         Grey level of the padding before normalisation.
     balance_bgr : three floats, optional
         Grey-world balance target (:mod:`edge.detect.colour`): each frame's channels
-        are scaled to it as they are written, at no extra pass. None: plain ``x/255``.
+        are scaled to it as they are written (the gain folded into the x/255 scale,
+        then saturated at 1). None: plain ``x/255``.
     """
 
     def __init__(self, tensor: np.ndarray, *, pad_value: int = 114,
