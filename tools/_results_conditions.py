@@ -56,7 +56,7 @@ def picking_columns(results: list[dict]) -> dict[tuple[str, str], dict[str, dict
 
 
 def _input_of(result: dict) -> str:
-    """The detector's input normalisation in a model eval result; older results name only the mode."""
+    """The detector's input normalisation in an eval result; older ones name only the mode, or nothing (plain)."""
     if "input_normalisation" in result:
         return result["input_normalisation"]
     mode = result.get("colour_balance", "model")
@@ -140,8 +140,7 @@ def end_to_end_table(results: list[dict]) -> list[str]:
         return []
     columns: dict[str, dict[str, dict]] = {}
     for result in results:
-        det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""),
-                           result.get("input_normalisation", "x/255"))
+        det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""), _input_of(result))
         pick, _ = _picking_model(result.get("models"))
         label = f"detector {det}, {result['segmenter']} {pick}"
         profile = trained_on_profile(result.get("trained_on", ""))

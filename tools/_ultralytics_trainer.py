@@ -25,7 +25,7 @@ from ultralytics.data import YOLODataset, build, build_yolo_dataset
 from ultralytics.models.yolo.detect import DetectionTrainer
 from ultralytics.utils.torch_utils import unwrap_model
 
-from edge.detect.colour import PLAIN, balance_target, grey_world
+from edge.detect.colour import PLAIN, balance_target, grey_world, model_normalisation
 
 logger = logging.getLogger(__name__)
 
@@ -45,13 +45,6 @@ class GreyWorldDataset(YOLODataset):
         return im, hw0, hw
 
 
-def model_normalisation(model) -> str:
-    """The ``normalisation`` a detection model was trained with (its YAML dict's key)."""
-    name = unwrap_model(model).yaml.get("normalisation", PLAIN)
-    balance_target(name, source="the model")   # refuses one this code does not implement
-    return name
-
-
 class StemTrainer(DetectionTrainer):
     """``DetectionTrainer`` whose validation set is letterboxed to the square ``imgsz``.
 
@@ -69,7 +62,7 @@ class StemTrainer(DetectionTrainer):
         return model
 
     def build_dataset(self, img_path: str, mode: str = "train", batch: int | None = None):
-        target = balance_target(model_normalisation(self.model))
+        target = balance_target(model_normalisation(unwrap_model(self.model).yaml))
         dataset_class = YOLODataset if target is None else type(
             "GreyWorldDataset", (GreyWorldDataset,), {"target_bgr": target})
         with mock.patch.object(build, "YOLODataset", dataset_class):

@@ -433,12 +433,11 @@ def _main_conditions(args: argparse.Namespace) -> int:
 
 def input_normalisation(card, colour_balance: str, source) -> str:
     """What the detector feeds its network for this card and ``--colour-balance``, as a card names it."""
-    from edge.detect.colour import PLAIN, grey_world_name
+    from edge.detect.colour import normalisation_name
     from edge.detect.settings import DetectorConfig
     from edge.detect.yolo import input_balance
 
-    target = input_balance(card, DetectorConfig(colour_balance=colour_balance), source=source)
-    return PLAIN if target is None else grey_world_name(target)
+    return normalisation_name(input_balance(card, DetectorConfig(colour_balance=colour_balance), source=source))
 
 
 def _rounded(v):

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from edge.detect.colour import NORMALISATIONS, PLAIN, balance_target
+from edge.detect.colour import NORMALISATIONS, model_normalisation
 from edge.errors import ConfigError, ModelError
 
 logger = logging.getLogger(__name__)
@@ -379,12 +379,10 @@ def trained_normalisation(yolo) -> str:
     ConfigError
         A normalisation this code does not implement.
     """
-    name = getattr(yolo.model, "yaml", {}).get("normalisation", PLAIN)
     try:
-        balance_target(name, source="the checkpoint")
+        return model_normalisation(getattr(yolo.model, "yaml", {}), source="the checkpoint")
     except ValueError as e:
         raise ConfigError(str(e)) from None
-    return name
 
 
 def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:

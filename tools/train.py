@@ -102,9 +102,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="mixed precision on a GPU (default: on; ignored on a CPU)")
     parser.add_argument("--colour-balance", choices=sorted(NORMALISATIONS), default="none",
                         help="colour balance of the input of a new run: none (the paper's x/255) or "
-                             "grey_world (each frame's channel means made equal first, which divides a "
-                             "colour cast out); written into the checkpoint and the exported card, which "
-                             "the runtime follows (default: none)")
+                             "grey_world (each frame's channel means brought to the simulator's balance "
+                             "first, which divides a colour cast out); written into the checkpoint and the "
+                             "exported card, which the runtime follows (default: none)")
     parser.add_argument("--hyp", action="append", default=[], metavar="KEY=VALUE",
                         help="any other ultralytics training argument, e.g. --hyp nbs=16 "
                              "--hyp warmup_epochs=0.5 (repeatable; unknown keys are refused)")

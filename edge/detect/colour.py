@@ -29,8 +29,6 @@ PLAIN = "x/255"
 SIM_BALANCE_BGR = (0.835, 1.234, 0.931)
 #: No channel is scaled by more than this, or by less than its inverse.
 MAX_GAIN = 2.5
-#: ``model train --colour-balance`` names, as the card's ``normalisation``.
-NORMALISATIONS = {"none": PLAIN, "grey_world": "grey_world({:.3f}:{:.3f}:{:.3f}),x/255".format(*SIM_BALANCE_BGR)}
 _GREY_WORLD = re.compile(r"grey_world\(([0-9.]+):([0-9.]+):([0-9.]+)\),x/255")
 
 
@@ -41,6 +39,27 @@ def grey_world_name(target_bgr=SIM_BALANCE_BGR) -> str:
     'grey_world(0.835:1.234:0.931),x/255'
     """
     return "grey_world({:.3f}:{:.3f}:{:.3f}),x/255".format(*_check_target(target_bgr))
+
+
+def normalisation_name(target_bgr) -> str:
+    """The card's ``normalisation`` of frames balanced to ``target_bgr``; None: plain ``x/255``."""
+    return PLAIN if target_bgr is None else grey_world_name(target_bgr)
+
+
+def model_normalisation(model_yaml: dict, *, source: object = "the model") -> str:
+    """The ``normalisation`` a detection model's YAML dict records (``model train`` writes it).
+
+    Raises
+    ------
+    ValueError
+        One this code does not implement.
+
+    >>> model_normalisation({}), model_normalisation({"normalisation": NORMALISATIONS["grey_world"]})
+    ('x/255', 'grey_world(0.835:1.234:0.931),x/255')
+    """
+    name = model_yaml.get("normalisation", PLAIN)
+    balance_target(name, source=source)
+    return name
 
 
 def balance_target(normalisation: str, *, source: object = "the model card") -> tuple[float, float, float] | None:
@@ -70,6 +89,10 @@ def _check_target(target_bgr) -> tuple[float, float, float]:
     if len(t) != 3 or not all(np.isfinite(t)) or min(t) <= 0.0 or abs(sum(t) / 3.0 - 1.0) > 0.01:
         raise ValueError(f"a grey-world target is three positive channel ratios of mean 1, got {target_bgr!r}")
     return t
+
+
+#: ``model train --colour-balance`` names, as the card's ``normalisation``.
+NORMALISATIONS = {"none": PLAIN, "grey_world": grey_world_name(SIM_BALANCE_BGR)}
 
 
 def grey_world_gains(bgr: np.ndarray, target_bgr=SIM_BALANCE_BGR) -> np.ndarray:

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from edge.detect.card import ModelCard, check_card_against_config, expected_anchors, load_card
-from edge.detect.colour import PLAIN, SIM_BALANCE_BGR, balance_target, grey_world_name
+from edge.detect.colour import SIM_BALANCE_BGR, balance_target, normalisation_name
 from edge.detect.postprocess import postprocess
 from edge.detect.preprocess import InputWriter, LetterboxGeometry
 from edge.detect.protocol import InferenceEngine
@@ -63,9 +63,8 @@ class YoloDetector:
         self.nc = len(card.class_names)
         if tuple(engine.input.shape) != (1, 3, card.imgsz, card.imgsz):
             raise ModelError(f"engine input {engine.input.shape} does not match card imgsz {card.imgsz}")
-        self.balance_bgr = balance_bgr
         #: What the frames get before the network, as a card names it (``x/255`` or a grey-world balance).
-        self.input_normalisation = PLAIN if balance_bgr is None else grey_world_name(balance_bgr)
+        self.input_normalisation = normalisation_name(balance_bgr)
         self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value, balance_bgr=balance_bgr)
         self._expected_out = (1, 4 + self.nc, expected_anchors(card.imgsz, card.strides))
         self._warm_up(config.warmup_runs)
