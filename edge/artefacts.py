@@ -155,8 +155,12 @@ def sealed_fields(card_model: type[BaseModel]) -> tuple[str, ...]:
 
 
 def fields_sha256(card: BaseModel) -> str:
-    """sha256 of the card's :func:`sealed_fields` as canonical JSON (sorted keys, no spaces)."""
-    sealed = card.model_dump(include=set(sealed_fields(type(card))))
+    """sha256 of the card's :func:`sealed_fields` as canonical JSON (sorted keys, no spaces).
+
+    A sealed field that is unset (None) is left out, so that an optional field added
+    to a card class later leaves the seal of every card written before it as it was.
+    """
+    sealed = card.model_dump(include=set(sealed_fields(type(card))), exclude_none=True)
     text = json.dumps(sealed, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
     return hashlib.sha256(text.encode("ascii")).hexdigest()
 

@@ -184,8 +184,10 @@ def build_random_yolo(yaml_path: str | Path, workdir: str | Path, *, imgsz: int,
     return yolo
 
 
-def export_fp32(yolo, *, imgsz: int, formats: tuple[str, ...] = ("onnx",)) -> dict[str, Path]:
+def export_fp32(yolo, *, imgsz: int | tuple[int, int], formats: tuple[str, ...] = ("onnx",)) -> dict[str, Path]:
     """Export ``yolo`` (static shape, FP32) and write a card beside each artefact.
+
+    ``imgsz`` is a square's side or a rectangular input's (height, width).
 
     Returns
     -------
@@ -198,7 +200,8 @@ def export_fp32(yolo, *, imgsz: int, formats: tuple[str, ...] = ("onnx",)) -> di
     out: dict[str, Path] = {}
     for fmt in formats:
         kwargs = {"opset": 17, "simplify": True} if fmt == "onnx" else {}
-        f = Path(yolo.export(format=fmt, imgsz=imgsz, dynamic=False, half=False, device="cpu",
+        f = Path(yolo.export(format=fmt, imgsz=imgsz if isinstance(imgsz, int) else list(imgsz),
+                             dynamic=False, half=False, device="cpu",
                              verbose=False, **kwargs))
         path = f if f.suffix == ".onnx" else next(f.glob("*.xml"))
         write_card(path, card_for(yolo, path, imgsz=imgsz, precision="fp32"))
@@ -206,13 +209,15 @@ def export_fp32(yolo, *, imgsz: int, formats: tuple[str, ...] = ("onnx",)) -> di
     return out
 
 
-def card_for(yolo, path: Path, *, imgsz: int, precision: str):
-    """A model card for an artefact exported from ``yolo``."""
+def card_for(yolo, path: Path, *, imgsz: int | tuple[int, int], precision: str):
+    """A model card for an artefact exported from ``yolo`` at ``imgsz`` (a side or (height, width))."""
     from edge.detect.card import make_card
+    from edge.detect.preprocess import input_hw
 
     names = [yolo.names[i] for i in range(len(yolo.names))]
+    hw = input_hw(imgsz)
     return make_card(path, name=Path(path).stem, arch=str(yolo.model.yaml.get("yaml_file", "?")),
-                     precision=precision, imgsz=imgsz, class_names=names,
+                     precision=precision, imgsz=max(hw), input_hw=hw, class_names=names,
                      strides=[int(st) for st in yolo.model.model[-1].stride.tolist()],
                      notes="random weights, for tests and benchmarks only")
 

@@ -1,7 +1,7 @@
 """Calibration images for INT8 quantisation, preprocessed exactly as the runtime does.
 
 Activation ranges are only right when calibration sees the tensors the appliance
-will feed: BGR frames letterboxed to the square ``imgsz`` with the card's padding
+will feed: BGR frames letterboxed to the card's network input with the card's padding
 grey, RGB, ``x / 255``, NCHW. :func:`calibration_tensor` therefore writes each
 image through the runtime's own :class:`~edge.detect.preprocess.InputWriter`.
 Images are read one at a time, so 300 calibration images at 640 never sit in
@@ -61,11 +61,12 @@ def select_calibration_images(ds: DataSet, split: str, count: int, *, seed: int 
     return sorted(images[i] for i in pick)
 
 
-def calibration_tensor(image: str | Path, imgsz: int, pad_value: int = 114,
+def calibration_tensor(image: str | Path, imgsz: int | tuple[int, int], pad_value: int = 114,
                        balance_bgr: tuple[float, float, float] | None = None) -> np.ndarray:
-    """One image as the runtime's network input: (1, 3, imgsz, imgsz) float32.
+    """One image as the runtime's network input: (1, 3, H, W) float32.
 
-    ``balance_bgr`` is the card's grey-world target (None: plain ``x/255``).
+    ``imgsz`` is a square's side or the input's (height, width) (the card's
+    ``network_hw``); ``balance_bgr`` is the card's grey-world target (None: plain ``x/255``).
 
     Raises
     ------
@@ -74,17 +75,17 @@ def calibration_tensor(image: str | Path, imgsz: int, pad_value: int = 114,
     """
     import cv2
 
-    from edge.detect.preprocess import InputWriter
+    from edge.detect.preprocess import InputWriter, input_hw
 
     bgr = cv2.imread(str(image), cv2.IMREAD_COLOR)
     if bgr is None:
         raise ConfigError(f"calibration image {image} cannot be read")
-    tensor = np.zeros((1, 3, imgsz, imgsz), np.float32)
+    tensor = np.zeros((1, 3, *input_hw(imgsz)), np.float32)
     InputWriter(tensor, pad_value=pad_value, balance_bgr=balance_bgr).write(bgr)
     return tensor
 
 
-def iter_tensors(images: list[Path], imgsz: int, pad_value: int = 114, *, desc: str = "calibration",
+def iter_tensors(images: list[Path], imgsz: int | tuple[int, int], pad_value: int = 114, *, desc: str = "calibration",
                  progress: bool = True, balance_bgr: tuple[float, float, float] | None = None
                  ) -> Iterator[np.ndarray]:
     """Yield :func:`calibration_tensor` of each image, with a progress bar on stderr."""

@@ -48,7 +48,7 @@ def onnx_to_ir(onnx_path: Path, xml_path: Path) -> Path:
     return xml_path
 
 
-def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: int, pad_value: int,
+def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: int | tuple[int, int], pad_value: int,
                       progress: bool = True, balance_bgr: tuple[float, float, float] | None = None) -> DecodeScope:
     """Write the NNCF INT8 IR of ``fp32`` (ONNX or IR) to ``out_xml``.
 
@@ -60,7 +60,9 @@ def quantise_openvino(fp32: Path, out_xml: Path, images: list[Path], *, imgsz: i
         Where the INT8 .xml goes (its .bin beside it).
     images : list of Path
         Calibration images.
-    imgsz, pad_value : int
+    imgsz : int or (int, int)
+        The network input: a square's side, or the card's (height, width).
+    pad_value : int
         From the FP32 card: the letterbox the runtime applies.
     balance_bgr : three floats, optional
         From the FP32 card: the grey-world target of its frames (None: plain).

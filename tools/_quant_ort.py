@@ -52,7 +52,7 @@ def prepare_onnx(fp32: Path, out: Path) -> DecodeScope:
     return onnx_decode_scope(onnx.load(str(out)))
 
 
-def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: int, pad_value: int,
+def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: int | tuple[int, int], pad_value: int,
                          workdir: Path, progress: bool = True,
                          balance_bgr: tuple[float, float, float] | None = None) -> DecodeScope:
     """Write the INT8 QDQ model of ``fp32`` to ``out``.
@@ -65,7 +65,9 @@ def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: in
         Where the INT8 ONNX goes.
     images : list of Path
         Calibration images.
-    imgsz, pad_value : int
+    imgsz : int or (int, int)
+        The network input: a square's side, or the card's (height, width).
+    pad_value : int
         From the FP32 card: the letterbox the runtime applies.
     balance_bgr : three floats, optional
         From the FP32 card: the grey-world target of its frames (None: plain).

@@ -264,6 +264,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         "split": split,
         "data": str(ds.yaml_path),
         "imgsz": card.imgsz,
+        "input_hw": list(card.network_hw),
         "normalisation": card.normalisation,
         "colour_balance": colour_balance,
         "input_normalisation": detector.input_normalisation,

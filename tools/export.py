@@ -69,6 +69,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--weights", required=True, type=Path, help="trained checkpoint (best.pt)")
     parser.add_argument("--imgsz", type=int, default=None,
                         help="square input size; a multiple of 160 for FastMLCA (default: the training size)")
+    parser.add_argument("--input-hw", type=_hw, default=None, metavar="HxW",
+                        help="a rectangular input instead, height x width, each a multiple of 160 for "
+                             "FastMLCA: 480x800 takes the D455's 16:9 frames at 800 px wide for about the "
+                             "computation of a 640 square, which spends 44 %% of it on padding")
     parser.add_argument("--out", required=True, type=Path, help="output folder")
     parser.add_argument("--formats", default=",".join(FORMATS),
                         help="comma list of onnx, openvino (default: both; openvino needs onnx)")
@@ -115,6 +119,44 @@ def _formats(text: str) -> list[str]:
     return [f for f in FORMATS if f in wanted]
 
 
+def _hw(text: str) -> tuple[int, int]:
+    """``--input-hw`` as (height, width): "480x800"."""
+    h, sep, w = str(text).lower().partition("x")
+    try:
+        hw = (int(h), int(w)) if sep else None
+    except ValueError:
+        hw = None
+    if hw is None:
+        raise argparse.ArgumentTypeError(f"want HEIGHTxWIDTH such as 480x800, got {text!r}")
+    return hw
+
+
+def export_size(args: argparse.Namespace, train_imgsz: int | None, multiple: int) -> tuple[int, tuple[int, int]]:
+    """The export's (imgsz, (height, width)): ``--input-hw``, else the ``--imgsz`` square or the training size.
+
+    Raises
+    ------
+    ConfigError
+        A side that is not a multiple of ``multiple``, or an ``--imgsz`` that is not
+        the rectangle's longest side.
+    """
+    if args.input_hw is None:
+        imgsz = int(args.imgsz or train_imgsz or 640)
+        hw = (imgsz, imgsz)
+    else:
+        hw = tuple(args.input_hw)
+        imgsz = max(hw)
+        if args.imgsz is not None and args.imgsz != imgsz:
+            raise ConfigError(f"--imgsz {args.imgsz} with --input-hw {hw[0]}x{hw[1]}: imgsz is the "
+                              f"rectangle's longest side, {imgsz}; give one of them")
+    for side in hw:
+        if side <= 0 or side % multiple:
+            what = f"--input-hw {hw[0]}x{hw[1]}" if args.input_hw is not None else f"--imgsz {imgsz}"
+            raise ConfigError(f"{what}: this model needs a multiple of {multiple} on each side"
+                              + (" (MLCA's 5x5 grid on the stride-32 map must export exactly)" if multiple > 32 else ""))
+    return imgsz, hw
+
+
 def check_args(args: argparse.Namespace) -> list[str]:
     """Validate the options before torch loads; returns the formats.
 
@@ -127,6 +169,10 @@ def check_args(args: argparse.Namespace) -> list[str]:
     formats = _formats(args.formats)
     if args.imgsz is not None and (args.imgsz < 32 or args.imgsz % 32):
         raise ConfigError(f"--imgsz must be a positive multiple of 32 (160 for FastMLCA), got {args.imgsz}")
+    hw = getattr(args, "input_hw", None)
+    if hw is not None and (min(hw) < 32 or hw[0] % 32 or hw[1] % 32):
+        raise ConfigError(f"--input-hw sides must be positive multiples of 32 (160 for FastMLCA), "
+                          f"got {hw[0]}x{hw[1]}")
     if not 11 <= args.opset <= 21:
         raise ConfigError(f"--opset must be in 11..21, got {args.opset}")
     if args.verify_images < 1:
@@ -263,7 +309,7 @@ def training_data(train_args: dict) -> str:
 
 # --- verification ------------------------------------------------------------------------
 
-def verification_tensors(data_yaml: Path | None, split: str, count: int, imgsz: int,
+def verification_tensors(data_yaml: Path | None, split: str, count: int, imgsz: int | tuple[int, int],
                          pad_value: int = 114) -> list[np.ndarray]:
     """Network inputs to check an export on: letterboxed split images, else drawn frames.
 
@@ -281,7 +327,7 @@ def verification_tensors(data_yaml: Path | None, split: str, count: int, imgsz: 
             return [calibration_tensor(p, imgsz, pad_value) for p in images[::step][:count]]
         except ConfigError as e:
             logger.warning("check images: %s; using drawn frames", e)
-    from edge.detect.preprocess import InputWriter
+    from edge.detect.preprocess import InputWriter, input_hw
 
     rng = np.random.default_rng(0)
     out = []
@@ -291,7 +337,7 @@ def verification_tensors(data_yaml: Path | None, split: str, count: int, imgsz: 
         for _ in range(6):
             x, y = int(rng.integers(0, w - 100)), int(rng.integers(0, h - 200))
             bgr[y:y + int(rng.integers(40, 200)), x:x + int(rng.integers(10, 100))] = rng.integers(100, 255, 3)
-        t = np.zeros((1, 3, imgsz, imgsz), np.float32)
+        t = np.zeros((1, 3, *input_hw(imgsz)), np.float32)
         InputWriter(t, pad_value=pad_value).write(bgr)
         out.append(t)
     return out
@@ -385,7 +431,7 @@ def trained_normalisation(yolo) -> str:
         raise ConfigError(str(e)) from None
 
 
-def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:
+def card_fields(yolo, *, imgsz: int, weights: Path, input_hw: tuple[int, int] | None = None) -> dict:
     """The card fields an export of ``yolo`` shares across formats (all but sha256 and format)."""
     ckpt = getattr(yolo, "ckpt", None) or {}
     train_args = ckpt.get("train_args") or {}
@@ -393,8 +439,10 @@ def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:
     names = yolo.model.names
     epoch = ckpt.get("epoch", "?")
     epoch = "final" if epoch == -1 else f"epoch {epoch}"  # ultralytics sets -1 on a finished run
+    size = f"imgsz {imgsz}" if input_hw is None or input_hw[0] == input_hw[1] else \
+        f"input {input_hw[1]}x{input_hw[0]} (width x height)"
     notes = [f"exported from {weights.name} (ultralytics {ckpt.get('version', '?')}, {epoch} "
-             f"weights) at imgsz {imgsz}"]
+             f"weights) at {size}"]
     if train_args.get("imgsz") not in (None, imgsz):
         notes.append(f"trained at imgsz {train_args.get('imgsz')}, exported at {imgsz}")
     normalisation = trained_normalisation(yolo)
@@ -406,6 +454,7 @@ def card_fields(yolo, *, imgsz: int, weights: Path) -> dict:
         "name": None,
         "arch": arch_name(yolo),
         "imgsz": imgsz,
+        "input_hw": input_hw,
         "normalisation": normalisation,
         "class_names": [str(names[i]) for i in range(len(names))],
         "strides": [int(s) for s in head.stride.tolist()],
@@ -436,7 +485,7 @@ def write_artefact_card(path: Path, fields: dict, *, metrics: dict, extra_note: 
 
 # --- the command -------------------------------------------------------------------------
 
-def export_onnx(yolo, *, imgsz: int, opset: int, dest: Path) -> Path:
+def export_onnx(yolo, *, imgsz: int | tuple[int, int], opset: int, dest: Path) -> Path:
     """ONNX export through ultralytics' exporter, into ``dest``.
 
     The exporter writes next to the model's ``pt_path``; a scratch folder takes it,
@@ -445,7 +494,8 @@ def export_onnx(yolo, *, imgsz: int, opset: int, dest: Path) -> Path:
     with tempfile.TemporaryDirectory(prefix="tomato-export-") as tmp:
         yolo.model.pt_path = str(Path(tmp) / f"{dest.stem}.pt")
         try:
-            f = yolo.export(format="onnx", imgsz=imgsz, opset=opset, simplify=True, dynamic=False,
+            f = yolo.export(format="onnx", imgsz=imgsz if isinstance(imgsz, int) else list(imgsz), opset=opset,
+                            simplify=True, dynamic=False,
                             nms=False, batch=1, device="cpu", verbose=False)
         except (RuntimeError, ValueError, AssertionError, ImportError) as e:
             raise ModelError(f"ONNX export failed: {e}") from None
@@ -494,11 +544,7 @@ def main(args: argparse.Namespace) -> int:
     with offline_ultralytics(threads=args.threads):
         yolo = load_checkpoint(Path(args.weights))
         train_args = (getattr(yolo, "ckpt", None) or {}).get("train_args") or {}
-        imgsz = int(args.imgsz or train_args.get("imgsz") or 640)
-        multiple = imgsz_multiple(yolo)
-        if imgsz % multiple:
-            raise ConfigError(f"--imgsz {imgsz}: this model needs a multiple of {multiple} "
-                              f"(MLCA's 5x5 grid on the stride-32 map must export exactly)")
+        imgsz, hw = export_size(args, train_args.get("imgsz"), imgsz_multiple(yolo))
         name = args.name or f"stem_{arch_name(yolo).replace('-', '_')}_fp32"
         data = Path(args.data) if args.data else (Path(train_args["data"]) if train_args.get("data") else None)
         if data is not None and not data.is_file():
@@ -509,11 +555,11 @@ def main(args: argparse.Namespace) -> int:
             check_card_slot(targets[fmt])
 
         reference = copy.deepcopy(yolo.model).float().eval()  # the exporter fuses yolo.model in place
-        fields = card_fields(yolo, imgsz=imgsz, weights=Path(args.weights))
+        fields = card_fields(yolo, imgsz=imgsz, weights=Path(args.weights), input_hw=hw)
         fields["name"] = name
-        tensors = verification_tensors(data, args.split, args.verify_images, imgsz)
+        tensors = verification_tensors(data, args.split, args.verify_images, hw)
         expected = torch_outputs(reference, tensors)
-        export_onnx(yolo, imgsz=imgsz, opset=args.opset, dest=targets["onnx"])
+        export_onnx(yolo, imgsz=hw, opset=args.opset, dest=targets["onnx"])
 
     checks: dict[str, Divergence] = {}
     checks["onnx"] = _check_export(targets["onnx"], expected, tensors, what="exported ONNX", args=args)
@@ -525,7 +571,7 @@ def main(args: argparse.Namespace) -> int:
         checks["openvino"] = _check_export(targets["openvino"], expected, tensors, what="OpenVINO IR",
                                            args=args)
 
-    summary: dict = {"imgsz": imgsz, "arch": fields["arch"]}
+    summary: dict = {"imgsz": imgsz, "input_hw": list(hw), "arch": fields["arch"]}
     for fmt, d in checks.items():
         path = targets[fmt]
         check_note = (f"{'ONNX' if fmt == 'onnx' else 'IR'} vs PyTorch max |diff| {d.box_px:.2g} px, "

@@ -152,7 +152,7 @@ def _move(artefact: Path, dest: Path) -> Path:
     return dest
 
 
-def _quantise(backend: str, fp32: Path, out: Path, images: list[Path], *, imgsz: int, pad: int,
+def _quantise(backend: str, fp32: Path, out: Path, images: list[Path], *, imgsz: int | tuple[int, int], pad: int,
               balance_bgr, workdir: Path, progress: bool):
     if backend == "onnxruntime":
         from tomato_edge_tools._quant_ort import quantise_onnxruntime
@@ -211,7 +211,7 @@ def main(args: argparse.Namespace) -> int:
 
     with tempfile.TemporaryDirectory(dir=out.parent, prefix=f".{out.stem}-") as tmp:
         tmp_art = Path(tmp) / out.name
-        scope = _quantise(args.backend, fp32, tmp_art, images, imgsz=card.imgsz,
+        scope = _quantise(args.backend, fp32, tmp_art, images, imgsz=card.network_hw,
                           pad=card.letterbox_pad_value, balance_bgr=balance,
                           workdir=Path(tmp), progress=progress)
         how = ("ONNX Runtime static QDQ, per-channel int8 weights, uint8 activations, MinMax"

@@ -22,7 +22,7 @@ import math
 from pathlib import Path
 from typing import ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from edge.artefacts import (  # noqa: F401 - re-exported: the detector's card API in one place
     CARD_SUFFIX,
@@ -56,7 +56,12 @@ class ModelCard(BaseModel):
     arch: str = Field(description="Architecture the weights belong to.")
     format: Literal["onnx", "openvino"] = Field(description="Artefact format.")
     precision: Literal["fp32", "fp16", "int8"] = Field(description="Numeric precision of the artefact.")
-    imgsz: int = Field(gt=0, description="Square network input size in pixels (letterboxed).")
+    imgsz: int = Field(gt=0, description="Network input size in pixels (letterboxed): the side of a square "
+                                         "input, or the longest side of the input_hw rectangle.")
+    input_hw: tuple[int, int] | None = Field(
+        None, description="Network input (height, width) in pixels when it is not the imgsz square: a rectangle "
+                          "of the camera's aspect, so that no computation goes to padding; its longest side is "
+                          "imgsz. Unset: imgsz x imgsz.")
     input_layout: Literal["NCHW"] = Field("NCHW", description="Input tensor layout.")
     input_dtype: Literal["float32"] = Field("float32", description="Input tensor dtype.")
     colour_order: Literal["RGB"] = Field("RGB", description="Channel order the network expects (frames arrive BGR).")
@@ -73,6 +78,25 @@ class ModelCard(BaseModel):
     notes: str = Field("", description="Anything a user of the model must know.")
     fields_sha256: str = Field("", description="sha256 of the sealed fields (every field the runtime reads, "
                                                "sha256 included) as canonical JSON; stamped by write_card.")
+
+    @model_validator(mode="after")
+    def _input_rectangle(self) -> ModelCard:
+        if self.input_hw is not None:
+            h, w = self.input_hw
+            if h <= 0 or w <= 0 or max(h, w) != self.imgsz:
+                raise ValueError(f"input_hw {list(self.input_hw)} must be positive with its longest side "
+                                 f"equal to imgsz {self.imgsz}")
+        return self
+
+    @property
+    def network_hw(self) -> tuple[int, int]:
+        """The network input's (height, width) in pixels: ``input_hw``, or the imgsz square."""
+        return tuple(self.input_hw) if self.input_hw is not None else (self.imgsz, self.imgsz)
+
+    def describe_input(self) -> str:
+        """The input size as people read it: "640" for a square, "800x480" (width x height) otherwise."""
+        h, w = self.network_hw
+        return str(self.imgsz) if h == w else f"{w}x{h}"
 
 
 #: The detector card's descriptive fields, free to edit.
@@ -130,15 +154,17 @@ def _read_card(cpath: Path) -> ModelCard:
 
 
 def make_card(artefact: str | Path, *, name: str, arch: str, precision: str, imgsz: int,
-              class_names: list[str], strides: list[int], **fields) -> ModelCard:
+              class_names: list[str], strides: list[int], input_hw: tuple[int, int] | None = None,
+              **fields) -> ModelCard:
     """Build the card of an exported artefact: format from its suffix, sha256 from its bytes.
 
     Parameters
     ----------
     artefact : path
         The .onnx file or the OpenVINO .xml (its .bin beside it).
-    name, arch, precision, imgsz, class_names, strides
-        The :class:`ModelCard` fields of the same names.
+    name, arch, precision, imgsz, class_names, strides, input_hw
+        The :class:`ModelCard` fields of the same names; an ``input_hw`` that is
+        square is stored as unset.
     **fields
         Any other :class:`ModelCard` field (training_data, metrics, notes, ...).
 
@@ -149,26 +175,31 @@ def make_card(artefact: str | Path, *, name: str, arch: str, precision: str, img
     """
     artefact = Path(artefact)
     fmt = "openvino" if artefact.suffix == ".xml" else "onnx"
+    if input_hw is not None and input_hw[0] == input_hw[1]:
+        input_hw = None
     try:
-        return ModelCard(name=name, arch=arch, format=fmt, precision=precision, imgsz=imgsz,
+        return ModelCard(name=name, arch=arch, format=fmt, precision=precision, imgsz=imgsz, input_hw=input_hw,
                          class_names=list(class_names), strides=list(strides),
                          sha256=sha256_of(artefact), **fields)
     except ValidationError as e:
         raise ModelError(f"cannot make a card for {artefact}: {validation_summary(e)}") from None
 
 
-def expected_anchors(imgsz: int, strides: list[int]) -> int:
-    """Anchors of a YOLOv8 head at ``imgsz``: one per cell of each stride's grid.
+def expected_anchors(size: int | tuple[int, int], strides: list[int]) -> int:
+    """Anchors of a YOLOv8 head at input ``size``: one per cell of each stride's grid.
 
-    Each stride-2 convolution rounds up, so a level has ``ceil(imgsz / stride)``
-    cells per side.
+    ``size`` is a square's side or a (height, width). Each stride-2 convolution
+    rounds up, so a level has ``ceil(side / stride)`` cells along each side.
 
     Examples
     --------
     >>> expected_anchors(640, [8, 16, 32])
     8400
+    >>> expected_anchors((480, 800), [8, 16, 32])
+    7875
     """
-    return sum(math.ceil(imgsz / s) ** 2 for s in strides)
+    h, w = (size, size) if isinstance(size, int) else size
+    return sum(math.ceil(h / s) * math.ceil(w / s) for s in strides)
 
 
 def check_card_against_config(card: ModelCard, config, *, source: str | Path) -> None:
@@ -214,9 +245,9 @@ def check_card_against_io(card: ModelCard, input_shape: tuple, output_shape: tup
     Raises
     ------
     ModelError
-        Input not (1, 3, S, S) NCHW with S = card.imgsz, or output not
+        Input not (1, 3, H, W) NCHW with (H, W) = card.network_hw, or output not
         (1, 4 + nc, anchors) with nc = len(card.class_names) and anchors
-        consistent with card.imgsz and card.strides.
+        consistent with card.network_hw and card.strides.
     """
     def known(d):
         return isinstance(d, int) and d >= 0
@@ -227,9 +258,10 @@ def check_card_against_io(card: ModelCard, input_shape: tuple, output_shape: tup
     if known(ins[1]) and ins[1] != 3:
         raise ModelError(f"model {source} input {ins} is not {card.input_layout} with 3 channels "
                          f"(a channels-last export?)")
-    for axis, d in (("height", ins[2]), ("width", ins[3])):
-        if known(d) and d != card.imgsz:
-            raise ModelError(f"model {source} input {axis} is {d} but its card says imgsz {card.imgsz}")
+    for axis, d, want in zip(("height", "width"), ins[2:], card.network_hw, strict=True):
+        if known(d) and d != want:
+            raise ModelError(f"model {source} input {axis} is {d} but its card says {want} "
+                             f"(input {card.describe_input()})")
     if output_shape is None:
         return
     outs = tuple(output_shape)
@@ -240,7 +272,7 @@ def check_card_against_io(card: ModelCard, input_shape: tuple, output_shape: tup
     if known(outs[1]) and outs[1] != 4 + nc:
         raise ModelError(f"model {source} output has {outs[1]} rows, i.e. {outs[1] - 4} classes, but its "
                          f"card lists {nc}: {card.class_names}")
-    anchors = expected_anchors(card.imgsz, card.strides)
+    anchors = expected_anchors(card.network_hw, card.strides)
     if known(outs[2]) and outs[2] != anchors:
-        raise ModelError(f"model {source} output has {outs[2]} anchors but imgsz {card.imgsz} with strides "
+        raise ModelError(f"model {source} output has {outs[2]} anchors but input {card.describe_input()} with strides "
                          f"{card.strides} gives {anchors} (card and model disagree)")

@@ -87,7 +87,7 @@ class OrtEngine:
             raise ModelError(f"model {path} input is {inputs[0].type}; its card says {card.input_dtype}")
         check_card_against_io(card, _dims(inputs[0].shape), _dims(outputs[0].shape), source=path)
         self._in_name, self._out_name = inputs[0].name, outputs[0].name
-        self.input = np.zeros((1, 3, card.imgsz, card.imgsz), np.float32)
+        self.input = np.zeros((1, 3, *card.network_hw), np.float32)
         # One plain run learns the output shape (it may be dynamic in the file).
         try:
             first = self._session.run([self._out_name], {self._in_name: self.input})[0]

@@ -124,7 +124,7 @@ class OpenVinoEngine:
         out_ps = model.output().get_partial_shape()
         check_card_against_io(card, _dims(in_ps), _dims(out_ps) if out_ps.rank.is_static else None,
                               source=path)
-        shape = [1, 3, card.imgsz, card.imgsz]
+        shape = [1, 3, *card.network_hw]
         if in_ps.is_dynamic:
             model.reshape({model.input(): ov.PartialShape(shape)})
         props = compile_properties(core, config)

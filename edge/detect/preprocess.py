@@ -21,9 +21,26 @@ logger = logging.getLogger(__name__)
 _INV_255 = np.float32(1.0 / 255.0)
 
 
+def input_hw(size: int | tuple[int, int]) -> tuple[int, int]:
+    """A network input's (height, width): ``size`` is a square's side or the pair itself.
+
+    Examples
+    --------
+    >>> input_hw(640), input_hw((480, 800))
+    ((640, 640), (480, 800))
+    """
+    if isinstance(size, (int, np.integer)):
+        h = w = int(size)
+    else:
+        h, w = (int(v) for v in size)
+    if h <= 0 or w <= 0:
+        raise ValueError(f"network input size must be positive, got {h}x{w} (height x width)")
+    return h, w
+
+
 @dataclass(frozen=True)
 class LetterboxGeometry:
-    """Where an image of ``src_hw`` lands inside a square ``imgsz`` network input.
+    """Where an image of ``src_hw`` lands inside a network input of ``input_hw``.
 
     ``resized_hw`` is the size of the scaled image (each side rounded, at least 1);
     ``top`` and ``left`` are the padding before it. Boxes go back to the source
@@ -32,7 +49,7 @@ class LetterboxGeometry:
     """
 
     src_hw: tuple[int, int]
-    imgsz: int
+    input_hw: tuple[int, int]
     resized_hw: tuple[int, int]
     top: int
     left: int
@@ -46,15 +63,15 @@ class LetterboxGeometry:
         return self.resized_hw[0] / self.src_hw[0]
 
 
-def letterbox_geometry(src_hw: tuple[int, int], imgsz: int) -> LetterboxGeometry:
-    """Compute the letterbox of an image of size ``src_hw`` into ``imgsz`` x ``imgsz``.
+def letterbox_geometry(src_hw: tuple[int, int], size: int | tuple[int, int]) -> LetterboxGeometry:
+    """Compute the letterbox of an image of size ``src_hw`` into the network input ``size``.
 
     Parameters
     ----------
     src_hw : tuple of int
         Source image (height, width) in pixels, both > 0.
-    imgsz : int
-        Side of the square network input in pixels.
+    size : int or (int, int)
+        The network input: a square's side, or (height, width) in pixels.
 
     Returns
     -------
@@ -63,7 +80,7 @@ def letterbox_geometry(src_hw: tuple[int, int], imgsz: int) -> LetterboxGeometry
     Notes
     -----
     Mirrors ultralytics ``LetterBox.get_params`` with ``auto=False``,
-    ``scale_fill=False``, ``scaleup=True``, ``center=True``: ``r = min(S/h, S/w)``,
+    ``scale_fill=False``, ``scaleup=True``, ``center=True``: ``r = min(H/h, W/w)``,
     each side ``max(round(side * r), 1)``, padding halves ``round(d/2 - 0.1)`` before
     and ``round(d/2 + 0.1)`` after. Python's ``round`` (half to even) is used on
     purpose, as ultralytics does.
@@ -73,16 +90,18 @@ def letterbox_geometry(src_hw: tuple[int, int], imgsz: int) -> LetterboxGeometry
     >>> g = letterbox_geometry((720, 1280), 640)
     >>> g.resized_hw, g.top, g.left
     ((360, 640), 140, 0)
+    >>> g = letterbox_geometry((720, 1280), (480, 800))
+    >>> g.resized_hw, g.top, g.left
+    ((450, 800), 15, 0)
     """
     h, w = int(src_hw[0]), int(src_hw[1])
     if h <= 0 or w <= 0:
         raise ValueError(f"image size must be positive, got {h}x{w}")
-    if imgsz <= 0:
-        raise ValueError(f"imgsz must be positive, got {imgsz}")
-    r = min(imgsz / h, imgsz / w)
+    net_h, net_w = input_hw(size)
+    r = min(net_h / h, net_w / w)
     new_w, new_h = max(round(w * r), 1), max(round(h * r), 1)
-    dw, dh = (imgsz - new_w) / 2, (imgsz - new_h) / 2
-    return LetterboxGeometry(src_hw=(h, w), imgsz=imgsz, resized_hw=(new_h, new_w),
+    dw, dh = (net_w - new_w) / 2, (net_h - new_h) / 2
+    return LetterboxGeometry(src_hw=(h, w), input_hw=(net_h, net_w), resized_hw=(new_h, new_w),
                              top=round(dh - 0.1), left=round(dw - 0.1))
 
 
@@ -93,24 +112,24 @@ def _check_bgr(bgr: np.ndarray) -> None:
         raise ValueError(f"bgr must be (H, W, 3) uint8, got {shape} {dtype}")
 
 
-def letterbox(bgr: np.ndarray, imgsz: int, *, pad_value: int = 114,
+def letterbox(bgr: np.ndarray, size: int | tuple[int, int], *, pad_value: int = 114,
               out: np.ndarray | None = None) -> tuple[np.ndarray, LetterboxGeometry]:
-    """Resize ``bgr`` into a square canvas, keeping its aspect ratio, and pad it.
+    """Resize ``bgr`` into the network input's canvas, keeping its aspect ratio, and pad it.
 
     Parameters
     ----------
     bgr : ndarray, shape (H, W, 3), uint8
         Source image.
-    imgsz : int
-        Side of the output canvas.
+    size : int or (int, int)
+        The canvas: a square's side, or (height, width).
     pad_value : int, optional
         Grey level of the padding (ultralytics: 114).
-    out : ndarray, shape (imgsz, imgsz, 3), uint8, optional
+    out : ndarray, shape (height, width, 3), uint8, optional
         Canvas to write into; allocated when not given.
 
     Returns
     -------
-    canvas : ndarray, shape (imgsz, imgsz, 3), uint8
+    canvas : ndarray, shape (height, width, 3), uint8
         The letterboxed image, still BGR.
     geometry : LetterboxGeometry
 
@@ -126,11 +145,12 @@ def letterbox(bgr: np.ndarray, imgsz: int, *, pad_value: int = 114,
     ((640, 640, 3), 114, 0)
     """
     _check_bgr(bgr)
-    geo = letterbox_geometry(bgr.shape[:2], imgsz)
+    geo = letterbox_geometry(bgr.shape[:2], size)
+    shape = (*geo.input_hw, 3)
     if out is None:
-        out = np.empty((imgsz, imgsz, 3), np.uint8)
-    elif out.shape != (imgsz, imgsz, 3) or out.dtype != np.uint8:
-        raise ValueError(f"out must be ({imgsz}, {imgsz}, 3) uint8, got {out.shape} {out.dtype}")
+        out = np.empty(shape, np.uint8)
+    elif out.shape != shape or out.dtype != np.uint8:
+        raise ValueError(f"out must be {shape} uint8, got {out.shape} {out.dtype}")
     out[...] = pad_value
     rh, rw = geo.resized_hw
     roi = out[geo.top:geo.top + rh, geo.left:geo.left + rw]
@@ -151,7 +171,7 @@ class InputWriter:
 
     Parameters
     ----------
-    tensor : ndarray, shape (1, 3, S, S), float32, C-contiguous
+    tensor : ndarray, shape (1, 3, H, W), float32, C-contiguous
         Network input to fill: RGB, ``x / 255``, letterboxed.
     pad_value : int, optional
         Grey level of the padding before normalisation.
@@ -163,13 +183,13 @@ class InputWriter:
 
     def __init__(self, tensor: np.ndarray, *, pad_value: int = 114,
                  balance_bgr: tuple[float, float, float] | None = None) -> None:
-        if (tensor.ndim != 4 or tensor.shape[0] != 1 or tensor.shape[1] != 3
-                or tensor.shape[2] != tensor.shape[3] or tensor.dtype != np.float32):
-            raise ValueError(f"tensor must be (1, 3, S, S) float32, got {tensor.shape} {tensor.dtype}")
+        if (tensor.ndim != 4 or tensor.shape[0] != 1 or tensor.shape[1] != 3 or min(tensor.shape[2:]) < 1
+                or tensor.dtype != np.float32):
+            raise ValueError(f"tensor must be (1, 3, H, W) float32, got {tensor.shape} {tensor.dtype}")
         if not tensor.flags.c_contiguous:
             raise ValueError("tensor must be C-contiguous")
         self.tensor = tensor
-        self.imgsz = int(tensor.shape[2])
+        self.input_hw = (int(tensor.shape[2]), int(tensor.shape[3]))
         self.pad_value = int(pad_value)
         self.balance_bgr = balance_bgr
         self._geometry: LetterboxGeometry | None = None
@@ -178,7 +198,7 @@ class InputWriter:
         self._dst: list[np.ndarray] = []
 
     def _prepare(self, src_hw: tuple[int, int]) -> LetterboxGeometry:
-        geo = letterbox_geometry(src_hw, self.imgsz)
+        geo = letterbox_geometry(src_hw, self.input_hw)
         rh, rw = geo.resized_hw
         self.tensor[...] = np.float32(self.pad_value) * _INV_255
         self._resized = np.empty((rh, rw, 3), np.uint8)
@@ -186,8 +206,8 @@ class InputWriter:
         # Network channel c is RGB, i.e. BGR plane 2 - c.
         self._dst = [self.tensor[0, 2 - p, geo.top:geo.top + rh, geo.left:geo.left + rw] for p in range(3)]
         self._geometry = geo
-        logger.debug("letterbox %s -> %d: resized %s, top %d, left %d",
-                     src_hw, self.imgsz, geo.resized_hw, geo.top, geo.left)
+        logger.debug("letterbox %s -> %s: resized %s, top %d, left %d",
+                     src_hw, self.input_hw, geo.resized_hw, geo.top, geo.left)
         return geo
 
     def write(self, bgr: np.ndarray) -> LetterboxGeometry:

@@ -19,7 +19,7 @@ class DetectorConfig(BaseModel):
     inference_precision: Literal["auto", "f32", "bf16", "f16"] = Field(
         "auto", description="OpenVINO INFERENCE_PRECISION_HINT for the layers that are not INT8. 'auto' is f32, so that FP32 models really run in f32 and the box decode of INT8 models stays exact (the CPU plugin would pick bf16 on CPUs that have it).")
     imgsz: int | None = Field(
-        None, ge=32, le=4096, description="Network input size the model must have, in pixels; a model card that says otherwise is refused. Unset: the card's.")
+        None, ge=32, le=4096, description="Network input size the model must have, in pixels (a square input's side, a rectangular one's longest side); a model card that says otherwise is refused. Unset: the card's.")
     class_names: list[str] | None = Field(
         None, description="Class names, in id order, the model must have; a model card that says otherwise is refused. Unset: the card's.")
     colour_balance: Literal["model", "grey_world", "none"] = Field(

@@ -60,17 +60,19 @@ class YoloDetector:
         self.config = config
         self.source = str(source)
         self.imgsz = card.imgsz
+        self.input_hw = card.network_hw
         self.nc = len(card.class_names)
-        if tuple(engine.input.shape) != (1, 3, card.imgsz, card.imgsz):
-            raise ModelError(f"engine input {engine.input.shape} does not match card imgsz {card.imgsz}")
+        if tuple(engine.input.shape) != (1, 3, *self.input_hw):
+            raise ModelError(f"engine input {engine.input.shape} does not match card input "
+                             f"{card.describe_input()}")
         #: What the frames get before the network, as a card names it (``x/255`` or a grey-world balance).
         self.input_normalisation = normalisation_name(balance_bgr)
         self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value, balance_bgr=balance_bgr)
-        self._expected_out = (1, 4 + self.nc, expected_anchors(card.imgsz, card.strides))
+        self._expected_out = (1, 4 + self.nc, expected_anchors(self.input_hw, card.strides))
         self._warm_up(config.warmup_runs)
 
     def _warm_up(self, runs: int) -> None:
-        grey = np.full((self.imgsz, self.imgsz, 3), self.card.letterbox_pad_value, np.uint8)
+        grey = np.full((*self.input_hw, 3), self.card.letterbox_pad_value, np.uint8)
         self._writer.write(grey)
         # At least one run: it is also the check of the real output layout.
         for _ in range(max(1, runs)):
@@ -80,13 +82,14 @@ class YoloDetector:
                              f"expected float32")
         if tuple(raw.shape) != self._expected_out:
             raise ModelError(f"model {self.source} output is {tuple(raw.shape)}, expected "
-                             f"{self._expected_out} from its card (imgsz {self.imgsz}, "
+                             f"{self._expected_out} from its card (input {self.card.describe_input()}, "
                              f"{self.nc} classes, strides {self.card.strides})")
         if not np.all(np.isfinite(raw)):
             raise ModelError(f"model {self.source} gives non-finite outputs on a grey frame: "
                              f"corrupt weights")
-        logger.info("detector ready: %s on %s, imgsz %d, %d classes, input %s, %d warm-up runs",
-                    Path(self.source).name, self.engine.name, self.imgsz, self.nc, self.input_normalisation, runs)
+        logger.info("detector ready: %s on %s, input %s, %d classes, normalisation %s, %d warm-up runs",
+                    Path(self.source).name, self.engine.name, self.card.describe_input(), self.nc,
+                    self.input_normalisation, runs)
 
     def preprocess(self, bgr: np.ndarray) -> LetterboxGeometry:
         """Letterbox ``bgr`` into the engine's input buffer."""

@@ -220,7 +220,7 @@ def model_check(cfg: AppConfig) -> list[Check]:
     source = Path(getattr(detector, "source", "") or "?").name
     detail = f"{source} ({det.backend})"
     if card is not None:
-        detail += f", card {card.name} {card.precision} imgsz {card.imgsz} classes {card.class_names}"
+        detail += f", card {card.name} {card.precision} input {card.describe_input()} classes {card.class_names}"
     engine = getattr(getattr(detector, "engine", None), "name", None)
     if engine:
         detail += f", runs on {engine}"

@@ -144,3 +144,27 @@ def tiny_export(tmp_path_factory, tiny_weights, tiny_data) -> dict:
     summary = _last_json(buf.getvalue())
     summary["out"] = str(out)
     return summary
+
+
+@pytest.fixture(scope="session")
+def tiny_rect_export(tmp_path_factory, tiny_weights, tiny_data) -> dict:
+    """`tomato-edge model export --input-hw 160x320` of :func:`tiny_weights`, both formats.
+
+    Returns the command's JSON summary plus ``out``, the folder. Read-only, as :func:`tiny_export`.
+    """
+    pytest.importorskip("openvino")
+    import torch
+
+    from edge import cli
+
+    torch.set_num_threads(1)
+    out = tmp_path_factory.mktemp("export_rect")
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        rc = cli.main(["model", "export", "--weights", str(tiny_weights), "--out", str(out),
+                       "--input-hw", "160x320", "--data", str(tiny_data), "--threads", "1"])
+    assert rc == 0, buf.getvalue()[-3000:]
+    summary = _last_json(buf.getvalue())
+    summary["out"] = str(out)
+    return summary
+

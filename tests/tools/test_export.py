@@ -109,6 +109,32 @@ def test_runtime_runs_both_exports(tiny_export, tiny_data):
     np.testing.assert_allclose(boxes["onnxruntime"], boxes["openvino"], atol=0.05)
 
 
+def test_a_rectangular_export_has_a_rectangular_graph_card_and_runtime(tiny_rect_export, tiny_data):
+    """--input-hw 160x320: the graph, both cards and the runtime take the rectangle, not a square."""
+    onnx = pytest.importorskip("onnx")
+    import cv2
+
+    from edge.detect.registry import build_detector
+    from edge.detect.settings import DetectorConfig
+
+    assert tiny_rect_export["imgsz"] == 320 and tiny_rect_export["input_hw"] == [160, 320]
+    onnx_path, xml_path = _paths(tiny_rect_export)
+    model = onnx.load(str(onnx_path))
+    assert [d.dim_value for d in model.graph.input[0].type.tensor_type.shape.dim] == [1, 3, 160, 320]
+    image = cv2.imread(str(sorted((tiny_data.parent / "images" / "val").glob("*.png"))[3]))
+    boxes = {}
+    for backend, path in (("onnxruntime", onnx_path), ("openvino", xml_path)):
+        card = load_card(path)
+        assert card.imgsz == 320 and card.network_hw == (160, 320)
+        assert "at input 320x160 (width x height)" in card.notes
+        assert card.metrics["images"] == 16 and card.metrics["mAP50"] > 0.2   # measured on the rectangle
+        det = build_detector(DetectorConfig(backend=backend, model_path=str(path), threads=1))
+        assert det.engine.input.shape == (1, 3, 160, 320)
+        boxes[backend] = det.detect(image).xyxy_px
+        assert len(boxes[backend]) >= 1
+    np.testing.assert_allclose(boxes["onnxruntime"], boxes["openvino"], atol=0.05)
+
+
 def test_export_refuses_a_diverging_model(tiny_export, tiny_weights, tmp_path, monkeypatch, capsys):
     """An ONNX whose outputs stray from PyTorch's is deleted and the command fails."""
     import shutil
@@ -190,6 +216,11 @@ def test_truncated_model_is_refused(tiny_export, tmp_path, copy_artefact, which)
     (["--imgsz", "100"], "multiple of 32"),
     # a multiple of 32 but not of 160: FastMLCA's MLCA grid cannot export
     (["--imgsz", "192"], "multiple of 160"),
+    # a rectangle whose sides are not multiples of FastMLCA's 160, or of 32 at all
+    (["--input-hw", "160x192"], "multiple of 160 on each side"),
+    (["--input-hw", "100x320"], "multiples of 32"),
+    # --imgsz that is not the rectangle's longest side
+    (["--input-hw", "160x320", "--imgsz", "160"], "longest side, 320"),
     # unknown format
     (["--formats", "tflite"], "choose from onnx, openvino"),
     # opset out of range

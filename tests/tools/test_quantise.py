@@ -219,6 +219,28 @@ def test_calibration_tensor_is_the_runtimes_input(tiny_export, tiny_data):
     np.testing.assert_array_equal(calibration_tensor(picked[0], 160, 114), det.engine.input)
 
 
+def test_a_rectangular_model_is_calibrated_and_carded_at_its_rectangle(tiny_rect_export, tiny_data, tmp_path,
+                                                                       copy_artefact, capsys, last_json):
+    import cv2
+
+    from edge.detect.registry import build_detector
+    from edge.detect.settings import DetectorConfig
+    from tomato_edge_tools._quant_calib import calibration_tensor
+
+    fp32 = copy_artefact(Path(tiny_rect_export["onnx"]["path"]), tmp_path)
+    rc, summary, err = _quantise(["--model", str(fp32), "--data", str(tiny_data), "--backend", "onnxruntime",
+                                  "--max-drop", "25"], capsys, last_json)
+    assert rc == 0 and summary["accepted"] is True, err[-3000:]
+    card = load_card(summary["model"])
+    assert card.precision == "int8" and card.network_hw == (160, 320)
+    det = build_detector(DetectorConfig(backend="onnxruntime", model_path=summary["model"], threads=1))
+    image = sorted((tiny_data.parent / "images" / "train").glob("*.png"))[0]
+    det.preprocess(cv2.imread(str(image)))
+    assert det.engine.input.shape == (1, 3, 160, 320)
+    np.testing.assert_array_equal(calibration_tensor(image, card.network_hw, 114), det.engine.input)
+    assert summary["int8"]["mAP50"] > 0.2
+
+
 @pytest.mark.parametrize("extra, message", [
     # no such model
     (["--model", "missing.onnx"], "no such file"),

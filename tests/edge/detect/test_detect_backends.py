@@ -32,8 +32,11 @@ def _assert_same(ours, ref_xyxy, ref_score, what):
     assert len(ours) == len(ref_xyxy), f"{what}: {len(ours)} boxes, ultralytics {len(ref_xyxy)}"
     for box, score in zip(ref_xyxy, ref_score, strict=True):
         iou = box_iou(box, ours.xyxy_px)
-        j = int(iou.argmax())
-        assert iou[j] >= 0.95, f"{what}: no box matches {box} (best IoU {iou[j]:.3f})"
+        assert iou.max() >= 0.95, f"{what}: no box matches {box} (best IoU {iou.max():.3f})"
+        # Boxes that reach into the padding are clipped to the frame after NMS, so two of them
+        # can coincide there: of the boxes that match, the one nearest in score is its twin.
+        near = np.nonzero(iou >= 0.95)[0]
+        j = int(near[np.argmin(np.abs(ours.score[near] - score))])
         assert abs(float(ours.score[j]) - float(score)) < 1e-3, f"{what}: score {ours.score[j]} vs {score}"
 
 
@@ -150,3 +153,26 @@ def test_runtime_path_imports_no_torch(tiny_model):
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_a_rectangular_input_matches_ultralytics_predict(tiny_model, frames, tmp_path_factory):
+    """The same weights exported at (height, width) = (160, 320): every backend letterboxes, runs and
+    decodes it as ultralytics' predict does at that size."""
+    from edge.detect.card import load_card
+    from tomato_edge_tools._bench_models import export_fp32
+
+    rect = export_fp32(tiny_model.yolo, imgsz=(160, 320), formats=("onnx", "openvino"))
+    card = load_card(rect["onnx"])
+    assert card.imgsz == 320 and card.network_hw == (160, 320) and card.describe_input() == "320x160"
+    dets = {"onnxruntime": build_detector(_config("onnxruntime", rect["onnx"])),
+            "openvino-ir": build_detector(_config("openvino", rect["openvino"]))}
+    total = 0
+    for hw, bgr in frames.items():
+        r = tiny_model.yolo.predict(bgr, imgsz=[160, 320], rect=False, conf=CONF, iou=IOU, max_det=MAX_DET,
+                                    device="cpu", verbose=False)[0]
+        total += len(r.boxes)
+        for name, det in dets.items():
+            assert det.engine.input.shape == (1, 3, 160, 320)
+            _assert_same(det.detect(bgr), r.boxes.xyxy.numpy(), r.boxes.conf.numpy(), f"{name} on {hw}")
+    assert total >= 5, "the tiny model must give boxes, or this test proves nothing"
+

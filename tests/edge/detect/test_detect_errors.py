@@ -130,7 +130,8 @@ def test_missing_model_file():
 # (card field changes, message expected) for a card that lies about the artefact
 WRONG_CARDS = [
     ({"class_names": ["stem", "leaf"]}, "1 classes, but its card lists 2"),     # nc
-    ({"imgsz": 160}, "input height is 320 but its card says imgsz 160"),       # input size
+    ({"imgsz": 160}, "input height is 320 but its card says 160"),             # input size
+    ({"input_hw": (320, 160), "imgsz": 320}, r"input width is 320 but its card says 160 \(input 160x320\)"),
     ({"strides": [8, 16]}, "anchors"),                                          # head layout
     ({"normalisation": "(x-mean)/std"}, "normalisation"),                      # preprocessing
 ]
@@ -297,6 +298,7 @@ EDITS = [
     ("normalisation", "(x-mean)/std"),        # preprocessing
     ("precision", "int8"),                    # which shipped file a precision picks
     ("output_layout", "(1, anchors, 4+nc)"),  # how the output is read
+    ("input_hw", [480, 640]),                 # a rectangle instead of the square
 ]
 
 
@@ -307,6 +309,20 @@ def test_card_edited_by_hand_is_refused_naming_the_field(shipped_copy, field, va
         load_card(shipped_copy)
     with pytest.raises(ModelConfigError, match="was edited"):
         _build("onnxruntime", shipped_copy)
+
+
+def test_a_rectangle_that_is_not_the_cards_imgsz_is_refused(shipped_copy):
+    _edit_card_by_hand(shipped_copy, input_hw=[480, 800])   # imgsz says 640
+    with pytest.raises(ModelConfigError, match="input_hw .*longest side equal to imgsz 640"):
+        load_card(shipped_copy)
+
+
+def test_an_optional_field_left_unset_keeps_the_seal_of_older_cards(shipped_copy):
+    """Cards written before input_hw existed have no such key; the seal leaves unset fields out."""
+    raw = json.loads(card_path(shipped_copy).read_text())
+    raw.pop("input_hw", None)
+    card_path(shipped_copy).write_text(json.dumps(raw))
+    assert load_card(shipped_copy).network_hw == (640, 640)
 
 
 def test_card_written_before_the_seal_is_refused(shipped_copy):

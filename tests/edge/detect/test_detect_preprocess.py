@@ -37,8 +37,23 @@ def test_letterbox_matches_ultralytics_byte_for_byte(hw, imgsz):
     np.testing.assert_array_equal(ours, theirs)
 
 
+@pytest.mark.parametrize("net_hw", [(480, 800), (160, 320), (320, 160)])
 @pytest.mark.parametrize("hw", SHAPES)
-def test_geometry_matches_ultralytics_scale_boxes(hw):
+def test_rectangular_letterbox_matches_ultralytics_byte_for_byte(hw, net_hw):
+    """A rectangular input (the camera's aspect, no padding computed) is ultralytics' LetterBox too."""
+    pytest.importorskip("ultralytics")
+    from ultralytics.data.augment import LetterBox
+
+    img = _image(hw)
+    ours, geo = letterbox(img, net_hw)
+    theirs = LetterBox(net_hw, auto=False, center=True, padding_value=114)(image=img)
+    assert ours.shape == theirs.shape == (*net_hw, 3) and geo.input_hw == net_hw
+    np.testing.assert_array_equal(ours, theirs)
+
+
+@pytest.mark.parametrize("net", [320, (160, 320)])
+@pytest.mark.parametrize("hw", SHAPES)
+def test_geometry_matches_ultralytics_scale_boxes(hw, net):
     """Mapping a box through our geometry gives what ultralytics' scale_boxes gives."""
     torch = pytest.importorskip("torch")
     pytest.importorskip("ultralytics")
@@ -46,12 +61,11 @@ def test_geometry_matches_ultralytics_scale_boxes(hw):
 
     from edge.detect.postprocess import scale_boxes
 
-    imgsz = 320
-    geo = letterbox_geometry(hw, imgsz)
-    boxes = np.array([[10.5, 20.25, 300.0, 310.0], [0.0, 0.0, 320.0, 320.0], [150, 150, 151, 152]],
+    geo = letterbox_geometry(hw, net)
+    boxes = np.array([[10.5, 20.25, 300.0, 150.0], [0.0, 0.0, 320.0, 160.0], [150, 150, 151, 152]],
                      np.float32)
     ours = scale_boxes(boxes.copy(), geo)
-    theirs = ops.scale_boxes((imgsz, imgsz), torch.from_numpy(boxes.copy()), hw).numpy()
+    theirs = ops.scale_boxes(geo.input_hw, torch.from_numpy(boxes.copy()), hw).numpy()
     np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-4)
 
 
@@ -63,6 +77,10 @@ def test_geometry_golden_values():
     g = letterbox_geometry((1, 2000), 320)
     assert g.resized_hw == (1, 320)            # never zero rows
     assert g.gain_x == pytest.approx(320 / 2000) and g.gain_y == pytest.approx(1.0)
+    g = letterbox_geometry((720, 1280), (480, 800))   # the D455 frame into 800x480: 450 rows, 15 + 15 pad
+    assert (g.input_hw, g.resized_hw, g.top, g.left) == ((480, 800), (450, 800), 15, 0)
+    with pytest.raises(ValueError, match="positive"):
+        letterbox_geometry((720, 1280), (0, 800))
 
 
 @pytest.mark.parametrize("bad", [
@@ -87,6 +105,22 @@ def test_writer_fills_tensor_like_ultralytics_preprocess():
         img = _image(hw, seed=hw[0])
         writer.write(img)
         lb = LetterBox((320, 320), auto=False)(image=img)
+        expected = np.ascontiguousarray(lb[..., ::-1].transpose(2, 0, 1)[None]).astype(np.float32) / 255
+        np.testing.assert_allclose(tensor, expected, rtol=0, atol=1e-7)
+
+
+def test_writer_fills_a_rectangular_tensor_like_ultralytics_preprocess():
+    pytest.importorskip("ultralytics")
+    from ultralytics.data.augment import LetterBox
+
+    tensor = np.zeros((1, 3, 160, 320), np.float32)
+    writer = InputWriter(tensor)
+    assert writer.input_hw == (160, 320)
+    for hw in [(720, 1280), (640, 360)]:
+        img = _image(hw, seed=hw[0])
+        geo = writer.write(img)
+        assert geo.input_hw == (160, 320)
+        lb = LetterBox((160, 320), auto=False)(image=img)
         expected = np.ascontiguousarray(lb[..., ::-1].transpose(2, 0, 1)[None]).astype(np.float32) / 255
         np.testing.assert_allclose(tensor, expected, rtol=0, atol=1e-7)
 
@@ -123,7 +157,7 @@ def test_writer_accepts_non_contiguous_frames():
 
 @pytest.mark.parametrize("shape,dtype", [
     ((3, 160, 160), np.float32),     # no batch axis
-    ((1, 3, 160, 128), np.float32),  # not square
+    ((1, 3, 0, 128), np.float32),    # no rows
     ((1, 160, 160, 3), np.float32),  # NHWC
     ((1, 3, 160, 160), np.float16),  # half
 ])
