@@ -30,9 +30,10 @@ def unseen(condition: str, profile: str) -> bool:
     return condition in HELD_OUT if "training" in parts else True
 
 
-def _model_label(sha: str, training_data: str, input_normalisation: str = "x/255") -> str:
+def _model_label(sha: str, training_data: str, input_normalisation: str = "x/255", input_size: str = "640") -> str:
     balanced = "" if input_normalisation == "x/255" else ", grey-world input"
-    return f"{sha} ({trained_on_profile(training_data)} scenes{balanced})"
+    size = "" if input_size == "640" else f", {input_size} input"
+    return f"{sha} ({trained_on_profile(training_data)} scenes{balanced}{size})"
 
 
 def _picking_model(models: dict | None) -> tuple[str, str]:
@@ -70,7 +71,8 @@ def detection_columns(results: list[dict]) -> dict[str, dict[str, dict]]:
     columns: dict[str, dict[str, dict]] = {}
     for result in results:
         label = f"{result['model'].rsplit('/', 1)[-1]} {result['backend']}, " + _model_label(
-            result.get("model_sha256", "?"), result.get("trained_on", ""), _input_of(result))
+            result.get("model_sha256", "?"), result.get("trained_on", ""), _input_of(result),
+            str(result.get("input_size", "640")))
         for row in result["conditions"]:
             columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": trained_on_profile(
                 result.get("trained_on", ""))}
@@ -140,7 +142,8 @@ def end_to_end_table(results: list[dict]) -> list[str]:
         return []
     columns: dict[str, dict[str, dict]] = {}
     for result in results:
-        det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""), _input_of(result))
+        det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""), _input_of(result),
+                           str(result.get("input_size", "640")))
         pick, _ = _picking_model(result.get("models"))
         label = f"detector {det}, {result['segmenter']} {pick}"
         profile = trained_on_profile(result.get("trained_on", ""))

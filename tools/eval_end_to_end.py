@@ -123,6 +123,7 @@ def main(args) -> int:
     out = {"pick_success": rows[0]["pick_success"], "target_precision": rows[0]["target_precision"],
            "detector": detector.source, "detector_sha256": detector.card.sha256[:12],
            "trained_on": detector.card.training_data,
+           "input_size": detector.card.describe_input(),
            "input_normalisation": detector.input_normalisation,
            "scenes_per_condition": args.scenes,
            "scene_seed": args.scene_seed, "segmenter": "stem map" if config.picking.stem_map else "K-means",

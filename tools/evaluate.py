@@ -419,6 +419,7 @@ def _main_conditions(args: argparse.Namespace) -> int:
 
     card = load_card(args.model)
     out.update(model=str(args.model), model_sha256=card.sha256[:12], trained_on=card.training_data,
+               input_size=card.describe_input(),
                backend=resolve_backend(Path(args.model), args.backend),
                normalisation=card.normalisation, colour_balance=args.colour_balance,
                input_normalisation=input_normalisation(card, args.colour_balance, args.model),

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from tomato_edge_tools._results_conditions import (
     detection_table,
+    end_to_end_table,
     picking_table,
     trained_on_profile,
     unseen,
@@ -60,6 +61,22 @@ def test_a_detector_fed_grey_world_balanced_frames_is_a_column_of_its_own():
     assert "| led_cast | 0.500 (0.60, 0.70) * | 0.800 (0.80, 0.80) * |" in detection_table([plain, balanced])
     older = {k: v for k, v in balanced.items() if k != "input_normalisation"} | {"colour_balance": "grey_world"}
     assert "ccc (training scenes, grey-world input) |" in detection_table([plain, older])[4]   # named by its mode
+
+
+def test_a_detector_with_a_rectangular_input_says_so_in_its_column():
+    square = {"model": "models/m.xml", "backend": "openvino", "model_sha256": "ccc",
+              "trained_on": "synthetic scenes (training)", "scenes_per_condition": 40, "scene_seed": 20000,
+              "input_normalisation": "grey_world(0.835:1.234:0.931),x/255",
+              "conditions": [{"condition": "thin_stems", "mAP50": 0.6, "precision": 0.6, "recall": 0.6}]}
+    rect = {**square, "model_sha256": "ddd", "input_size": "800x480",
+            "conditions": [{"condition": "thin_stems", "mAP50": 0.7, "precision": 0.7, "recall": 0.7}]}
+    head = detection_table([square, rect])[4]
+    assert "ccc (training scenes, grey-world input) |" in head            # older results: the 640 square
+    assert "ddd (training scenes, grey-world input, 800x480 input) |" in head
+    e2e = {"detector_sha256": "ddd", "trained_on": "synthetic scenes (training)", "input_size": "800x480",
+           "scenes_per_condition": 40, "scene_seed": 20000, "segmenter": "stem map",
+           "conditions": [{"condition": "thin_stems", "pick_success": 0.5, "target_precision": 0.6}]}
+    assert "800x480 input" in "\n".join(end_to_end_table([e2e]))
 
 
 def test_no_per_condition_result_gives_no_table():
