@@ -245,13 +245,13 @@ def decode_node_names(names: list[str]) -> list[str]:
                                                or ("/cv2." not in n and "/cv3." not in n))]
 
 
-def calibration_tensors(imgsz: int, frames: list[np.ndarray]) -> list[np.ndarray]:
-    """``frames`` letterboxed and normalised exactly as the detector does."""
-    from edge.detect.preprocess import InputWriter
+def calibration_tensors(imgsz: int | tuple[int, int], frames: list[np.ndarray]) -> list[np.ndarray]:
+    """``frames`` letterboxed and normalised exactly as the detector does, at a side or (height, width)."""
+    from edge.detect.preprocess import InputWriter, input_hw
 
     out = []
     for bgr in frames:
-        t = np.zeros((1, 3, imgsz, imgsz), np.float32)
+        t = np.zeros((1, 3, *input_hw(imgsz)), np.float32)
         InputWriter(t).write(bgr)
         out.append(t)
     return out

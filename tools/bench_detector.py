@@ -225,8 +225,8 @@ def plan_artefacts(args, workdir: Path, frames: list[np.ndarray], notes: list[st
     if fp32_onnx is None:
         notes.append(f"no FP32 ONNX to quantise: INT8 not benched on {need_int8}")
         return artefacts, yolo, source
-    calib = calibration_tensors(args.imgsz, scene_frames(args.calib_images, seed=1000)[0])
     fp32_card = load_card(fp32_onnx)
+    calib = calibration_tensors(fp32_card.network_hw, scene_frames(args.calib_images, seed=1000)[0])
     made = {"onnxruntime": (quantise_onnx, workdir / "int8_qdq.onnx"),
             "openvino": (quantise_openvino, workdir / "int8_nncf.xml")}
     for backend in need_int8:
@@ -283,6 +283,7 @@ def run_bench(args) -> dict:
     frame = frames[0]
     with tempfile.TemporaryDirectory(prefix="bench-detector-") as tmp:
         workdir = Path(args.workdir) if args.workdir else Path(tmp)
+        workdir.mkdir(parents=True, exist_ok=True)
         artefacts, yolo, source = plan_artefacts(args, workdir, frames, notes)
         timers, metas = [], []
         for backend in backends:
@@ -298,7 +299,8 @@ def run_bench(args) -> dict:
                 except ModelError as e:
                     notes.append(f"{backend} {precision}: {e}")
                     continue
-                meta = {"name": backend, "precision": precision, "model": path.name}
+                meta = {"name": backend, "precision": precision, "model": path.name,
+                        "input": det.card.describe_input()}
                 if hasattr(det.engine, "precision"):
                     meta["runtime_precision"] = det.engine.precision
                 timers.append(detector_timer(det, frame))
@@ -308,7 +310,9 @@ def run_bench(args) -> dict:
             import torch
 
             torch.set_num_threads(args.threads)
-            refs = [ultralytics_timer(yolo, frame, imgsz=args.imgsz, rect=rect) for rect in (True, False)]
+            # At the artefacts' own size (their card's imgsz), so that the comparison is like for like.
+            ref_imgsz = metas[0][1].card.imgsz if metas else args.imgsz
+            refs = [ultralytics_timer(yolo, frame, imgsz=ref_imgsz, rect=rect) for rect in (True, False)]
             k = max(1, args.iters // max(1, args.ultralytics_iters))
             every = {id(r): k for r in refs}
         run_interleaved(timers + refs, iters=args.iters, warmup=args.warmup, every=every)

@@ -40,3 +40,23 @@ def test_bench_prints_one_json_object_last(tmp_path, capsys):
     assert result["speedup_vs_ultralytics"] > 0
     assert result["model"]["random_weights"] is True
     assert any("int8 made on the fly" in n for n in result["notes"])
+
+
+@pytest.mark.slow
+@pytest.mark.train
+def test_bench_of_a_rectangular_artefact_calibrates_and_times_it_at_its_rectangle(tmp_path, capsys):
+    pytest.importorskip("torch")
+    pytest.importorskip("ultralytics")
+    pytest.importorskip("nncf")
+    from edge.cli import main
+    from tomato_edge_tools._bench_models import build_random_yolo, export_fp32, model_yaml
+
+    yaml_path, scale = model_yaml("yolov8n")
+    yolo = build_random_yolo(yaml_path, tmp_path, imgsz=160, scale=scale)
+    fp32 = export_fp32(yolo, imgsz=(96, 160))["onnx"]
+    rc = main(["bench", "detector", "--json", "--model", str(fp32), "--iters", "3", "--warmup", "1",
+               "--calib-images", "2", "--threads", "1", "--backends", "onnxruntime", "--workdir", str(tmp_path / "w")])
+    assert rc == 0
+    result = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert {(r["precision"], r["input"]) for r in result["backends"]} == {("fp32", "160x96"), ("int8", "160x96")}
+    assert any("int8 made on the fly" in n for n in result["notes"])
