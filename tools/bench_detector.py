@@ -245,6 +245,24 @@ def plan_artefacts(args, workdir: Path, frames: list[np.ndarray], notes: list[st
     return artefacts, yolo, source
 
 
+def _compared_detector(path: Path, threads: int):
+    """A ``--compare`` artefact's detector (OpenVINO for .xml, ONNX Runtime for .onnx) and its row's labels."""
+    from edge.detect import DetectorConfig, build_detector
+    from edge.detect.card import load_card
+
+    if path.suffix not in (".onnx", ".xml"):
+        raise SystemExit(f"bench detector: --compare {str(path)!r} is not an .onnx or .xml artefact")
+    card = load_card(path)   # a missing file, card or hash is a ModelConfigError, exit 78
+    backend = "openvino" if path.suffix == ".xml" else "onnxruntime"
+    det = build_detector(DetectorConfig(backend=backend, model_path=str(path), threads=threads,
+                                        precision=card.precision))
+    meta = {"name": backend, "precision": card.precision, "model": str(path), "input": card.describe_input(),
+            "compared": True}
+    if hasattr(det.engine, "precision"):
+        meta["runtime_precision"] = det.engine.precision
+    return det, meta
+
+
 # --- command -----------------------------------------------------------------------------
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -263,6 +281,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     arg("--precisions", default=",".join(PRECISIONS), help="comma list (default: fp32,int8)")
     arg("--calib-images", type=int, default=16, help="INT8 calibration frames (default 16)")
     arg("--workdir", default=None, help="keep the made artefacts here (default: a temp dir)")
+    arg("--compare", action="append", default=None, metavar="ARTEFACT",
+        help="also time this .onnx (ONNX Runtime) or .xml (OpenVINO) artefact, interleaved with the others "
+             "on the same frame, so that two models compare as a ratio of one run (repeatable)")
 
 
 def run_bench(args) -> dict:
@@ -305,6 +326,10 @@ def run_bench(args) -> dict:
                     meta["runtime_precision"] = det.engine.precision
                 timers.append(detector_timer(det, frame))
                 metas.append((meta, det))
+        for path in args.compare or []:
+            det, meta = _compared_detector(Path(path), args.threads)
+            timers.append(detector_timer(det, frame))
+            metas.append((meta, det))
         refs, every = [], {}
         if yolo is not None:
             import torch
@@ -319,7 +344,8 @@ def run_bench(args) -> dict:
         rows = [{**meta, **detector_summary(t, det)} for (meta, det), t in zip(metas, timers, strict=True)]
         ref, ref_square = ((ultralytics_summary(refs[0], rect=True), ultralytics_summary(refs[1], rect=False))
                            if refs else (None, None))
-    fastest = min(rows, key=lambda r: r["total_ms_p50"]) if rows else None
+    own = [r for r in rows if not r.get("compared")]   # --compare rows are beside the speed-up, not in it
+    fastest = min(own, key=lambda r: r["total_ms_p50"]) if own else None
     speedup = (ref["total_ms_p50"] / fastest["total_ms_p50"]) if (ref and fastest) else None
     return {
         "backends": [_rounded(r) for r in rows],

@@ -44,19 +44,28 @@ def test_bench_prints_one_json_object_last(tmp_path, capsys):
 
 @pytest.mark.slow
 @pytest.mark.train
-def test_bench_of_a_rectangular_artefact_calibrates_and_times_it_at_its_rectangle(tmp_path, capsys):
+def test_bench_of_a_rectangular_artefact_calibrates_and_times_it_at_its_rectangle_beside_another(tmp_path, capsys):
     pytest.importorskip("torch")
     pytest.importorskip("ultralytics")
     pytest.importorskip("nncf")
     from edge.cli import main
+    from edge.detect.card import card_path
     from tomato_edge_tools._bench_models import build_random_yolo, export_fp32, model_yaml
 
     yaml_path, scale = model_yaml("yolov8n")
     yolo = build_random_yolo(yaml_path, tmp_path, imgsz=160, scale=scale)
+    square = export_fp32(yolo, imgsz=160)["onnx"]
+    (tmp_path / "square").mkdir()
+    for f in (square, card_path(square)):      # the next export writes the same file names
+        f.rename(tmp_path / "square" / f.name)
+    square = tmp_path / "square" / square.name
     fp32 = export_fp32(yolo, imgsz=(96, 160))["onnx"]
     rc = main(["bench", "detector", "--json", "--model", str(fp32), "--iters", "3", "--warmup", "1",
-               "--calib-images", "2", "--threads", "1", "--backends", "onnxruntime", "--workdir", str(tmp_path / "w")])
+               "--calib-images", "2", "--threads", "1", "--backends", "onnxruntime", "--workdir", str(tmp_path / "w"),
+               "--compare", str(square)])
     assert rc == 0
     result = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert {(r["precision"], r["input"]) for r in result["backends"]} == {("fp32", "160x96"), ("int8", "160x96")}
+    rows = {(r["precision"], r["input"], r.get("compared", False)) for r in result["backends"]}
+    assert rows == {("fp32", "160x96", False), ("int8", "160x96", False), ("fp32", "160", True)}
+    assert all(r["total_ms_p50"] > 0 for r in result["backends"])
     assert any("int8 made on the fly" in n for n in result["notes"])
