@@ -2,46 +2,46 @@
 <net name="onnx_Frontend_IR" version="11">
 	<layers>
 		<layer id="0" name="images" type="Parameter" version="opset1">
-			<data shape="1,3,640,640" element_type="f32" />
+			<data shape="1,3,480,800" element_type="f32" />
 			<output>
 				<port id="0" precision="FP32" names="images">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>640</dim>
-					<dim>640</dim>
+					<dim>480</dim>
+					<dim>800</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1" name="/model.23/Constant_12_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 2, 8400" offset="0" size="67200" />
+			<data element_type="f32" shape="1, 2, 7875" offset="0" size="63000" />
 			<output>
 				<port id="0" precision="FP32" names="/model.23/Constant_12_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="2" name="images/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="3" name="images/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67204" size="4" />
+			<data element_type="f32" shape="" offset="63004" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="4" name="images/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="5" name="images/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67204" size="4" />
+			<data element_type="f32" shape="" offset="63004" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -52,8 +52,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>640</dim>
-					<dim>640</dim>
+					<dim>480</dim>
+					<dim>800</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -64,13 +64,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>640</dim>
-					<dim>640</dim>
+					<dim>480</dim>
+					<dim>800</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_327983" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 3, 3, 3" offset="67208" size="432" />
+		<layer id="7" name="Constant_328079" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 3, 3, 3" offset="63008" size="432" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -80,7 +80,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_327984" type="Convert" version="opset1">
+		<layer id="8" name="Convert_328080" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -99,8 +99,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_327985" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="67640" size="64" />
+		<layer id="9" name="Constant_328081" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="63440" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -141,8 +141,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>3</dim>
-					<dim>640</dim>
-					<dim>640</dim>
+					<dim>480</dim>
+					<dim>800</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -155,13 +155,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="12" name="Reshape_15" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1" offset="67704" size="64" />
+			<data element_type="f32" shape="1, 16, 1, 1" offset="63504" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -177,8 +177,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -191,8 +191,8 @@
 				<port id="2" precision="FP32" names="/model.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 			</output>
 		</layer>
@@ -201,39 +201,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="15" name="/model.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="16" name="/model.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="17" name="/model.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67768" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="18" name="/model.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67772" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -244,8 +244,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -256,13 +256,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_327987" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 16, 3, 3" offset="67776" size="4608" />
+		<layer id="20" name="Constant_328083" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 16, 3, 3" offset="63576" size="4608" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -272,7 +272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_327988" type="Convert" version="opset1">
+		<layer id="21" name="Convert_328084" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -291,8 +291,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_327989" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="72384" size="128" />
+		<layer id="22" name="Constant_328085" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="68184" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -333,8 +333,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>320</dim>
-					<dim>320</dim>
+					<dim>240</dim>
+					<dim>400</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -347,13 +347,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="25" name="Reshape_32" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="72512" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="68312" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -369,8 +369,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -383,8 +383,8 @@
 				<port id="2" precision="FP32" names="/model.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -393,39 +393,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="28" name="/model.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="29" name="/model.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="68444" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="30" name="/model.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="31" name="/model.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="68444" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -436,8 +436,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -448,13 +448,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_327991" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 1, 1" offset="72648" size="1024" />
+		<layer id="33" name="Constant_328087" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 1, 1" offset="68448" size="1024" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -464,7 +464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_327992" type="Convert" version="opset1">
+		<layer id="34" name="Convert_328088" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -483,8 +483,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_327993" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="73672" size="128" />
+		<layer id="35" name="Constant_328089" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="69472" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -525,8 +525,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -539,13 +539,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="38" name="Reshape_49" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="73800" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="69600" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -561,8 +561,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -575,8 +575,8 @@
 				<port id="2" precision="FP32" names="/model.2/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -585,39 +585,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.2/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="41" name="/model.2/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="42" name="/model.2/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="43" name="/model.2/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="44" name="/model.2/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -628,8 +628,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -640,19 +640,19 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="46" name="Constant_54" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="47" name="onnx::Split_140" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="73944" size="16" />
+			<data element_type="i64" shape="2" offset="69744" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_140">
 					<dim>2</dim>
@@ -664,8 +664,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -676,25 +676,25 @@
 				<port id="3" precision="FP32" names="/model.2/Split_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.2/Split_output_1">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="49" name="Constant_57" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="50" name="onnx::Split_143" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="73960" size="16" />
+			<data element_type="i64" shape="2" offset="69760" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_143">
 					<dim>2</dim>
@@ -706,8 +706,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -718,19 +718,19 @@
 				<port id="3" precision="FP32" names="/model.2/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.2/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>12</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Constant_327995" type="Const" version="opset1">
-			<data element_type="i8" shape="4, 4, 3, 3" offset="73976" size="144" />
+		<layer id="52" name="Constant_328091" type="Const" version="opset1">
+			<data element_type="i8" shape="4, 4, 3, 3" offset="69776" size="144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>4</dim>
@@ -740,7 +740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Convert_327996" type="Convert" version="opset1">
+		<layer id="53" name="Convert_328092" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -759,8 +759,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Constant_327997" type="Const" version="opset1">
-			<data element_type="f32" shape="4, 1, 1, 1" offset="74120" size="16" />
+		<layer id="54" name="Constant_328093" type="Const" version="opset1">
+			<data element_type="f32" shape="4, 1, 1, 1" offset="69920" size="16" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>4</dim>
@@ -801,8 +801,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>4</dim>
@@ -815,31 +815,31 @@
 				<port id="2" precision="FP32" names="/model.2/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="57" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="58" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="59" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="60" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -850,8 +850,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -862,8 +862,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -873,27 +873,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>12</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.2/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Constant_327999" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 16, 1, 1" offset="74136" size="512" />
+		<layer id="63" name="Constant_328095" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 16, 1, 1" offset="69936" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -903,7 +903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Convert_328000" type="Convert" version="opset1">
+		<layer id="64" name="Convert_328096" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -922,8 +922,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_328001" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="74648" size="128" />
+		<layer id="65" name="Constant_328097" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="70448" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -964,8 +964,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -978,13 +978,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="68" name="Reshape_76" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="74776" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="70576" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1000,8 +1000,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1014,8 +1014,8 @@
 				<port id="2" precision="FP32" names="/model.2/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -1024,39 +1024,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.2/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="71" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74904" size="4" />
+			<data element_type="f32" shape="" offset="70704" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="72" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74908" size="4" />
+			<data element_type="f32" shape="" offset="70708" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="73" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74904" size="4" />
+			<data element_type="f32" shape="" offset="70704" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="74" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="74908" size="4" />
+			<data element_type="f32" shape="" offset="70708" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1067,8 +1067,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1079,13 +1079,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Constant_328003" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 32, 1, 1" offset="74912" size="512" />
+		<layer id="76" name="Constant_328099" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 32, 1, 1" offset="70712" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -1095,7 +1095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Convert_328004" type="Convert" version="opset1">
+		<layer id="77" name="Convert_328100" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1114,8 +1114,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Constant_328005" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="75424" size="64" />
+		<layer id="78" name="Constant_328101" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="71224" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -1156,8 +1156,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -1170,31 +1170,31 @@
 				<port id="2" precision="FP32" names="/model.2/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="81" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75488" size="4" />
+			<data element_type="f32" shape="" offset="71288" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="82" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75492" size="4" />
+			<data element_type="f32" shape="" offset="71292" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="83" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75488" size="4" />
+			<data element_type="f32" shape="" offset="71288" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="84" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="75492" size="4" />
+			<data element_type="f32" shape="" offset="71292" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1205,8 +1205,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1217,8 +1217,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -1228,45 +1228,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.2/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="87" name="/model.2/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="88" name="/model.2/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="89" name="/model.2/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73928" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="90" name="/model.2/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73932" size="4" />
+			<data element_type="f32" shape="" offset="69732" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1277,8 +1277,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1289,8 +1289,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -1300,33 +1300,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.2/Concat_output_0">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Constant_328007" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 48, 1, 1" offset="75496" size="1536" />
+		<layer id="93" name="Constant_328103" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 48, 1, 1" offset="71296" size="1536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -1336,7 +1336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Convert_328008" type="Convert" version="opset1">
+		<layer id="94" name="Convert_328104" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1355,8 +1355,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_328009" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="77032" size="128" />
+		<layer id="95" name="Constant_328105" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="72832" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -1397,8 +1397,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -1411,13 +1411,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="98" name="Reshape_98" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="77160" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="72960" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1433,8 +1433,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1447,8 +1447,8 @@
 				<port id="2" precision="FP32" names="/model.2/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
@@ -1457,39 +1457,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.2/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="101" name="/model.2/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="73088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="102" name="/model.2/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="73092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="103" name="/model.2/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="73088" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="104" name="/model.2/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="73092" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1500,8 +1500,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1512,13 +1512,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="Constant_328011" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 3, 3" offset="77288" size="18432" />
+		<layer id="106" name="Constant_328107" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 3, 3" offset="73096" size="18432" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1528,7 +1528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Convert_328012" type="Convert" version="opset1">
+		<layer id="107" name="Convert_328108" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1547,8 +1547,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_328013" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="95720" size="256" />
+		<layer id="108" name="Constant_328109" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="91528" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1589,8 +1589,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>160</dim>
-					<dim>160</dim>
+					<dim>120</dim>
+					<dim>200</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -1603,13 +1603,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="111" name="Reshape_115" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="95976" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="91784" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1625,8 +1625,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1639,8 +1639,8 @@
 				<port id="2" precision="FP32" names="/model.3/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -1649,39 +1649,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.3/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="114" name="/model.3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96232" size="4" />
+			<data element_type="f32" shape="" offset="92040" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="115" name="/model.3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96236" size="4" />
+			<data element_type="f32" shape="" offset="92044" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="116" name="/model.3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96232" size="4" />
+			<data element_type="f32" shape="" offset="92040" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="117" name="/model.3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96236" size="4" />
+			<data element_type="f32" shape="" offset="92044" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1692,8 +1692,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1704,13 +1704,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Constant_328015" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="96240" size="4096" />
+		<layer id="119" name="Constant_328111" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="92048" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1720,7 +1720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Convert_328016" type="Convert" version="opset1">
+		<layer id="120" name="Convert_328112" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1739,8 +1739,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_328017" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="100336" size="256" />
+		<layer id="121" name="Constant_328113" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="96144" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1781,8 +1781,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -1795,13 +1795,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="124" name="Reshape_132" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="100592" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="96400" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1817,8 +1817,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -1831,8 +1831,8 @@
 				<port id="2" precision="FP32" names="/model.4/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -1841,39 +1841,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.4/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="127" name="/model.4/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="128" name="/model.4/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="129" name="/model.4/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="/model.4/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1884,8 +1884,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -1896,19 +1896,19 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="132" name="Constant_137" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="133" name="onnx::Split_163" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="100856" size="16" />
+			<data element_type="i64" shape="2" offset="96664" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_163">
 					<dim>2</dim>
@@ -1920,8 +1920,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -1932,25 +1932,25 @@
 				<port id="3" precision="FP32" names="/model.4/Split_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.4/Split_output_1">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="135" name="Constant_140" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="136" name="onnx::Split_166" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="100872" size="16" />
+			<data element_type="i64" shape="2" offset="96680" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_166">
 					<dim>2</dim>
@@ -1962,8 +1962,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -1974,19 +1974,19 @@
 				<port id="3" precision="FP32" names="/model.4/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.4/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Constant_328019" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="100888" size="576" />
+		<layer id="138" name="Constant_328115" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="96696" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -1996,7 +1996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Convert_328020" type="Convert" version="opset1">
+		<layer id="139" name="Convert_328116" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2015,8 +2015,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Constant_328021" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="101464" size="32" />
+		<layer id="140" name="Constant_328117" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="97272" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2057,8 +2057,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>8</dim>
@@ -2071,31 +2071,31 @@
 				<port id="2" precision="FP32" names="/model.4/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="143" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="144" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="145" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="146" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2106,8 +2106,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2118,8 +2118,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -2129,27 +2129,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.4/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_328023" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="101496" size="2048" />
+		<layer id="149" name="Constant_328119" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="97304" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2159,7 +2159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_328024" type="Convert" version="opset1">
+		<layer id="150" name="Convert_328120" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2178,8 +2178,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_328025" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="103544" size="256" />
+		<layer id="151" name="Constant_328121" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="99352" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2220,8 +2220,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -2234,13 +2234,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="154" name="Reshape_159" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="103800" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="99608" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2256,8 +2256,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2270,8 +2270,8 @@
 				<port id="2" precision="FP32" names="/model.4/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -2280,39 +2280,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.4/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="157" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104056" size="4" />
+			<data element_type="f32" shape="" offset="99864" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="158" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104060" size="4" />
+			<data element_type="f32" shape="" offset="99868" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104056" size="4" />
+			<data element_type="f32" shape="" offset="99864" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="104060" size="4" />
+			<data element_type="f32" shape="" offset="99868" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2323,8 +2323,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2335,13 +2335,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Constant_328027" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="104064" size="2048" />
+		<layer id="162" name="Constant_328123" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="99872" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2351,7 +2351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Convert_328028" type="Convert" version="opset1">
+		<layer id="163" name="Convert_328124" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2370,8 +2370,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Constant_328029" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="106112" size="128" />
+		<layer id="164" name="Constant_328125" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="101920" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -2412,8 +2412,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -2426,31 +2426,31 @@
 				<port id="2" precision="FP32" names="/model.4/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="167" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106240" size="4" />
+			<data element_type="f32" shape="" offset="102048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="168" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106244" size="4" />
+			<data element_type="f32" shape="" offset="102052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="169" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106240" size="4" />
+			<data element_type="f32" shape="" offset="102048" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="170" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="106244" size="4" />
+			<data element_type="f32" shape="" offset="102052" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2461,8 +2461,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2473,8 +2473,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -2484,45 +2484,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.4/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="173" name="/model.4/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="/model.4/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="/model.4/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="176" name="/model.4/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2533,8 +2533,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2545,13 +2545,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="178" name="Constant_167" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -2561,8 +2561,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -2573,19 +2573,19 @@
 				<port id="3" precision="FP32" names="/model.4/m.1/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.4/m.1/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_328031" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="106248" size="576" />
+		<layer id="180" name="Constant_328127" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="102056" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2595,7 +2595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_328032" type="Convert" version="opset1">
+		<layer id="181" name="Convert_328128" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2614,8 +2614,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_328033" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="106824" size="32" />
+		<layer id="182" name="Constant_328129" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="102632" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2656,8 +2656,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>8</dim>
@@ -2670,31 +2670,31 @@
 				<port id="2" precision="FP32" names="/model.4/m.1/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="185" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="186" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="187" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="188" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2705,8 +2705,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2717,8 +2717,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -2728,27 +2728,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.4/m.1/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_328035" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="106856" size="2048" />
+		<layer id="191" name="Constant_328131" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="102664" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2758,7 +2758,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Convert_328036" type="Convert" version="opset1">
+		<layer id="192" name="Convert_328132" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2777,8 +2777,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Constant_328037" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="108904" size="256" />
+		<layer id="193" name="Constant_328133" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="104712" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2819,8 +2819,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -2833,13 +2833,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="196" name="Reshape_186" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="109160" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="104968" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2855,8 +2855,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -2869,8 +2869,8 @@
 				<port id="2" precision="FP32" names="/model.4/m.1/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -2879,39 +2879,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.4/m.1/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="199" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="200" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="201" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="202" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2922,8 +2922,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -2934,13 +2934,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_328039" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="109420" size="2048" />
+		<layer id="204" name="Constant_328135" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="105232" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2950,7 +2950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_328040" type="Convert" version="opset1">
+		<layer id="205" name="Convert_328136" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2969,8 +2969,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_328041" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="111468" size="128" />
+		<layer id="206" name="Constant_328137" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="107280" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -3011,8 +3011,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -3025,31 +3025,31 @@
 				<port id="2" precision="FP32" names="/model.4/m.1/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="209" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111596" size="4" />
+			<data element_type="f32" shape="" offset="107408" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="210" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111600" size="4" />
+			<data element_type="f32" shape="" offset="107412" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="211" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111596" size="4" />
+			<data element_type="f32" shape="" offset="107408" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="111600" size="4" />
+			<data element_type="f32" shape="" offset="107412" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3060,8 +3060,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3072,8 +3072,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -3083,45 +3083,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.4/m.1/Add_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="215" name="/model.4/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="216" name="/model.4/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="217" name="/model.4/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100848" size="4" />
+			<data element_type="f32" shape="" offset="96656" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="218" name="/model.4/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="100852" size="4" />
+			<data element_type="f32" shape="" offset="96660" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3132,8 +3132,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3144,8 +3144,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -3155,39 +3155,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="3" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="4" precision="FP32" names="/model.4/Concat_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Constant_328043" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="111604" size="8192" />
+		<layer id="221" name="Constant_328139" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="107416" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -3197,7 +3197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Convert_328044" type="Convert" version="opset1">
+		<layer id="222" name="Convert_328140" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3216,8 +3216,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Constant_328045" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="119796" size="256" />
+		<layer id="223" name="Constant_328141" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="115608" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -3258,8 +3258,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -3272,13 +3272,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_208" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="120052" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="115864" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3294,8 +3294,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3308,8 +3308,8 @@
 				<port id="2" precision="FP32" names="/model.4/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -3318,39 +3318,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.4/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="229" name="/model.4/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="230" name="/model.4/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="231" name="/model.4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="232" name="/model.4/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3361,8 +3361,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3373,13 +3373,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Constant_328047" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3" offset="120308" size="73728" />
+		<layer id="234" name="Constant_328143" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 3, 3" offset="116120" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3389,7 +3389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Convert_328048" type="Convert" version="opset1">
+		<layer id="235" name="Convert_328144" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3408,8 +3408,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Constant_328049" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="194036" size="512" />
+		<layer id="236" name="Constant_328145" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="189848" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3450,8 +3450,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -3464,13 +3464,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="239" name="Reshape_225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="194548" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="190360" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3486,8 +3486,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3500,8 +3500,8 @@
 				<port id="2" precision="FP32" names="/model.5/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -3510,39 +3510,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.5/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="242" name="/model.5/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="243" name="/model.5/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="244" name="/model.5/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="/model.5/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3553,8 +3553,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3565,13 +3565,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_328051" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="195060" size="16384" />
+		<layer id="247" name="Constant_328147" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 1, 1" offset="190872" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3581,7 +3581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Convert_328052" type="Convert" version="opset1">
+		<layer id="248" name="Convert_328148" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3600,8 +3600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Constant_328053" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="211444" size="512" />
+		<layer id="249" name="Constant_328149" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="207256" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3642,8 +3642,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -3656,13 +3656,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="252" name="Reshape_242" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="211956" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="207768" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3678,8 +3678,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -3692,8 +3692,8 @@
 				<port id="2" precision="FP32" names="/model.6/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -3702,39 +3702,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.6/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="255" name="/model.6/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="256" name="/model.6/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="258" name="/model.6/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3745,8 +3745,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3757,19 +3757,19 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="260" name="Constant_247" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="261" name="onnx::Split_195" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212476" size="16" />
+			<data element_type="i64" shape="2" offset="208288" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_195">
 					<dim>2</dim>
@@ -3781,8 +3781,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -3793,25 +3793,25 @@
 				<port id="3" precision="FP32" names="/model.6/Split_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.6/Split_output_1">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="263" name="Constant_250" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="264" name="onnx::Split_198" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="212492" size="16" />
+			<data element_type="i64" shape="2" offset="208304" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_198">
 					<dim>2</dim>
@@ -3823,8 +3823,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -3835,19 +3835,19 @@
 				<port id="3" precision="FP32" names="/model.6/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.6/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="266" name="Constant_328055" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="212508" size="2304" />
+		<layer id="266" name="Constant_328151" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="208320" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -3857,7 +3857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="Convert_328056" type="Convert" version="opset1">
+		<layer id="267" name="Convert_328152" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3876,8 +3876,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_328057" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="214812" size="64" />
+		<layer id="268" name="Constant_328153" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="210624" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -3918,8 +3918,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -3932,31 +3932,31 @@
 				<port id="2" precision="FP32" names="/model.6/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="271" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="274" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3967,8 +3967,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -3979,8 +3979,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -3990,27 +3990,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.6/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_328059" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="214876" size="8192" />
+		<layer id="277" name="Constant_328155" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="210688" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4020,7 +4020,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="Convert_328060" type="Convert" version="opset1">
+		<layer id="278" name="Convert_328156" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4039,8 +4039,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_328061" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="223068" size="512" />
+		<layer id="279" name="Constant_328157" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="218880" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4081,8 +4081,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -4095,13 +4095,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="282" name="Reshape_269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="223580" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="219392" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4117,8 +4117,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4131,8 +4131,8 @@
 				<port id="2" precision="FP32" names="/model.6/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -4141,39 +4141,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.6/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="285" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224092" size="4" />
+			<data element_type="f32" shape="" offset="219904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="286" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224096" size="4" />
+			<data element_type="f32" shape="" offset="219908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224092" size="4" />
+			<data element_type="f32" shape="" offset="219904" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="288" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="224096" size="4" />
+			<data element_type="f32" shape="" offset="219908" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4184,8 +4184,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4196,13 +4196,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_328063" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="224100" size="8192" />
+		<layer id="290" name="Constant_328159" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="219912" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4212,7 +4212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="Convert_328064" type="Convert" version="opset1">
+		<layer id="291" name="Convert_328160" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4231,8 +4231,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="Constant_328065" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="232292" size="256" />
+		<layer id="292" name="Constant_328161" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="228104" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4273,8 +4273,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -4287,31 +4287,31 @@
 				<port id="2" precision="FP32" names="/model.6/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="295" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232548" size="4" />
+			<data element_type="f32" shape="" offset="228360" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="296" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232552" size="4" />
+			<data element_type="f32" shape="" offset="228364" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232548" size="4" />
+			<data element_type="f32" shape="" offset="228360" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="298" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="232552" size="4" />
+			<data element_type="f32" shape="" offset="228364" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4322,8 +4322,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4334,8 +4334,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -4345,45 +4345,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.6/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="301" name="/model.6/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="302" name="/model.6/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="304" name="/model.6/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4394,8 +4394,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4406,13 +4406,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="306" name="Constant_277" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -4422,8 +4422,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -4434,19 +4434,19 @@
 				<port id="3" precision="FP32" names="/model.6/m.1/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.6/m.1/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="308" name="Constant_328067" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="232556" size="2304" />
+		<layer id="308" name="Constant_328163" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="228368" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -4456,7 +4456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="Convert_328068" type="Convert" version="opset1">
+		<layer id="309" name="Convert_328164" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4475,8 +4475,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_328069" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="234860" size="64" />
+		<layer id="310" name="Constant_328165" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="230672" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -4517,8 +4517,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -4531,31 +4531,31 @@
 				<port id="2" precision="FP32" names="/model.6/m.1/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="313" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="314" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="316" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4566,8 +4566,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4578,8 +4578,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -4589,27 +4589,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.6/m.1/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="319" name="Constant_328071" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="234924" size="8192" />
+		<layer id="319" name="Constant_328167" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="230736" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4619,7 +4619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="320" name="Convert_328072" type="Convert" version="opset1">
+		<layer id="320" name="Convert_328168" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4638,8 +4638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="Constant_328073" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="243116" size="512" />
+		<layer id="321" name="Constant_328169" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="238928" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4680,8 +4680,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -4694,13 +4694,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="324" name="Reshape_296" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="243628" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="239440" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4716,8 +4716,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -4730,8 +4730,8 @@
 				<port id="2" precision="FP32" names="/model.6/m.1/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -4740,39 +4740,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.6/m.1/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="327" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="328" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="329" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="330" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4783,8 +4783,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4795,13 +4795,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Constant_328075" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="244140" size="8192" />
+		<layer id="332" name="Constant_328171" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="239956" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4811,7 +4811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="333" name="Convert_328076" type="Convert" version="opset1">
+		<layer id="333" name="Convert_328172" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4830,8 +4830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_328077" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="252332" size="256" />
+		<layer id="334" name="Constant_328173" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="248148" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4872,8 +4872,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -4886,31 +4886,31 @@
 				<port id="2" precision="FP32" names="/model.6/m.1/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="337" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252588" size="4" />
+			<data element_type="f32" shape="" offset="248404" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="338" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252592" size="4" />
+			<data element_type="f32" shape="" offset="248408" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="339" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252588" size="4" />
+			<data element_type="f32" shape="" offset="248404" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="340" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="252592" size="4" />
+			<data element_type="f32" shape="" offset="248408" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4921,8 +4921,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -4933,8 +4933,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -4944,45 +4944,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.6/m.1/Add_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="343" name="/model.6/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="344" name="/model.6/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212468" size="4" />
+			<data element_type="f32" shape="" offset="208280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="346" name="/model.6/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="212472" size="4" />
+			<data element_type="f32" shape="" offset="208284" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4993,8 +4993,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -5005,8 +5005,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -5016,39 +5016,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="3" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="4" precision="FP32" names="/model.6/Concat_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Constant_328079" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="252596" size="32768" />
+		<layer id="349" name="Constant_328175" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="248412" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5058,7 +5058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Convert_328080" type="Convert" version="opset1">
+		<layer id="350" name="Convert_328176" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5077,8 +5077,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Constant_328081" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="285364" size="512" />
+		<layer id="351" name="Constant_328177" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="281180" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5119,8 +5119,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -5133,13 +5133,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="354" name="Reshape_318" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="285876" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="281692" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5155,8 +5155,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5169,8 +5169,8 @@
 				<port id="2" precision="FP32" names="/model.6/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -5179,39 +5179,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.6/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="357" name="/model.6/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286388" size="4" />
+			<data element_type="f32" shape="" offset="282204" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="358" name="/model.6/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286392" size="4" />
+			<data element_type="f32" shape="" offset="282208" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="359" name="/model.6/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286388" size="4" />
+			<data element_type="f32" shape="" offset="282204" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/model.6/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286392" size="4" />
+			<data element_type="f32" shape="" offset="282208" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5222,8 +5222,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -5234,13 +5234,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_328083" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 3, 3" offset="286396" size="294912" />
+		<layer id="362" name="Constant_328179" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 3, 3" offset="282212" size="294912" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5250,7 +5250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Convert_328084" type="Convert" version="opset1">
+		<layer id="363" name="Convert_328180" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5269,8 +5269,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Constant_328085" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="581308" size="1024" />
+		<layer id="364" name="Constant_328181" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="577124" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5311,8 +5311,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -5325,13 +5325,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="367" name="Reshape_335" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="582332" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="578148" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5347,8 +5347,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5361,8 +5361,8 @@
 				<port id="2" precision="FP32" names="/model.7/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -5371,39 +5371,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.7/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="370" name="/model.7/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="371" name="/model.7/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="372" name="/model.7/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="373" name="/model.7/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5414,8 +5414,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -5426,13 +5426,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="375" name="Constant_328087" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 256, 1, 1" offset="583356" size="65536" />
+		<layer id="375" name="Constant_328183" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 256, 1, 1" offset="579172" size="65536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5442,7 +5442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="376" name="Convert_328088" type="Convert" version="opset1">
+		<layer id="376" name="Convert_328184" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5461,8 +5461,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="Constant_328089" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="648892" size="1024" />
+		<layer id="377" name="Constant_328185" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="644708" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5503,8 +5503,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -5517,13 +5517,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="380" name="Reshape_352" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="649916" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="645732" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5539,8 +5539,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5553,8 +5553,8 @@
 				<port id="2" precision="FP32" names="/model.8/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -5563,39 +5563,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.8/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="383" name="/model.8/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="384" name="/model.8/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="385" name="/model.8/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="386" name="/model.8/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5606,8 +5606,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -5618,19 +5618,19 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="388" name="Constant_357" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="389" name="onnx::Split_227" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="650948" size="16" />
+			<data element_type="i64" shape="2" offset="646764" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_227">
 					<dim>2</dim>
@@ -5642,8 +5642,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -5654,25 +5654,25 @@
 				<port id="3" precision="FP32" names="/model.8/Split_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.8/Split_output_1">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="391" name="Constant_360" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="392" name="onnx::Split_230" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="650964" size="16" />
+			<data element_type="i64" shape="2" offset="646780" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_230">
 					<dim>2</dim>
@@ -5684,8 +5684,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -5696,19 +5696,19 @@
 				<port id="3" precision="FP32" names="/model.8/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.8/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_328091" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="650980" size="9216" />
+		<layer id="394" name="Constant_328187" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="646796" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -5718,7 +5718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Convert_328092" type="Convert" version="opset1">
+		<layer id="395" name="Convert_328188" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5737,8 +5737,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_328093" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="660196" size="128" />
+		<layer id="396" name="Constant_328189" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="656012" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -5779,8 +5779,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -5793,31 +5793,31 @@
 				<port id="2" precision="FP32" names="/model.8/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="399" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="400" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="401" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="402" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5828,8 +5828,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -5840,8 +5840,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -5851,27 +5851,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.8/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_328095" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="660324" size="32768" />
+		<layer id="405" name="Constant_328191" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="656140" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5881,7 +5881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="406" name="Convert_328096" type="Convert" version="opset1">
+		<layer id="406" name="Convert_328192" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5900,8 +5900,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_328097" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="693092" size="1024" />
+		<layer id="407" name="Constant_328193" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="688908" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5942,8 +5942,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -5956,13 +5956,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="410" name="Reshape_379" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="694116" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="689932" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5978,8 +5978,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -5992,8 +5992,8 @@
 				<port id="2" precision="FP32" names="/model.8/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6002,39 +6002,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.8/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="413" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695140" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="414" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695144" size="4" />
+			<data element_type="f32" shape="" offset="690956" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="415" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695140" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="416" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="695144" size="4" />
+			<data element_type="f32" shape="" offset="690956" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6045,8 +6045,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6057,13 +6057,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_328099" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="695148" size="32768" />
+		<layer id="418" name="Constant_328195" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="690960" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6073,7 +6073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="419" name="Convert_328100" type="Convert" version="opset1">
+		<layer id="419" name="Convert_328196" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6092,8 +6092,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="420" name="Constant_328101" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="727916" size="512" />
+		<layer id="420" name="Constant_328197" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="723728" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6134,8 +6134,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -6148,31 +6148,31 @@
 				<port id="2" precision="FP32" names="/model.8/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="423" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728428" size="4" />
+			<data element_type="f32" shape="" offset="724240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="424" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728432" size="4" />
+			<data element_type="f32" shape="" offset="724244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="425" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728428" size="4" />
+			<data element_type="f32" shape="" offset="724240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="426" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="728432" size="4" />
+			<data element_type="f32" shape="" offset="724244" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6183,8 +6183,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6195,8 +6195,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6206,45 +6206,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.8/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="429" name="/model.8/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="430" name="/model.8/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="431" name="/model.8/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650940" size="4" />
+			<data element_type="f32" shape="" offset="646756" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="432" name="/model.8/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="650944" size="4" />
+			<data element_type="f32" shape="" offset="646760" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6255,8 +6255,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6267,8 +6267,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6278,33 +6278,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.8/Concat_output_0">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="435" name="Constant_328103" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="728436" size="98304" />
+		<layer id="435" name="Constant_328199" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="724248" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6314,7 +6314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="436" name="Convert_328104" type="Convert" version="opset1">
+		<layer id="436" name="Convert_328200" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6333,8 +6333,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="437" name="Constant_328105" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="826740" size="1024" />
+		<layer id="437" name="Constant_328201" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="822552" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6375,8 +6375,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -6389,13 +6389,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="440" name="Reshape_401" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="827764" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="823576" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6411,8 +6411,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6425,8 +6425,8 @@
 				<port id="2" precision="FP32" names="/model.8/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6435,39 +6435,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.8/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="443" name="/model.8/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="824600" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="444" name="/model.8/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="824604" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="445" name="/model.8/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="824600" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="446" name="/model.8/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="824604" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6478,8 +6478,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6490,13 +6490,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="448" name="Constant_328107" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="828792" size="32768" />
+		<layer id="448" name="Constant_328203" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="824608" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6506,7 +6506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="449" name="Convert_328108" type="Convert" version="opset1">
+		<layer id="449" name="Convert_328204" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6525,8 +6525,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="450" name="Constant_328109" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="861560" size="512" />
+		<layer id="450" name="Constant_328205" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="857376" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6567,8 +6567,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -6581,13 +6581,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="453" name="Reshape_418" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="862072" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="857888" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6603,8 +6603,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6617,8 +6617,8 @@
 				<port id="2" precision="FP32" names="/model.9/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6627,39 +6627,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.9/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="456" name="/model.9/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862584" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="457" name="/model.9/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862588" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="458" name="/model.9/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862584" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="459" name="/model.9/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="862588" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6670,8 +6670,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6682,8 +6682,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6693,22 +6693,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.9/m/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6718,22 +6718,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.9/m_1/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6743,22 +6743,22 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.9/m_2/MaxPool_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="I64">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6768,39 +6768,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="3" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="4" precision="FP32" names="/model.9/Concat_output_0">
 					<dim>1</dim>
 					<dim>512</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="465" name="Constant_328111" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 512, 1, 1" offset="862592" size="131072" />
+		<layer id="465" name="Constant_328207" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 512, 1, 1" offset="858400" size="131072" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6810,7 +6810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="466" name="Convert_328112" type="Convert" version="opset1">
+		<layer id="466" name="Convert_328208" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6829,8 +6829,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="467" name="Constant_328113" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="993664" size="1024" />
+		<layer id="467" name="Constant_328209" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="989472" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6871,8 +6871,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>512</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -6885,13 +6885,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="470" name="Reshape_439" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="994688" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="990496" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6907,8 +6907,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -6921,8 +6921,8 @@
 				<port id="2" precision="FP32" names="/model.9/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -6931,39 +6931,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.9/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="473" name="/model.9/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995712" size="4" />
+			<data element_type="f32" shape="" offset="991520" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="474" name="/model.9/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995716" size="4" />
+			<data element_type="f32" shape="" offset="991524" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="475" name="/model.9/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995712" size="4" />
+			<data element_type="f32" shape="" offset="991520" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="476" name="/model.9/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995716" size="4" />
+			<data element_type="f32" shape="" offset="991524" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6974,8 +6974,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -6986,19 +6986,19 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="478" name="/model.10/AveragePool" type="AvgPool" version="opset1">
-			<data kernel="4, 4" strides="4, 4" pads_begin="0, 0" pads_end="0, 0" exclude-pad="false" auto_pad="explicit" rounding_type="floor" />
+			<data kernel="3, 5" strides="3, 5" pads_begin="0, 0" pads_end="0, 0" exclude-pad="false" auto_pad="explicit" rounding_type="floor" />
 			<input>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
@@ -7011,25 +7011,25 @@
 			</output>
 		</layer>
 		<layer id="479" name="/model.10/AveragePool/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995720" size="4" />
+			<data element_type="f32" shape="" offset="991528" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="480" name="/model.10/AveragePool/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995724" size="4" />
+			<data element_type="f32" shape="" offset="991532" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="481" name="/model.10/AveragePool/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995720" size="4" />
+			<data element_type="f32" shape="" offset="991528" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="482" name="/model.10/AveragePool/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995724" size="4" />
+			<data element_type="f32" shape="" offset="991532" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7058,7 +7058,7 @@
 			</output>
 		</layer>
 		<layer id="484" name="/model.10/Concat_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995728" size="24" />
+			<data element_type="i64" shape="3" offset="991536" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_output_0">
 					<dim>3</dim>
@@ -7087,7 +7087,7 @@
 			</output>
 		</layer>
 		<layer id="486" name="Constant_450" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995752" size="24" />
+			<data element_type="i64" shape="3" offset="991560" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7114,7 +7114,7 @@
 			</output>
 		</layer>
 		<layer id="488" name="/model.10/Constant_4_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995776" size="24" />
+			<data element_type="i64" shape="3" offset="991584" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_4_output_0">
 					<dim>3</dim>
@@ -7141,8 +7141,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="490" name="Constant_328115" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="995800" size="5" />
+		<layer id="490" name="Constant_328211" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 1, 5" offset="991608" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7151,7 +7151,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Convert_328116" type="Convert" version="opset1">
+		<layer id="491" name="Convert_328212" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7168,8 +7168,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="492" name="Constant_328117" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995805" size="4" />
+		<layer id="492" name="Constant_328213" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1" offset="991613" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7223,7 +7223,7 @@
 			</output>
 		</layer>
 		<layer id="495" name="/model.10/Constant_5_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995809" size="24" />
+			<data element_type="i64" shape="3" offset="991617" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_5_output_0">
 					<dim>3</dim>
@@ -7251,7 +7251,7 @@
 			</output>
 		</layer>
 		<layer id="497" name="Constant_467" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="995752" size="24" />
+			<data element_type="i64" shape="3" offset="991560" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7278,7 +7278,7 @@
 			</output>
 		</layer>
 		<layer id="499" name="/model.10/Constant_6_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995833" size="32" />
+			<data element_type="i64" shape="4" offset="991641" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_6_output_0">
 					<dim>4</dim>
@@ -7325,7 +7325,7 @@
 			</output>
 		</layer>
 		<layer id="502" name="Constant_6166" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="995865" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="991673" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7361,25 +7361,25 @@
 			</output>
 		</layer>
 		<layer id="504" name="/model.10/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="505" name="/model.10/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995869" size="4" />
+			<data element_type="f32" shape="" offset="991677" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="506" name="/model.10/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="507" name="/model.10/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995869" size="4" />
+			<data element_type="f32" shape="" offset="991677" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7408,7 +7408,7 @@
 			</output>
 		</layer>
 		<layer id="509" name="Constant_444" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="995873" size="16" />
+			<data element_type="i64" shape="2" offset="991681" size="16" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>2</dim>
@@ -7436,25 +7436,25 @@
 			</output>
 		</layer>
 		<layer id="511" name="/model.10/ReduceMean/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995889" size="4" />
+			<data element_type="f32" shape="" offset="991697" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="512" name="/model.10/ReduceMean/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995893" size="4" />
+			<data element_type="f32" shape="" offset="991701" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="513" name="/model.10/ReduceMean/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995889" size="4" />
+			<data element_type="f32" shape="" offset="991697" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="514" name="/model.10/ReduceMean/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995893" size="4" />
+			<data element_type="f32" shape="" offset="991701" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7479,7 +7479,7 @@
 			</output>
 		</layer>
 		<layer id="516" name="/model.10/Constant_7_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="73936" size="8" />
+			<data element_type="i64" shape="1" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_7_output_0">
 					<dim>1</dim>
@@ -7504,8 +7504,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Constant_328119" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="995897" size="5" />
+		<layer id="518" name="Constant_328215" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 1, 5" offset="991705" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7514,7 +7514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Convert_328120" type="Convert" version="opset1">
+		<layer id="519" name="Convert_328216" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7531,8 +7531,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="520" name="Constant_328121" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995902" size="4" />
+		<layer id="520" name="Constant_328217" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1" offset="991710" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7586,7 +7586,7 @@
 			</output>
 		</layer>
 		<layer id="523" name="/model.10/Constant_8_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995906" size="32" />
+			<data element_type="i64" shape="4" offset="991714" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_8_output_0">
 					<dim>4</dim>
@@ -7633,7 +7633,7 @@
 			</output>
 		</layer>
 		<layer id="526" name="Constant_6167" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="995865" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="991673" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7669,25 +7669,25 @@
 			</output>
 		</layer>
 		<layer id="528" name="/model.10/Mul_1/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="529" name="/model.10/Mul_1/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995938" size="4" />
+			<data element_type="f32" shape="" offset="991746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="530" name="/model.10/Mul_1/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="531" name="/model.10/Mul_1/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995938" size="4" />
+			<data element_type="f32" shape="" offset="991746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7741,25 +7741,25 @@
 			</output>
 		</layer>
 		<layer id="534" name="/model.10/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="535" name="/model.10/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995942" size="4" />
+			<data element_type="f32" shape="" offset="991750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="536" name="/model.10/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="537" name="/model.10/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995942" size="4" />
+			<data element_type="f32" shape="" offset="991750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7788,7 +7788,7 @@
 			</output>
 		</layer>
 		<layer id="539" name="/model.10/Concat_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="995946" size="32" />
+			<data element_type="i64" shape="4" offset="991754" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_1_output_0">
 					<dim>4</dim>
@@ -7812,31 +7812,31 @@
 				<port id="2" precision="FP32" names="/model.10/Resize_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="541" name="/model.10/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="542" name="/model.10/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995942" size="4" />
+			<data element_type="f32" shape="" offset="991750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="543" name="/model.10/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="67200" size="4" />
+			<data element_type="f32" shape="" offset="63000" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="544" name="/model.10/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995942" size="4" />
+			<data element_type="f32" shape="" offset="991750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7847,8 +7847,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -7859,8 +7859,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -7870,45 +7870,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.10/Mul_2_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="547" name="/model.10/Mul_2/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995978" size="4" />
+			<data element_type="f32" shape="" offset="991786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="548" name="/model.10/Mul_2/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995982" size="4" />
+			<data element_type="f32" shape="" offset="991790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="549" name="/model.10/Mul_2/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995978" size="4" />
+			<data element_type="f32" shape="" offset="991786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="550" name="/model.10/Mul_2/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995982" size="4" />
+			<data element_type="f32" shape="" offset="991790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7919,8 +7919,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -7931,13 +7931,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="552" name="/model.11/Constant_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="995986" size="16" />
+			<data element_type="f32" shape="4" offset="991794" size="16" />
 			<output>
 				<port id="0" precision="FP32" names="/model.11/Constant_output_0">
 					<dim>4</dim>
@@ -7950,8 +7950,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>4</dim>
@@ -7961,31 +7961,31 @@
 				<port id="2" precision="FP32" names="/model.11/Resize_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="554" name="/model.11/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286388" size="4" />
+			<data element_type="f32" shape="" offset="282204" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="555" name="/model.11/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286392" size="4" />
+			<data element_type="f32" shape="" offset="282208" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="556" name="/model.11/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286388" size="4" />
+			<data element_type="f32" shape="" offset="282204" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/model.11/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="286392" size="4" />
+			<data element_type="f32" shape="" offset="282208" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7996,8 +7996,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8008,8 +8008,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8019,27 +8019,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.12/Concat_output_0">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="560" name="Constant_328123" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 384, 1, 1" offset="996002" size="49152" />
+		<layer id="560" name="Constant_328219" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 384, 1, 1" offset="991810" size="49152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8049,7 +8049,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="561" name="Convert_328124" type="Convert" version="opset1">
+		<layer id="561" name="Convert_328220" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8068,8 +8068,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="Constant_328125" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1045154" size="512" />
+		<layer id="562" name="Constant_328221" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1040962" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8110,8 +8110,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -8124,13 +8124,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="565" name="Reshape_496" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1045666" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1041474" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8146,8 +8146,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -8160,8 +8160,8 @@
 				<port id="2" precision="FP32" names="/model.13/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8170,39 +8170,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.13/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="568" name="/model.13/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="569" name="/model.13/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="570" name="/model.13/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="571" name="/model.13/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8213,8 +8213,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8225,13 +8225,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="573" name="Constant_500" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -8241,8 +8241,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -8253,19 +8253,19 @@
 				<port id="3" precision="FP32" names="/model.13/Split_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.13/Split_output_1">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="575" name="Constant_502" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -8275,8 +8275,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -8287,19 +8287,19 @@
 				<port id="3" precision="FP32" names="/model.13/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.13/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="577" name="Constant_328127" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1046186" size="2304" />
+		<layer id="577" name="Constant_328223" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1041994" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -8309,7 +8309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="578" name="Convert_328128" type="Convert" version="opset1">
+		<layer id="578" name="Convert_328224" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8328,8 +8328,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="579" name="Constant_328129" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1048490" size="64" />
+		<layer id="579" name="Constant_328225" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1044298" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -8370,8 +8370,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -8384,31 +8384,31 @@
 				<port id="2" precision="FP32" names="/model.13/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="582" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="583" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="584" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="585" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8419,8 +8419,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8431,8 +8431,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8442,27 +8442,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.13/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="Constant_328131" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1048554" size="8192" />
+		<layer id="588" name="Constant_328227" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1044362" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8472,7 +8472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Convert_328132" type="Convert" version="opset1">
+		<layer id="589" name="Convert_328228" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8491,8 +8491,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="Constant_328133" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1056746" size="512" />
+		<layer id="590" name="Constant_328229" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1052554" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8533,8 +8533,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -8547,13 +8547,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="593" name="Reshape_521" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1057258" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1053066" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8569,8 +8569,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -8583,8 +8583,8 @@
 				<port id="2" precision="FP32" names="/model.13/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8593,39 +8593,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.13/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="596" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1057770" size="4" />
+			<data element_type="f32" shape="" offset="1053578" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="597" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1057774" size="4" />
+			<data element_type="f32" shape="" offset="1053582" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="598" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1057770" size="4" />
+			<data element_type="f32" shape="" offset="1053578" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="599" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1057774" size="4" />
+			<data element_type="f32" shape="" offset="1053582" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8636,8 +8636,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8648,13 +8648,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="Constant_328135" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1057778" size="8192" />
+		<layer id="601" name="Constant_328231" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1053586" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8664,7 +8664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="602" name="Convert_328136" type="Convert" version="opset1">
+		<layer id="602" name="Convert_328232" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8683,8 +8683,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_328137" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1065970" size="256" />
+		<layer id="603" name="Constant_328233" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1061778" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8725,8 +8725,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -8739,31 +8739,31 @@
 				<port id="2" precision="FP32" names="/model.13/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="606" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066226" size="4" />
+			<data element_type="f32" shape="" offset="1062034" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066230" size="4" />
+			<data element_type="f32" shape="" offset="1062038" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066226" size="4" />
+			<data element_type="f32" shape="" offset="1062034" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="609" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1066230" size="4" />
+			<data element_type="f32" shape="" offset="1062038" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8774,8 +8774,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8786,8 +8786,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8797,45 +8797,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.13/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="612" name="/model.13/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="613" name="/model.13/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="614" name="/model.13/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046178" size="4" />
+			<data element_type="f32" shape="" offset="1041986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="615" name="/model.13/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1046182" size="4" />
+			<data element_type="f32" shape="" offset="1041990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8846,8 +8846,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -8858,8 +8858,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -8869,33 +8869,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.13/Concat_output_0">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="618" name="Constant_328139" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1066234" size="24576" />
+		<layer id="618" name="Constant_328235" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1062042" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8905,7 +8905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Convert_328140" type="Convert" version="opset1">
+		<layer id="619" name="Convert_328236" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8924,8 +8924,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Constant_328141" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1090810" size="512" />
+		<layer id="620" name="Constant_328237" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1086618" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8966,8 +8966,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -8980,13 +8980,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="623" name="Reshape_543" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1091322" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1087130" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9002,8 +9002,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -9016,8 +9016,8 @@
 				<port id="2" precision="FP32" names="/model.13/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -9026,39 +9026,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.13/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="626" name="/model.13/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091834" size="4" />
+			<data element_type="f32" shape="" offset="1087642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="627" name="/model.13/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<data element_type="f32" shape="" offset="1087646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091834" size="4" />
+			<data element_type="f32" shape="" offset="1087642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="629" name="/model.13/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<data element_type="f32" shape="" offset="1087646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9069,8 +9069,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9081,8 +9081,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -9092,8 +9092,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>4</dim>
@@ -9103,31 +9103,31 @@
 				<port id="2" precision="FP32" names="/model.14/Resize_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="632" name="/model.14/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="633" name="/model.14/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="634" name="/model.14/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="635" name="/model.14/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9138,8 +9138,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9150,8 +9150,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -9161,27 +9161,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.15/Concat_output_0">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Constant_328143" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 192, 1, 1" offset="1091842" size="12288" />
+		<layer id="638" name="Constant_328239" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 192, 1, 1" offset="1087650" size="12288" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9191,7 +9191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="639" name="Convert_328144" type="Convert" version="opset1">
+		<layer id="639" name="Convert_328240" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9210,8 +9210,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="Constant_328145" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1104130" size="256" />
+		<layer id="640" name="Constant_328241" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1099938" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9252,8 +9252,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -9266,13 +9266,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="643" name="Reshape_563" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1104386" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1100194" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9288,8 +9288,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -9302,8 +9302,8 @@
 				<port id="2" precision="FP32" names="/model.16/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -9312,39 +9312,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.16/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="646" name="/model.16/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="647" name="/model.16/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="649" name="/model.16/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9355,8 +9355,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9367,13 +9367,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="651" name="Constant_567" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -9383,8 +9383,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -9395,19 +9395,19 @@
 				<port id="3" precision="FP32" names="/model.16/Split_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.16/Split_output_1">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="653" name="Constant_569" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -9417,8 +9417,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -9429,19 +9429,19 @@
 				<port id="3" precision="FP32" names="/model.16/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.16/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="655" name="Constant_328147" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="1104650" size="576" />
+		<layer id="655" name="Constant_328243" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="1100458" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -9451,7 +9451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="656" name="Convert_328148" type="Convert" version="opset1">
+		<layer id="656" name="Convert_328244" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9470,8 +9470,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="657" name="Constant_328149" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="1105226" size="32" />
+		<layer id="657" name="Constant_328245" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="1101034" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -9512,8 +9512,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>8</dim>
@@ -9526,31 +9526,31 @@
 				<port id="2" precision="FP32" names="/model.16/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="660" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="661" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="663" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9561,8 +9561,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9573,8 +9573,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -9584,27 +9584,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>8</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>24</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.16/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_328151" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="1105258" size="2048" />
+		<layer id="666" name="Constant_328247" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="1101066" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9614,7 +9614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="Convert_328152" type="Convert" version="opset1">
+		<layer id="667" name="Convert_328248" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9633,8 +9633,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_328153" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1107306" size="256" />
+		<layer id="668" name="Constant_328249" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1103114" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9675,8 +9675,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -9689,13 +9689,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="671" name="Reshape_588" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1107562" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1103370" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9711,8 +9711,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -9725,8 +9725,8 @@
 				<port id="2" precision="FP32" names="/model.16/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -9735,39 +9735,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.16/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="674" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="675" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="676" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="677" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9778,8 +9778,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9790,13 +9790,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_328155" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="1107818" size="2048" />
+		<layer id="679" name="Constant_328251" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="1103626" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -9806,7 +9806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="680" name="Convert_328156" type="Convert" version="opset1">
+		<layer id="680" name="Convert_328252" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9825,8 +9825,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Constant_328157" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1109866" size="128" />
+		<layer id="681" name="Constant_328253" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1105674" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -9867,8 +9867,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -9881,31 +9881,31 @@
 				<port id="2" precision="FP32" names="/model.16/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="684" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1109994" size="4" />
+			<data element_type="f32" shape="" offset="1105802" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="685" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1109998" size="4" />
+			<data element_type="f32" shape="" offset="1105806" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="686" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1109994" size="4" />
+			<data element_type="f32" shape="" offset="1105802" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="687" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1109998" size="4" />
+			<data element_type="f32" shape="" offset="1105806" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9916,8 +9916,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -9928,8 +9928,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -9939,45 +9939,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.16/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="690" name="/model.16/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="691" name="/model.16/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104642" size="4" />
+			<data element_type="f32" shape="" offset="1100450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="693" name="/model.16/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1104646" size="4" />
+			<data element_type="f32" shape="" offset="1100454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9988,8 +9988,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -10000,8 +10000,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -10011,33 +10011,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.16/Concat_output_0">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="696" name="Constant_328159" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 96, 1, 1" offset="1110002" size="6144" />
+		<layer id="696" name="Constant_328255" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 96, 1, 1" offset="1105810" size="6144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10047,7 +10047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="697" name="Convert_328160" type="Convert" version="opset1">
+		<layer id="697" name="Convert_328256" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10066,8 +10066,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="698" name="Constant_328161" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1116146" size="256" />
+		<layer id="698" name="Constant_328257" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1111954" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10108,8 +10108,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -10122,13 +10122,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="701" name="Reshape_610" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1116402" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1112210" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10144,8 +10144,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -10158,8 +10158,8 @@
 				<port id="2" precision="FP32" names="/model.16/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -10168,39 +10168,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.16/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="704" name="/model.16/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="705" name="/model.16/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="706" name="/model.16/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="707" name="/model.16/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="109416" size="4" />
+			<data element_type="f32" shape="" offset="105228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10211,8 +10211,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -10223,13 +10223,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="709" name="Constant_328163" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1116658" size="36864" />
+		<layer id="709" name="Constant_328259" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1112466" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10239,7 +10239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="710" name="Convert_328164" type="Convert" version="opset1">
+		<layer id="710" name="Convert_328260" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10258,8 +10258,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="711" name="Constant_328165" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1153522" size="256" />
+		<layer id="711" name="Constant_328261" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1149330" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10300,8 +10300,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -10314,13 +10314,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="714" name="Reshape_642" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1153778" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1149586" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10336,8 +10336,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -10350,8 +10350,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.0/cv2.0.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -10360,39 +10360,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.0/cv2.0.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="717" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="718" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="719" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="720" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10403,8 +10403,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -10415,13 +10415,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="Constant_328167" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1154034" size="36864" />
+		<layer id="722" name="Constant_328263" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1149842" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10431,7 +10431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="Convert_328168" type="Convert" version="opset1">
+		<layer id="723" name="Convert_328264" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10450,8 +10450,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="724" name="Constant_328169" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1190898" size="256" />
+		<layer id="724" name="Constant_328265" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1186706" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10492,8 +10492,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -10506,13 +10506,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="727" name="Reshape_679" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1191154" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1186962" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10528,8 +10528,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -10542,8 +10542,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.0/cv2.0.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -10552,39 +10552,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.0/cv2.0.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="730" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1191410" size="4" />
+			<data element_type="f32" shape="" offset="1187218" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="731" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1191414" size="4" />
+			<data element_type="f32" shape="" offset="1187222" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="732" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1191410" size="4" />
+			<data element_type="f32" shape="" offset="1187218" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="733" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1191414" size="4" />
+			<data element_type="f32" shape="" offset="1187222" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10595,8 +10595,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -10607,13 +10607,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="735" name="Constant_328171" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1191418" size="4096" />
+		<layer id="735" name="Constant_328267" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1187226" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10623,7 +10623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Convert_328172" type="Convert" version="opset1">
+		<layer id="736" name="Convert_328268" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10642,8 +10642,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="Constant_328173" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1195514" size="256" />
+		<layer id="737" name="Constant_328269" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1191322" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10684,8 +10684,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -10698,13 +10698,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="740" name="Reshape_730" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1195770" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1191578" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10720,8 +10720,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -10734,13 +10734,13 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.0/cv2.0.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="742" name="/model.23/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="1196026" size="24" />
+			<data element_type="i64" shape="3" offset="1191834" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_output_0">
 					<dim>3</dim>
@@ -10753,8 +10753,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -10764,12 +10764,12 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>6400</dim>
+					<dim>6000</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="744" name="Constant_328175" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1196050" size="36864" />
+		<layer id="744" name="Constant_328271" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1191858" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10779,7 +10779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="Convert_328176" type="Convert" version="opset1">
+		<layer id="745" name="Convert_328272" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10798,8 +10798,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="746" name="Constant_328177" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1232914" size="256" />
+		<layer id="746" name="Constant_328273" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1228722" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10840,8 +10840,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -10854,13 +10854,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="749" name="Reshape_627" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1233170" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1228978" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10876,8 +10876,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -10890,8 +10890,8 @@
 				<port id="2" precision="FP32" names="/model.17/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -10900,39 +10900,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.17/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="752" name="/model.17/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091834" size="4" />
+			<data element_type="f32" shape="" offset="1087642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="753" name="/model.17/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<data element_type="f32" shape="" offset="1087646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091834" size="4" />
+			<data element_type="f32" shape="" offset="1087642" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="755" name="/model.17/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1091838" size="4" />
+			<data element_type="f32" shape="" offset="1087646" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10943,8 +10943,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -10955,8 +10955,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -10966,27 +10966,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.18/Concat_output_0">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Constant_328179" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1233426" size="24576" />
+		<layer id="758" name="Constant_328275" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1229234" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -10996,7 +10996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Convert_328180" type="Convert" version="opset1">
+		<layer id="759" name="Convert_328276" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11015,8 +11015,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="760" name="Constant_328181" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1258002" size="512" />
+		<layer id="760" name="Constant_328277" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1253810" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11057,8 +11057,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -11071,13 +11071,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="763" name="Reshape_709" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1258514" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1254322" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11093,8 +11093,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -11107,8 +11107,8 @@
 				<port id="2" precision="FP32" names="/model.19/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11117,39 +11117,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.19/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="766" name="/model.19/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="767" name="/model.19/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="768" name="/model.19/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="769" name="/model.19/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11160,8 +11160,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -11172,13 +11172,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="771" name="Constant_747" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -11188,8 +11188,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -11200,19 +11200,19 @@
 				<port id="3" precision="FP32" names="/model.19/Split_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.19/Split_output_1">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="773" name="Constant_753" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -11222,8 +11222,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -11234,19 +11234,19 @@
 				<port id="3" precision="FP32" names="/model.19/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.19/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_328183" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1259034" size="2304" />
+		<layer id="775" name="Constant_328279" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1254842" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -11256,7 +11256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="776" name="Convert_328184" type="Convert" version="opset1">
+		<layer id="776" name="Convert_328280" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11275,8 +11275,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_328185" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1261338" size="64" />
+		<layer id="777" name="Constant_328281" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1257146" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -11317,8 +11317,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>16</dim>
@@ -11331,31 +11331,31 @@
 				<port id="2" precision="FP32" names="/model.19/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="780" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="781" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="782" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="783" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11366,8 +11366,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -11378,8 +11378,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11389,27 +11389,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>16</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>48</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.19/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="786" name="Constant_328187" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1261402" size="8192" />
+		<layer id="786" name="Constant_328283" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1257210" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11419,7 +11419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="787" name="Convert_328188" type="Convert" version="opset1">
+		<layer id="787" name="Convert_328284" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11438,8 +11438,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="788" name="Constant_328189" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1269594" size="512" />
+		<layer id="788" name="Constant_328285" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1265402" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11480,8 +11480,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -11494,13 +11494,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="791" name="Reshape_772" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1270106" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1265914" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11516,8 +11516,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -11530,8 +11530,8 @@
 				<port id="2" precision="FP32" names="/model.19/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11540,39 +11540,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.19/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="794" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1266426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="795" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="1266430" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="796" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1266426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="797" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="1266430" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11583,8 +11583,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -11595,13 +11595,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_328191" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1270618" size="8192" />
+		<layer id="799" name="Constant_328287" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1266434" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -11611,7 +11611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="800" name="Convert_328192" type="Convert" version="opset1">
+		<layer id="800" name="Convert_328288" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11630,8 +11630,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_328193" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1278810" size="256" />
+		<layer id="801" name="Constant_328289" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1274626" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -11672,8 +11672,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -11686,31 +11686,31 @@
 				<port id="2" precision="FP32" names="/model.19/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="804" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279066" size="4" />
+			<data element_type="f32" shape="" offset="1274882" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="805" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279070" size="4" />
+			<data element_type="f32" shape="" offset="1274886" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="806" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279066" size="4" />
+			<data element_type="f32" shape="" offset="1274882" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="807" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1279070" size="4" />
+			<data element_type="f32" shape="" offset="1274886" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11721,8 +11721,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -11733,8 +11733,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11744,45 +11744,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.19/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="810" name="/model.19/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="811" name="/model.19/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="812" name="/model.19/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259026" size="4" />
+			<data element_type="f32" shape="" offset="1254834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="813" name="/model.19/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1259030" size="4" />
+			<data element_type="f32" shape="" offset="1254838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11793,8 +11793,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -11805,8 +11805,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11816,33 +11816,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.19/Concat_output_0">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="Constant_328195" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1279074" size="24576" />
+		<layer id="816" name="Constant_328291" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1274890" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11852,7 +11852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="Convert_328196" type="Convert" version="opset1">
+		<layer id="817" name="Convert_328292" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11871,8 +11871,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="Constant_328197" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1303650" size="512" />
+		<layer id="818" name="Constant_328293" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1299466" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11913,8 +11913,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>192</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -11927,13 +11927,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="821" name="Reshape_794" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1304162" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1299978" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11949,8 +11949,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -11963,8 +11963,8 @@
 				<port id="2" precision="FP32" names="/model.19/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -11973,39 +11973,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.19/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="824" name="/model.19/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1304674" size="4" />
+			<data element_type="f32" shape="" offset="1300490" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="825" name="/model.19/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1304678" size="4" />
+			<data element_type="f32" shape="" offset="1300494" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="826" name="/model.19/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1304674" size="4" />
+			<data element_type="f32" shape="" offset="1300490" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="827" name="/model.19/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1304678" size="4" />
+			<data element_type="f32" shape="" offset="1300494" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12016,8 +12016,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -12028,13 +12028,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="829" name="Constant_328199" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="1304682" size="73728" />
+		<layer id="829" name="Constant_328295" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="1300498" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12044,7 +12044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Convert_328200" type="Convert" version="opset1">
+		<layer id="830" name="Convert_328296" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12063,8 +12063,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Constant_328201" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1378410" size="256" />
+		<layer id="831" name="Constant_328297" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1374226" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12105,8 +12105,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -12119,13 +12119,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="834" name="Reshape_826" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1378666" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1374482" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12141,8 +12141,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -12155,8 +12155,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.1/cv2.1.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -12165,39 +12165,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.1/cv2.1.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="837" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="838" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1374738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="840" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1374738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12208,8 +12208,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -12220,13 +12220,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="Constant_328203" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1378926" size="36864" />
+		<layer id="842" name="Constant_328299" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1374742" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12236,7 +12236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="Convert_328204" type="Convert" version="opset1">
+		<layer id="843" name="Convert_328300" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12255,8 +12255,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="Constant_328205" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1415790" size="256" />
+		<layer id="844" name="Constant_328301" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1411606" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12297,8 +12297,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -12311,13 +12311,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="847" name="Reshape_863" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1416046" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1411862" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12333,8 +12333,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -12347,8 +12347,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.1/cv2.1.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -12357,39 +12357,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.1/cv2.1.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="850" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1412118" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="851" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1412122" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="852" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1412118" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="853" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1412122" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12400,8 +12400,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -12412,13 +12412,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="855" name="Constant_328207" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1416302" size="4096" />
+		<layer id="855" name="Constant_328303" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1412126" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12428,7 +12428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="Convert_328208" type="Convert" version="opset1">
+		<layer id="856" name="Convert_328304" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12447,8 +12447,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Constant_328209" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1420398" size="256" />
+		<layer id="857" name="Constant_328305" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1416222" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12489,8 +12489,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -12503,13 +12503,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="860" name="Reshape_914" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1420654" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1416478" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12525,8 +12525,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -12539,8 +12539,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.1/cv2.1.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -12550,8 +12550,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -12561,12 +12561,12 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_1_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>1600</dim>
+					<dim>1500</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_328211" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 3, 3" offset="1420910" size="147456" />
+		<layer id="863" name="Constant_328307" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 3, 3" offset="1416734" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -12576,7 +12576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="864" name="Convert_328212" type="Convert" version="opset1">
+		<layer id="864" name="Convert_328308" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12595,8 +12595,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_328213" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1568366" size="512" />
+		<layer id="865" name="Constant_328309" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1564190" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -12637,8 +12637,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -12651,13 +12651,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="868" name="Reshape_811" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1568878" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1564702" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12673,8 +12673,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -12687,8 +12687,8 @@
 				<port id="2" precision="FP32" names="/model.20/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -12697,39 +12697,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.20/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="871" name="/model.20/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995978" size="4" />
+			<data element_type="f32" shape="" offset="991786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="872" name="/model.20/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995982" size="4" />
+			<data element_type="f32" shape="" offset="991790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="873" name="/model.20/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995978" size="4" />
+			<data element_type="f32" shape="" offset="991786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="874" name="/model.20/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="995982" size="4" />
+			<data element_type="f32" shape="" offset="991790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12740,8 +12740,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -12752,8 +12752,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -12763,27 +12763,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.21/Concat_output_0">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="877" name="Constant_328215" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1569390" size="98304" />
+		<layer id="877" name="Constant_328311" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1565214" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -12793,7 +12793,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="878" name="Convert_328216" type="Convert" version="opset1">
+		<layer id="878" name="Convert_328312" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12812,8 +12812,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_328217" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1667694" size="1024" />
+		<layer id="879" name="Constant_328313" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1663518" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -12854,8 +12854,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -12868,13 +12868,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="882" name="Reshape_893" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1668718" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1664542" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12890,8 +12890,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -12904,8 +12904,8 @@
 				<port id="2" precision="FP32" names="/model.22/cv1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -12914,39 +12914,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.22/cv1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="885" name="/model.22/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="886" name="/model.22/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="887" name="/model.22/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="888" name="/model.22/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12957,8 +12957,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -12969,13 +12969,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="890" name="Constant_931" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -12985,8 +12985,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -12997,19 +12997,19 @@
 				<port id="3" precision="FP32" names="/model.22/Split_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.22/Split_output_1">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="892" name="Constant_935" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="73936" size="8" />
+			<data element_type="i64" shape="" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -13019,8 +13019,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64" />
 				<port id="2" precision="I64">
@@ -13031,19 +13031,19 @@
 				<port id="3" precision="FP32" names="/model.22/m.0/spatial_mixing/Split_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="4" precision="FP32" names="/model.22/m.0/spatial_mixing/Split_output_1">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="894" name="Constant_328219" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="1669750" size="9216" />
+		<layer id="894" name="Constant_328315" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="1665574" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -13053,7 +13053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="895" name="Convert_328220" type="Convert" version="opset1">
+		<layer id="895" name="Convert_328316" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13072,8 +13072,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="896" name="Constant_328221" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1678966" size="128" />
+		<layer id="896" name="Constant_328317" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1674790" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -13114,8 +13114,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>32</dim>
@@ -13128,31 +13128,31 @@
 				<port id="2" precision="FP32" names="/model.22/m.0/spatial_mixing/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="899" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="900" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="901" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="902" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13163,8 +13163,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -13175,8 +13175,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13186,27 +13186,27 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>32</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>96</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.22/m.0/spatial_mixing/Concat_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="905" name="Constant_328223" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="1679094" size="32768" />
+		<layer id="905" name="Constant_328319" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="1674918" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13216,7 +13216,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="906" name="Convert_328224" type="Convert" version="opset1">
+		<layer id="906" name="Convert_328320" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13235,8 +13235,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="907" name="Constant_328225" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1711862" size="1024" />
+		<layer id="907" name="Constant_328321" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1707686" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13277,8 +13277,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -13291,13 +13291,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="910" name="Reshape_954" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1712886" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1708710" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13313,8 +13313,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -13327,8 +13327,8 @@
 				<port id="2" precision="FP32" names="/model.22/m.0/mlp/mlp.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13337,39 +13337,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.22/m.0/mlp/mlp.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="913" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1709734" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="914" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1709738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="915" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="1709734" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="916" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1378922" size="4" />
+			<data element_type="f32" shape="" offset="1709738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13380,8 +13380,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -13392,13 +13392,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="918" name="Constant_328227" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="1713910" size="32768" />
+		<layer id="918" name="Constant_328323" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="1709742" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -13408,7 +13408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="919" name="Convert_328228" type="Convert" version="opset1">
+		<layer id="919" name="Convert_328324" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13427,8 +13427,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="920" name="Constant_328229" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1746678" size="512" />
+		<layer id="920" name="Constant_328325" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1742510" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -13469,8 +13469,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>128</dim>
@@ -13483,31 +13483,31 @@
 				<port id="2" precision="FP32" names="/model.22/m.0/mlp/mlp.1/Conv_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="923" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747190" size="4" />
+			<data element_type="f32" shape="" offset="1743022" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="924" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747194" size="4" />
+			<data element_type="f32" shape="" offset="1743026" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747190" size="4" />
+			<data element_type="f32" shape="" offset="1743022" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="926" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1747194" size="4" />
+			<data element_type="f32" shape="" offset="1743026" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13518,8 +13518,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -13530,8 +13530,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13541,45 +13541,45 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.22/m.0/Add_output_0">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="929" name="/model.22/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="930" name="/model.22/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="931" name="/model.22/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669742" size="4" />
+			<data element_type="f32" shape="" offset="1665566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="932" name="/model.22/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1669746" size="4" />
+			<data element_type="f32" shape="" offset="1665570" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13590,8 +13590,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -13602,8 +13602,8 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13613,33 +13613,33 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.22/Concat_output_0">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="Constant_328231" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1747198" size="98304" />
+		<layer id="935" name="Constant_328327" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1743030" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13649,7 +13649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="936" name="Convert_328232" type="Convert" version="opset1">
+		<layer id="936" name="Convert_328328" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13668,8 +13668,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="937" name="Constant_328233" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1845502" size="1024" />
+		<layer id="937" name="Constant_328329" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1841334" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13710,8 +13710,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>384</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>256</dim>
@@ -13724,13 +13724,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="940" name="Reshape_976" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1846526" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1842358" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13746,8 +13746,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -13760,8 +13760,8 @@
 				<port id="2" precision="FP32" names="/model.22/cv2/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13770,39 +13770,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.22/cv2/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="943" name="/model.22/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847550" size="4" />
+			<data element_type="f32" shape="" offset="1843382" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="944" name="/model.22/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847554" size="4" />
+			<data element_type="f32" shape="" offset="1843386" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="945" name="/model.22/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847550" size="4" />
+			<data element_type="f32" shape="" offset="1843382" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="946" name="/model.22/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1847554" size="4" />
+			<data element_type="f32" shape="" offset="1843386" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13813,8 +13813,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -13825,13 +13825,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="948" name="Constant_328235" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="1847558" size="147456" />
+		<layer id="948" name="Constant_328331" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="1843390" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -13841,7 +13841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="949" name="Convert_328236" type="Convert" version="opset1">
+		<layer id="949" name="Convert_328332" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13860,8 +13860,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="950" name="Constant_328237" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1995014" size="256" />
+		<layer id="950" name="Constant_328333" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1990846" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -13902,8 +13902,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -13916,13 +13916,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="953" name="Reshape_993" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1995270" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1991102" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13938,8 +13938,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -13952,8 +13952,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.2/cv2.2.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -13962,39 +13962,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.2/cv2.2.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="956" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="1991358" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="957" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995530" size="4" />
+			<data element_type="f32" shape="" offset="1991362" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="958" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995526" size="4" />
+			<data element_type="f32" shape="" offset="1991358" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="959" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1995530" size="4" />
+			<data element_type="f32" shape="" offset="1991362" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14005,8 +14005,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -14017,13 +14017,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_328239" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1995534" size="36864" />
+		<layer id="961" name="Constant_328335" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1991366" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14033,7 +14033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="962" name="Convert_328240" type="Convert" version="opset1">
+		<layer id="962" name="Convert_328336" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14052,8 +14052,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_328241" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2032398" size="256" />
+		<layer id="963" name="Constant_328337" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2028230" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14094,8 +14094,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -14108,13 +14108,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="966" name="Reshape_1027" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2032654" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2028486" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14130,8 +14130,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -14144,8 +14144,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.2/cv2.2.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -14154,39 +14154,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv2.2/cv2.2.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="969" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2032910" size="4" />
+			<data element_type="f32" shape="" offset="2028742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="970" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2032914" size="4" />
+			<data element_type="f32" shape="" offset="2028746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="971" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2032910" size="4" />
+			<data element_type="f32" shape="" offset="2028742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="972" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2032914" size="4" />
+			<data element_type="f32" shape="" offset="2028746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14197,8 +14197,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -14209,13 +14209,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="974" name="Constant_328243" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="2032918" size="4096" />
+		<layer id="974" name="Constant_328339" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="2028750" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14225,7 +14225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="Convert_328244" type="Convert" version="opset1">
+		<layer id="975" name="Convert_328340" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14244,8 +14244,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="Constant_328245" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2037014" size="256" />
+		<layer id="976" name="Constant_328341" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2032846" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14286,8 +14286,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -14300,13 +14300,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="979" name="Reshape_1061" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2037270" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2033102" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14322,8 +14322,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -14336,8 +14336,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv2.2/cv2.2.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -14347,8 +14347,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -14358,7 +14358,7 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_2_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>400</dim>
+					<dim>375</dim>
 				</port>
 			</output>
 		</layer>
@@ -14368,29 +14368,29 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>6400</dim>
+					<dim>6000</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>1600</dim>
+					<dim>1500</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>400</dim>
+					<dim>375</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.23/Concat_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="983" name="/model.23/dfl/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2037526" size="32" />
+			<data element_type="i64" shape="4" offset="2033358" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_output_0">
 					<dim>4</dim>
@@ -14403,7 +14403,7 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>4</dim>
@@ -14414,12 +14414,12 @@
 					<dim>1</dim>
 					<dim>4</dim>
 					<dim>16</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="985" name="Constant_1085" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2037558" size="32" />
+			<data element_type="i64" shape="4" offset="2033390" size="32" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -14432,7 +14432,7 @@
 					<dim>1</dim>
 					<dim>4</dim>
 					<dim>16</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>4</dim>
@@ -14443,7 +14443,7 @@
 					<dim>1</dim>
 					<dim>16</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14454,7 +14454,7 @@
 					<dim>1</dim>
 					<dim>16</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
@@ -14462,12 +14462,12 @@
 					<dim>1</dim>
 					<dim>16</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="988" name="model.23.dfl.conv.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1" offset="2037590" size="64" />
+			<data element_type="f32" shape="1, 16, 1, 1" offset="2033422" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="model.23.dfl.conv.weight">
 					<dim>1</dim>
@@ -14484,7 +14484,7 @@
 					<dim>1</dim>
 					<dim>16</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -14498,12 +14498,12 @@
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="990" name="/model.23/dfl/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2037654" size="24" />
+			<data element_type="i64" shape="3" offset="2033486" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_1_output_0">
 					<dim>3</dim>
@@ -14517,7 +14517,7 @@
 					<dim>1</dim>
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -14527,12 +14527,12 @@
 				<port id="2" precision="FP32" names="/model.23/dfl/Reshape_1_output_0">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="992" name="/model.10/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037678" size="8" />
+			<data element_type="i64" shape="1" offset="2033510" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_1_output_0">
 					<dim>1</dim>
@@ -14540,7 +14540,7 @@
 			</output>
 		</layer>
 		<layer id="993" name="/model.23/Mul_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037686" size="8" />
+			<data element_type="i64" shape="1" offset="2033518" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_output_0">
 					<dim>1</dim>
@@ -14548,7 +14548,7 @@
 			</output>
 		</layer>
 		<layer id="994" name="Broadcast_1097" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="73936" size="8" />
+			<data element_type="i64" shape="1" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -14560,7 +14560,7 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>1</dim>
@@ -14579,7 +14579,7 @@
 				<port id="5" precision="FP32" names="/model.23/Slice_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14589,34 +14589,34 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Sub_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="997" name="/model.23/Constant_13_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 2, 8400" offset="0" size="67200" />
+			<data element_type="f32" shape="1, 2, 7875" offset="0" size="63000" />
 			<output>
 				<port id="0" precision="FP32" names="/model.23/Constant_13_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="998" name="/model.23/Mul_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2037694" size="8" />
+			<data element_type="i64" shape="1" offset="2033526" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_1_output_0">
 					<dim>1</dim>
@@ -14624,7 +14624,7 @@
 			</output>
 		</layer>
 		<layer id="999" name="Broadcast_1105" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="73936" size="8" />
+			<data element_type="i64" shape="1" offset="69736" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -14636,7 +14636,7 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>1</dim>
@@ -14655,7 +14655,7 @@
 				<port id="5" precision="FP32" names="/model.23/Slice_1_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14665,19 +14665,19 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Add_1_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14687,24 +14687,24 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Add_2_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1003" name="Constant_6168" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="995865" size="4" />
+			<data element_type="f32" shape="1, 1, 1" offset="991673" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14719,7 +14719,7 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -14731,7 +14731,7 @@
 				<port id="2" precision="FP32" names="/model.23/Div_1_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14741,19 +14741,19 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Sub_1_output_0">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14763,29 +14763,29 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>2</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Concat_2_output_0">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1007" name="Constant_6169" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 8400" offset="2037702" size="33600" />
+			<data element_type="f32" shape="1, 1, 7875" offset="2033534" size="31500" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -14795,24 +14795,24 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="/model.23/Mul_2_output_0">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1009" name="Constant_328247" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2071302" size="36864" />
+		<layer id="1009" name="Constant_328343" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2065034" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14822,7 +14822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1010" name="Convert_328248" type="Convert" version="opset1">
+		<layer id="1010" name="Convert_328344" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14841,8 +14841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1011" name="Constant_328249" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2108166" size="256" />
+		<layer id="1011" name="Constant_328345" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2101898" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14883,8 +14883,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -14897,13 +14897,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1014" name="Reshape_657" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2108422" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2102154" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14919,8 +14919,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -14933,8 +14933,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.0/cv3.0.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -14943,39 +14943,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.0/cv3.0.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1017" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108678" size="4" />
+			<data element_type="f32" shape="" offset="2102410" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1018" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108682" size="4" />
+			<data element_type="f32" shape="" offset="2102414" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1019" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108678" size="4" />
+			<data element_type="f32" shape="" offset="2102410" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1020" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2108682" size="4" />
+			<data element_type="f32" shape="" offset="2102414" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14986,8 +14986,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -14998,13 +14998,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1022" name="Constant_328251" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2108686" size="36864" />
+		<layer id="1022" name="Constant_328347" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2102418" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15014,7 +15014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1023" name="Convert_328252" type="Convert" version="opset1">
+		<layer id="1023" name="Convert_328348" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15033,8 +15033,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1024" name="Constant_328253" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2145550" size="256" />
+		<layer id="1024" name="Constant_328349" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2139282" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15075,8 +15075,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -15089,13 +15089,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1027" name="Reshape_694" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2145806" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2139538" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15111,8 +15111,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15125,8 +15125,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.0/cv3.0.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
@@ -15135,39 +15135,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.0/cv3.0.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1030" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2146062" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1031" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2146066" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1032" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2146062" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1033" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2146066" size="4" />
+			<data element_type="f32" shape="" offset="239952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15178,8 +15178,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -15190,13 +15190,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1035" name="Constant_328255" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2146070" size="64" />
+		<layer id="1035" name="Constant_328351" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2139794" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15206,7 +15206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1036" name="Convert_328256" type="Convert" version="opset1">
+		<layer id="1036" name="Convert_328352" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15225,8 +15225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="Constant_328257" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146134" size="4" />
+		<layer id="1037" name="Constant_328353" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139858" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15267,8 +15267,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15281,13 +15281,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1040" name="Reshape_745" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2146138" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139862" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15303,8 +15303,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15317,13 +15317,13 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.0/cv3.0.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1042" name="/model.23/Constant_3_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2146142" size="24" />
+			<data element_type="i64" shape="3" offset="2139866" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_3_output_0">
 					<dim>3</dim>
@@ -15336,8 +15336,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>80</dim>
-					<dim>80</dim>
+					<dim>60</dim>
+					<dim>100</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -15347,12 +15347,12 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_3_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>6400</dim>
+					<dim>6000</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1044" name="Constant_328259" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="2146166" size="73728" />
+		<layer id="1044" name="Constant_328355" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="2139890" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15362,7 +15362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1045" name="Convert_328260" type="Convert" version="opset1">
+		<layer id="1045" name="Convert_328356" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15381,8 +15381,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_328261" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2219894" size="256" />
+		<layer id="1046" name="Constant_328357" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2213618" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15423,8 +15423,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>128</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -15437,13 +15437,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1049" name="Reshape_841" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2220150" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2213874" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15459,8 +15459,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15473,8 +15473,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.1/cv3.1.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -15483,39 +15483,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.1/cv3.1.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1052" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="2214130" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1053" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="2214134" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1054" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="2214130" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1055" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72644" size="4" />
+			<data element_type="f32" shape="" offset="2214134" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15526,8 +15526,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -15538,13 +15538,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1057" name="Constant_328263" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2220406" size="36864" />
+		<layer id="1057" name="Constant_328359" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2214138" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15554,7 +15554,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Convert_328264" type="Convert" version="opset1">
+		<layer id="1058" name="Convert_328360" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15573,8 +15573,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1059" name="Constant_328265" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2257270" size="256" />
+		<layer id="1059" name="Constant_328361" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2251002" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15615,8 +15615,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -15629,13 +15629,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1062" name="Reshape_878" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2257526" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2251258" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15651,8 +15651,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15665,8 +15665,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.1/cv3.1.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -15675,39 +15675,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.1/cv3.1.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1065" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="2251514" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1066" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="2251518" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1067" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="2251514" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1068" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="828788" size="4" />
+			<data element_type="f32" shape="" offset="2251518" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15718,8 +15718,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -15730,13 +15730,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1070" name="Constant_328267" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2257782" size="64" />
+		<layer id="1070" name="Constant_328363" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2251522" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15746,7 +15746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1071" name="Convert_328268" type="Convert" version="opset1">
+		<layer id="1071" name="Convert_328364" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15765,8 +15765,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1072" name="Constant_328269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257846" size="4" />
+		<layer id="1072" name="Constant_328365" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251586" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15807,8 +15807,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15821,13 +15821,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1075" name="Reshape_929" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2257850" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251590" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15843,8 +15843,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -15857,8 +15857,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.1/cv3.1.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 			</output>
 		</layer>
@@ -15868,8 +15868,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>40</dim>
-					<dim>40</dim>
+					<dim>30</dim>
+					<dim>50</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -15879,12 +15879,12 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_4_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>1600</dim>
+					<dim>1500</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1078" name="Constant_328271" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="2257854" size="147456" />
+		<layer id="1078" name="Constant_328367" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="2251594" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15894,7 +15894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Convert_328272" type="Convert" version="opset1">
+		<layer id="1079" name="Convert_328368" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15913,8 +15913,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1080" name="Constant_328273" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2405310" size="256" />
+		<layer id="1080" name="Constant_328369" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2399050" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15955,8 +15955,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>256</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -15969,13 +15969,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1083" name="Reshape_1008" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2405566" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2399306" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15991,8 +15991,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -16005,8 +16005,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.2/cv3.2.0/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -16015,39 +16015,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.2/cv3.2.0/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1086" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405822" size="4" />
+			<data element_type="f32" shape="" offset="2399562" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1087" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405826" size="4" />
+			<data element_type="f32" shape="" offset="2399566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1088" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405822" size="4" />
+			<data element_type="f32" shape="" offset="2399562" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1089" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2405826" size="4" />
+			<data element_type="f32" shape="" offset="2399566" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16058,8 +16058,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -16070,13 +16070,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1091" name="Constant_328275" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2405830" size="36864" />
+		<layer id="1091" name="Constant_328371" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2399570" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -16086,7 +16086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1092" name="Convert_328276" type="Convert" version="opset1">
+		<layer id="1092" name="Convert_328372" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16105,8 +16105,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1093" name="Constant_328277" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2442694" size="256" />
+		<layer id="1093" name="Constant_328373" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2436434" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -16147,8 +16147,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>64</dim>
@@ -16161,13 +16161,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1096" name="Reshape_1042" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2442950" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2436690" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16183,8 +16183,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -16197,8 +16197,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.2/cv3.2.1/conv/Conv_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -16207,39 +16207,39 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/cv3.2/cv3.2.1/act/Mul_output_0">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1099" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1100" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443206" size="4" />
+			<data element_type="f32" shape="" offset="2436946" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1101" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="72640" size="4" />
+			<data element_type="f32" shape="" offset="105224" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1102" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2443206" size="4" />
+			<data element_type="f32" shape="" offset="2436946" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16250,8 +16250,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32" />
 				<port id="2" precision="FP32" />
@@ -16262,13 +16262,13 @@
 				<port id="5" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="Constant_328279" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2443210" size="64" />
+		<layer id="1104" name="Constant_328375" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2436950" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -16278,7 +16278,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Convert_328280" type="Convert" version="opset1">
+		<layer id="1105" name="Convert_328376" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16297,8 +16297,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="Constant_328281" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443274" size="4" />
+		<layer id="1106" name="Constant_328377" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2437014" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16339,8 +16339,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>64</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -16353,13 +16353,13 @@
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
 		<layer id="1109" name="Reshape_1076" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2443278" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2437018" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16375,8 +16375,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
@@ -16389,8 +16389,8 @@
 				<port id="2" precision="FP32" names="/model.23/cv3.2/cv3.2.2/Conv_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 			</output>
 		</layer>
@@ -16400,8 +16400,8 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>20</dim>
-					<dim>20</dim>
+					<dim>15</dim>
+					<dim>25</dim>
 				</port>
 				<port id="1" precision="I64">
 					<dim>3</dim>
@@ -16411,7 +16411,7 @@
 				<port id="2" precision="FP32" names="/model.23/Reshape_5_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>400</dim>
+					<dim>375</dim>
 				</port>
 			</output>
 		</layer>
@@ -16421,24 +16421,24 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>6400</dim>
+					<dim>6000</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>1600</dim>
+					<dim>1500</dim>
 				</port>
 				<port id="2" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>400</dim>
+					<dim>375</dim>
 				</port>
 			</input>
 			<output>
 				<port id="3" precision="FP32" names="/model.23/Concat_1_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -16447,14 +16447,14 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="1" precision="FP32" names="/model.23/Sigmoid_output_0">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -16464,19 +16464,19 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>4</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 				<port id="1" precision="FP32">
 					<dim>1</dim>
 					<dim>1</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 			<output>
 				<port id="2" precision="FP32" names="output0">
 					<dim>1</dim>
 					<dim>5</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</output>
 		</layer>
@@ -16485,7 +16485,7 @@
 				<port id="0" precision="FP32">
 					<dim>1</dim>
 					<dim>5</dim>
-					<dim>8400</dim>
+					<dim>7875</dim>
 				</port>
 			</input>
 		</layer>
@@ -17692,12 +17692,12 @@
 			<author value="Ultralytics" />
 			<batch value="1" />
 			<channels value="3" />
-			<date value="2026-12-22T14:54:45.558681+00:00" />
+			<date value="2026-12-23T20:54:59.750559+00:00" />
 			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix6000/data.yaml" />
 			<docs value="https://docs.ultralytics.com" />
 			<end2end value="False" />
 			<head value="Detect" />
-			<imgsz value="[640, 640]" />
+			<imgsz value="[480, 800]" />
 			<license value="AGPL-3.0 License (https://ultralytics.com/license)" />
 			<names value="{0: 'stem'}" />
 			<stride value="32" />

@@ -283,7 +283,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     arg("--workdir", default=None, help="keep the made artefacts here (default: a temp dir)")
     arg("--compare", action="append", default=None, metavar="ARTEFACT",
         help="also time this .onnx (ONNX Runtime) or .xml (OpenVINO) artefact, interleaved with the others "
-             "on the same frame, so that two models compare as a ratio of one run (repeatable)")
+             "on the same frame, so that two models compare as a ratio of one run (repeatable); compare "
+             "within one backend (--backends): two runtimes' thread pools in one process slow each other")
 
 
 def run_bench(args) -> dict:

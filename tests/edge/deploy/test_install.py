@@ -162,7 +162,7 @@ REFUSALS = [
     # an artefact without its card
     ("no card", _no_card, {}, {}, 78, "card.json"),
     # a card for a 320-pixel input under a config that expects 640
-    ("other input size", lambda t: with_card(ORT_INT8, t / "in", "s320", imgsz=320), {"imgsz": 640}, {}, 78,
+    ("other input size", lambda t: with_card(ORT_INT8, t / "in", "s320", imgsz=320, input_hw=None), {"imgsz": 640}, {}, 78,
      "input size 320"),
     # a two-class card under a config that expects the one class stem
     ("other class list", lambda t: with_card(ORT_INT8, t / "in", "two", class_names=["stem", "leaf"]),

@@ -155,24 +155,29 @@ def test_runtime_path_imports_no_torch(tiny_model):
     assert r.returncode == 0, r.stdout + r.stderr
 
 
-def test_a_rectangular_input_matches_ultralytics_predict(tiny_model, frames, tmp_path_factory):
-    """The same weights exported at (height, width) = (160, 320): every backend letterboxes, runs and
-    decodes it as ultralytics' predict does at that size."""
+@pytest.mark.train
+def test_a_rectangular_input_matches_ultralytics_predict(frames, tmp_path):
+    """A random YOLOv8n exported at (height, width) = (160, 320): every backend letterboxes, runs and
+    decodes it as ultralytics' predict does at that size. (A model of its own: an export writes beside
+    the weights, and the session's tiny model must stay as it is.)"""
+    pytest.importorskip("torch")
+    pytest.importorskip("ultralytics")
     from edge.detect.card import load_card
-    from tomato_edge_tools._bench_models import export_fp32
+    from tomato_edge_tools._bench_models import build_random_yolo, export_fp32, model_yaml
 
-    rect = export_fp32(tiny_model.yolo, imgsz=(160, 320), formats=("onnx", "openvino"))
+    yaml_path, scale = model_yaml("yolov8n")
+    yolo = build_random_yolo(yaml_path, tmp_path, imgsz=320, scale=scale)
+    rect = export_fp32(yolo, imgsz=(160, 320), formats=("onnx", "openvino"))
     card = load_card(rect["onnx"])
     assert card.imgsz == 320 and card.network_hw == (160, 320) and card.describe_input() == "320x160"
     dets = {"onnxruntime": build_detector(_config("onnxruntime", rect["onnx"])),
             "openvino-ir": build_detector(_config("openvino", rect["openvino"]))}
     total = 0
     for hw, bgr in frames.items():
-        r = tiny_model.yolo.predict(bgr, imgsz=[160, 320], rect=False, conf=CONF, iou=IOU, max_det=MAX_DET,
-                                    device="cpu", verbose=False)[0]
+        r = yolo.predict(bgr, imgsz=[160, 320], rect=False, conf=CONF, iou=IOU, max_det=MAX_DET,
+                         device="cpu", verbose=False)[0]
         total += len(r.boxes)
         for name, det in dets.items():
             assert det.engine.input.shape == (1, 3, 160, 320)
             _assert_same(det.detect(bgr), r.boxes.xyxy.numpy(), r.boxes.conf.numpy(), f"{name} on {hw}")
-    assert total >= 5, "the tiny model must give boxes, or this test proves nothing"
-
+    assert total >= 5, "the random model must give boxes, or this test proves nothing"

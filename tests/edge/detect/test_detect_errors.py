@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -293,17 +294,20 @@ def _edit_card_by_hand(path, **changes):
 EDITS = [
     ("class_names", ["stem", "leaf"]),        # class count and names of every box
     ("letterbox_pad_value", 0),               # grey of the padding the network sees
-    ("imgsz", 320),                           # input size
+    ("imgsz", 800),                           # input size (the rectangle's longest side stays valid)
     ("strides", [8, 16]),                     # head layout
     ("normalisation", "(x-mean)/std"),        # preprocessing
     ("precision", "int8"),                    # which shipped file a precision picks
     ("output_layout", "(1, anchors, 4+nc)"),  # how the output is read
-    ("input_hw", [480, 640]),                 # a rectangle instead of the square
+    ("input_hw", [800, 480]),                 # portrait instead of landscape
 ]
 
 
 @pytest.mark.parametrize("field,value", EDITS, ids=[f for f, _ in EDITS])
 def test_card_edited_by_hand_is_refused_naming_the_field(shipped_copy, field, value):
+    if field == "imgsz":   # the shipped input is 800x480: a new imgsz needs its rectangle too
+        _edit_card_by_hand(shipped_copy, input_hw=[480, 960])
+        value = 960
     _edit_card_by_hand(shipped_copy, **{field: value})
     with pytest.raises(ModelConfigError, match=f"was edited after it was written.*{field}"):
         load_card(shipped_copy)
@@ -312,17 +316,21 @@ def test_card_edited_by_hand_is_refused_naming_the_field(shipped_copy, field, va
 
 
 def test_a_rectangle_that_is_not_the_cards_imgsz_is_refused(shipped_copy):
-    _edit_card_by_hand(shipped_copy, input_hw=[480, 800])   # imgsz says 640
-    with pytest.raises(ModelConfigError, match="input_hw .*longest side equal to imgsz 640"):
+    _edit_card_by_hand(shipped_copy, input_hw=[480, 640])   # imgsz says 800
+    with pytest.raises(ModelConfigError, match="input_hw .*longest side equal to imgsz 800"):
         load_card(shipped_copy)
 
 
-def test_an_optional_field_left_unset_keeps_the_seal_of_older_cards(shipped_copy):
-    """Cards written before input_hw existed have no such key; the seal leaves unset fields out."""
-    raw = json.loads(card_path(shipped_copy).read_text())
-    raw.pop("input_hw", None)
-    card_path(shipped_copy).write_text(json.dumps(raw))
-    assert load_card(shipped_copy).network_hw == (640, 640)
+def test_a_card_written_before_input_hw_existed_keeps_its_seal():
+    """The 640x640 detector's card, sealed before the field was added: the seal leaves unset fields out."""
+    from edge.detect.card import ModelCard, check_seal
+
+    path = Path(__file__).parent / "data" / "card_written_before_input_hw.json"
+    raw = json.loads(path.read_text())
+    assert "input_hw" not in raw
+    card = ModelCard.model_validate(raw)
+    check_seal(card, path, what="model", again="-")   # raises when the seal no longer matches
+    assert card.network_hw == (640, 640) and card.describe_input() == "640"
 
 
 def test_card_written_before_the_seal_is_refused(shipped_copy):
