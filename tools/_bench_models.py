@@ -196,12 +196,12 @@ def export_fp32(yolo, *, imgsz: int | tuple[int, int], formats: tuple[str, ...] 
     """
     _offline()
     from edge.detect.card import write_card
+    from edge.detect.preprocess import input_hw
 
     out: dict[str, Path] = {}
     for fmt in formats:
         kwargs = {"opset": 17, "simplify": True} if fmt == "onnx" else {}
-        f = Path(yolo.export(format=fmt, imgsz=imgsz if isinstance(imgsz, int) else list(imgsz),
-                             dynamic=False, half=False, device="cpu",
+        f = Path(yolo.export(format=fmt, imgsz=list(input_hw(imgsz)), dynamic=False, half=False, device="cpu",
                              verbose=False, **kwargs))
         path = f if f.suffix == ".onnx" else next(f.glob("*.xml"))
         write_card(path, card_for(yolo, path, imgsz=imgsz, precision="fp32"))

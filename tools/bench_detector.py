@@ -256,11 +256,15 @@ def _compared_detector(path: Path, threads: int):
     backend = "openvino" if path.suffix == ".xml" else "onnxruntime"
     det = build_detector(DetectorConfig(backend=backend, model_path=str(path), threads=threads,
                                         precision=card.precision))
-    meta = {"name": backend, "precision": card.precision, "model": str(path), "input": card.describe_input(),
-            "compared": True}
+    return det, {**_row_labels(det, backend, str(path)), "compared": True}
+
+
+def _row_labels(det, backend: str, model: str) -> dict:
+    """What a benched detector's row says it is: backend, precision, model, input, the runtime's precision."""
+    row = {"name": backend, "precision": det.card.precision, "model": model, "input": det.card.describe_input()}
     if hasattr(det.engine, "precision"):
-        meta["runtime_precision"] = det.engine.precision
-    return det, meta
+        row["runtime_precision"] = det.engine.precision
+    return row
 
 
 # --- command -----------------------------------------------------------------------------
@@ -321,12 +325,8 @@ def run_bench(args) -> dict:
                 except ModelError as e:
                     notes.append(f"{backend} {precision}: {e}")
                     continue
-                meta = {"name": backend, "precision": precision, "model": path.name,
-                        "input": det.card.describe_input()}
-                if hasattr(det.engine, "precision"):
-                    meta["runtime_precision"] = det.engine.precision
                 timers.append(detector_timer(det, frame))
-                metas.append((meta, det))
+                metas.append((_row_labels(det, backend, path.name), det))
         for path in args.compare or []:
             det, meta = _compared_detector(Path(path), args.threads)
             timers.append(detector_timer(det, frame))

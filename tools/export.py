@@ -491,11 +491,12 @@ def export_onnx(yolo, *, imgsz: int | tuple[int, int], opset: int, dest: Path) -
     The exporter writes next to the model's ``pt_path``; a scratch folder takes it,
     so nothing is written beside the user's checkpoint.
     """
+    from edge.detect.preprocess import input_hw
+
     with tempfile.TemporaryDirectory(prefix="tomato-export-") as tmp:
         yolo.model.pt_path = str(Path(tmp) / f"{dest.stem}.pt")
         try:
-            f = yolo.export(format="onnx", imgsz=imgsz if isinstance(imgsz, int) else list(imgsz), opset=opset,
-                            simplify=True, dynamic=False,
+            f = yolo.export(format="onnx", imgsz=list(input_hw(imgsz)), opset=opset, simplify=True, dynamic=False,
                             nms=False, batch=1, device="cpu", verbose=False)
         except (RuntimeError, ValueError, AssertionError, ImportError) as e:
             raise ModelError(f"ONNX export failed: {e}") from None

@@ -14,6 +14,7 @@ import logging
 
 from edge.deploy.commands import add_store_arguments, open_store
 from edge.deploy.store import ActiveState, ModelRecord
+from edge.detect.card import describe_input
 
 logger = logging.getLogger(__name__)
 
@@ -29,12 +30,6 @@ def role_of(record_id: str | None, active: ActiveState) -> str:
     return "previous" if record_id == active.previous else ""
 
 
-def _input_of(card: dict) -> str:
-    """A recorded card's network input as people read it: "640", or "800x480" (width x height)."""
-    hw = card.get("input_hw")
-    return f"{hw[1]}x{hw[0]}" if hw and hw[0] != hw[1] else str(card.get("imgsz"))
-
-
 def format_record(record: ModelRecord, active: ActiveState) -> str:
     """The text block of one model: its card, hash, install, runs and verdict."""
     card, check = record.card, record.check
@@ -45,7 +40,7 @@ def format_record(record: ModelRecord, active: ActiveState) -> str:
               f"{check['detections']} detections" if check else "")
     rows = [
         ("model", f"{card.get('name')} ({card.get('arch')}), {card.get('format')} {card.get('precision')}, "
-                  f"input {_input_of(card)}, classes {', '.join(card.get('class_names', []))}"),
+                  f"input {describe_input(card.get('imgsz'), card.get('input_hw'))}, classes {', '.join(card.get('class_names', []))}"),
         ("sha256", record.sha256),
         ("installed", f"{record.installed_at} by {record.installed_by} from {record.source}"),
         ("ran", (f"yes, {record.ran_ok_how}" if record.ran_ok else "never") + timing),

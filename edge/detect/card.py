@@ -34,6 +34,7 @@ from edge.artefacts import (  # noqa: F401 - re-exported: the detector's card AP
     sha256_of,
     write_card,
 )
+from edge.detect.preprocess import input_hw
 from edge.errors import ModelConfigError, ModelError, short_repr, validation_summary
 
 logger = logging.getLogger(__name__)
@@ -95,8 +96,21 @@ class ModelCard(BaseModel):
 
     def describe_input(self) -> str:
         """The input size as people read it: "640" for a square, "800x480" (width x height) otherwise."""
-        h, w = self.network_hw
-        return str(self.imgsz) if h == w else f"{w}x{h}"
+        return describe_input(self.imgsz, self.input_hw)
+
+
+def describe_input(imgsz, input_hw=None) -> str:
+    """A card's network input as people read it, from its ``imgsz`` and ``input_hw`` fields (also a
+    recorded card's raw values): "640" for a square, "800x480" (width x height) for a rectangle.
+
+    Examples
+    --------
+    >>> describe_input(640), describe_input(800, [480, 800])
+    ('640', '800x480')
+    """
+    if input_hw is None or input_hw[0] == input_hw[1]:
+        return str(imgsz)
+    return f"{input_hw[1]}x{input_hw[0]}"
 
 
 #: The detector card's descriptive fields, free to edit.
@@ -198,7 +212,7 @@ def expected_anchors(size: int | tuple[int, int], strides: list[int]) -> int:
     >>> expected_anchors((480, 800), [8, 16, 32])
     7875
     """
-    h, w = (size, size) if isinstance(size, int) else size
+    h, w = input_hw(size)
     return sum(math.ceil(h / s) * math.ceil(w / s) for s in strides)
 
 

@@ -59,7 +59,6 @@ class YoloDetector:
         self.card = card
         self.config = config
         self.source = str(source)
-        self.imgsz = card.imgsz
         self.input_hw = card.network_hw
         self.nc = len(card.class_names)
         if tuple(engine.input.shape) != (1, 3, *self.input_hw):
