@@ -67,9 +67,11 @@ def stereo_occlusion(z: np.ndarray, true_mm: np.ndarray, focal_px: float, baseli
     (10, 89)
     """
     h, w = true_mm.shape
-    with np.errstate(divide="ignore"):
-        disp = np.where(true_mm > 0, np.float32(focal_px * baseline_mm) / true_mm, np.float32(0.0))
-    hx = disp - np.arange(w, dtype=np.float32)[None, :]
+    # OpenCV divides as NumPy does (the same float32 quotients), several times faster;
+    # where there is no surface (0) it gives inf, and the disparity there is 0.
+    hx = cv2.divide(float(np.float32(focal_px * baseline_mm)), true_mm)
+    np.copyto(hx, np.float32(0.0), where=~(true_mm > 0))
+    hx -= np.arange(w, dtype=np.float32)[None, :]
     suffix = np.maximum.accumulate(hx[:, ::-1], axis=1)[:, ::-1]
     hidden = np.zeros((h, w), bool)
     hidden[:, :-1] = suffix[:, 1:] > hx[:, :-1] + np.float32(0.5)

@@ -69,13 +69,20 @@ def draw_tube(cv: Canvas, axis_mm: np.ndarray, radius_mm: float, bgr: tuple[floa
             cv2.line(cv.ids, p, q, int(obj_id), thick, cv2.LINE_8, _SHIFT)
 
 
-def tube_mask(intr: Intrinsics, axis_mm: np.ndarray, radius_mm: float) -> np.ndarray:
-    """Every pixel the tube would cover were nothing in front of it (bool (H, W))."""
-    m = np.zeros((intr.height_px, intr.width_px), np.uint8)
+def tube_mask(intr: Intrinsics, axis_mm: np.ndarray, radius_mm: float,
+              window: tuple[int, int, int, int] | None = None) -> np.ndarray:
+    """Every pixel the tube would cover were nothing in front of it (bool (H, W)).
+
+    With ``window`` (row0, row1, col0, col1) only that part of the image, drawn there
+    directly: the same pixels as the full image's crop when the tube lies inside the
+    window (its lines are shifted by whole pixels), for a fraction of the work.
+    """
+    r0, r1, c0, c1 = window if window is not None else (0, intr.height_px, 0, intr.width_px)
+    m = np.zeros((r1 - r0, c1 - c0), np.uint8)
     uv = project_points(axis_mm, intr)
     if not np.all(np.isfinite(uv)):
         return m.astype(bool)
-    pts = _fixed(uv)
+    pts = _fixed(uv) - np.array([c0 * _ONE, r0 * _ONE], np.int32)
     z = axis_mm[:, 2]
     for i in range(len(pts) - 1):
         thick = max(1, int(round(2.0 * radius_mm * intr.fx_px / (0.5 * (z[i] + z[i + 1])))))
@@ -103,14 +110,28 @@ def draw_sphere(cv: Canvas, centre_mm: np.ndarray, radius_mm: float, bgr: tuple[
     d2 = nx * nx + ny * ny
     inside = d2 <= 1.0
     nz = np.sqrt(np.maximum(1.0 - d2, 0.0))   # d2 >= 0, so at most 1
-    lam = np.minimum(np.maximum(-(nx * light_dir[0] + ny * light_dir[1]) + nz * light_dir[2], 0.0), 1.0)
-    spec = lam ** 24 * 110.0
+    # -(a + b) == (-a) + (-b) exactly, so the negation runs on the row and the column, not the box.
+    lam = np.minimum(np.maximum((nx * -light_dir[0] + ny * -light_dir[1]) + nz * light_dir[2], 0.0), 1.0)
+    # lam ** 24 by squaring: a fifth of pow's time, equal to it but in the last bits.
+    lam8 = lam * lam
+    lam8 *= lam8
+    lam8 *= lam8
+    spec = lam8 * lam8
+    spec *= lam8
+    spec *= 110.0
     shade = 0.35 + 0.65 * lam
-    col = np.minimum(np.maximum(np.asarray(bgr, np.float32)[None, None, :] * shade[..., None] + spec[..., None], 0), 255)
+    # Channel by channel over the box, then copied in under the disc's mask: the values
+    # of a three-channel broadcast and boolean indexing, at a third of their time.
+    channels = []
+    for b in np.asarray(bgr, np.float32):
+        col = b * shade
+        col += spec
+        channels.append(np.minimum(np.maximum(col, 0), 255, out=col).astype(np.uint8))
     sl = (slice(cy0, cy1), slice(cx0, cx1))
-    cv.bgr[sl][inside] = col[inside].astype(np.uint8)
-    cv.depth_mm[sl][inside] = (c[2] - radius_mm * nz[inside]).astype(np.float32)
-    cv.ids[sl][inside] = obj_id
+    disc = inside.view(np.uint8)
+    cv2.copyTo(cv2.merge(channels), disc, cv.bgr[sl])
+    cv2.copyTo((c[2] - radius_mm * nz).astype(np.float32), disc, cv.depth_mm[sl])
+    np.copyto(cv.ids[sl], np.int32(obj_id), where=inside)
 
 
 def draw_polygon(cv: Canvas, poly_mm: np.ndarray, bgr: tuple[float, float, float], obj_id: int,

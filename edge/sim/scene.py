@@ -157,10 +157,11 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.n
     z_bg = rng.uniform(1300, 2600) + (coarse - 0.5) * 500
     leaf_bgr = np.array([40, 95, 55], np.float32) * rng.uniform(0.6, 1.2)
     tone = (0.35 + 0.65 * fine)[..., None] * leaf_bgr[None, None, :]
-    small[cover] = tone[cover]
-    depth[cover] = z_bg[cover] if offset_mm is None else z_bg[cover] - offset_mm[2]
-    cv.bgr[:] = cv2.resize(np.clip(small, 0, 255).astype(np.uint8), (w, h), interpolation=cv2.INTER_LINEAR)
-    cv.depth_mm[:] = cv2.resize(depth, (w, h), interpolation=cv2.INTER_NEAREST)
+    # copyto with a mask: the same pixels as boolean indexing, without gathering them first.
+    np.copyto(small, tone, where=cover[..., None])
+    np.copyto(depth, z_bg if offset_mm is None else z_bg - offset_mm[2], where=cover)
+    cv2.resize(np.clip(small, 0, 255).astype(np.uint8), (w, h), dst=cv.bgr, interpolation=cv2.INTER_LINEAR)
+    cv2.resize(depth, (w, h), dst=cv.depth_mm, interpolation=cv2.INTER_NEAREST)
     # Heating pipes low in the view, between the rows (kept inside the field of view,
     # where the distortion polynomial is valid).
     for _ in range(int(rng.integers(0, 3))):
@@ -194,7 +195,7 @@ def _truth(cv: Canvas, obj_id: int, tube: plants.Tube, window: tuple[int, int, i
            opts: SceneOptions) -> StemTruth | None:
     r0, r1, c0, c1 = window
     vis_win = cv.ids[r0:r1, c0:c1] == obj_id
-    full_win = tube_mask(cv.intr, tube.axis_mm, tube.radius_mm)[r0:r1, c0:c1]
+    full_win = tube_mask(cv.intr, tube.axis_mm, tube.radius_mm, window)
     n_vis, n_full = int(np.count_nonzero(vis_win)), int(np.count_nonzero(full_win))
     length = float(np.linalg.norm(np.diff(tube.axis_mm, axis=0), axis=1).sum())
     if n_full == 0:
