@@ -15,12 +15,16 @@ as ``eval picking``'s pick_success. So:
   detector's losses from the path's.
 
 Conditions are scored apart (``--condition``, ``--conditions all``), one row each;
-the last line on stdout is one JSON object.
+the last line on stdout is one JSON object. ``--per-stem FILE`` also writes one JSON
+line per labelled stem (its best box, what the path made of that box, whether it was
+picked and, if not, where it was lost: :func:`outcome`) and one per target that
+picked nothing, to see where a condition loses its stems.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
 import time
@@ -50,26 +54,39 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     add_condition_arguments(parser, scored="the scenes")
     parser.add_argument("--json", action="store_true", help="print only the JSON summary on stdout")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    parser.add_argument("--per-stem", metavar="FILE", default=None,
+                        help="also write one JSON line per labelled stem and per target that picked nothing "
+                             "to FILE, to see where each condition loses its stems")
+
+
+def _picks(truth, res) -> bool:
+    """Whether the OK result ``res`` picks the stem ``truth`` (on its mask and within 10 mm in 3-D)."""
+    err = float(np.linalg.norm(np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)))
+    return mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX and err <= WITHIN_3D_MM
+
+
+def match_targets(scene, results) -> list[int | None]:
+    """For each labelled stem, the index of the result whose target picked it (each stem once), or None."""
+    from edge.types import PickStatus
+
+    picked_by: list[int | None] = [None] * len(scene.labelled)
+    for j, res in enumerate(results):
+        if res.status is not PickStatus.OK:
+            continue
+        for i, truth in enumerate(scene.labelled):
+            if picked_by[i] is None and _picks(truth, res):
+                picked_by[i] = j
+                break
+    return picked_by
 
 
 def score_scene(scene, results) -> dict[str, int]:
     """Counts of one scene: labelled stems, stems picked, targets sent and targets that picked a stem."""
     from edge.types import PickStatus
 
-    stems = scene.labelled
-    picked = [False] * len(stems)
-    sent = good = 0
-    for res in results:
-        if res.status is not PickStatus.OK:
-            continue
-        sent += 1
-        for i, truth in enumerate(stems):
-            err = float(np.linalg.norm(np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)))
-            if not picked[i] and mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX and err <= WITHIN_3D_MM:
-                picked[i] = True
-                good += 1
-                break
-    return {"stems": len(stems), "picked": sum(picked), "targets": sent, "good_targets": good}
+    picked = sum(j is not None for j in match_targets(scene, results))
+    sent = sum(res.status is PickStatus.OK for res in results)
+    return {"stems": len(scene.labelled), "picked": picked, "targets": sent, "good_targets": picked}
 
 
 def stems_detected(scene, dets) -> int:
@@ -82,8 +99,66 @@ def stems_detected(scene, dets) -> int:
                for s in scene.labelled)
 
 
-def evaluate_condition(name: str, detector, config, scenes: int, seed: int, bar) -> dict:
-    """One condition's row: its scenes detected, picked and scored."""
+def outcome(truth, picked_by: int | None, best_iou: float, res) -> str:
+    """Where a labelled stem was lost, from its best-matching box's result ``res`` (None: no box).
+
+    "picked" (by any box's target); "not detected" (no box of IoU >= 0.5); "no target"
+    (its box gave none: see the line's status); "target off the stem" (more than 2 px
+    from its mask); "target depth off" (on the stem, more than 10 mm away in 3-D).
+    """
+    from edge.types import PickStatus
+
+    if picked_by is not None:
+        return "picked"
+    if res is None or best_iou < MATCH_IOU:
+        return "not detected"
+    if res.status is not PickStatus.OK:
+        return "no target"
+    if mask_distance_px(truth.mask, *res.uv_px) > ON_MASK_PX:
+        return "target off the stem"
+    return "target depth off"
+
+
+def _rounded(values, digits: int = 2):
+    return None if values is None else [round(float(v), digits) for v in values]
+
+
+def scene_records(scene, dets, results) -> list[dict]:
+    """``--per-stem`` lines of one scene: one per labelled stem, then one per target that picked nothing."""
+    from edge.detect.postprocess import box_iou
+    from edge.types import PickStatus
+
+    picked_by = match_targets(scene, results)
+    lines = []
+    for i, truth in enumerate(scene.labelled):
+        ious = box_iou(np.asarray(truth.box_xyxy_px, np.float32), dets.xyxy_px) if len(dets) else np.zeros(0)
+        best = int(np.argmax(ious)) if len(ious) else None
+        res = results[best] if best is not None else None
+        rec = {"kind": "stem", "scene_seed": scene.seed, "stem": i, "box_xyxy_px": _rounded(truth.box_xyxy_px),
+               "radius_mm": round(truth.radius_mm, 3), "visible_fraction": round(truth.visible_fraction, 3),
+               "truth_xyz_cam_mm": _rounded(truth.pick_xyz_cam_mm),
+               "best_iou": round(float(ious[best]), 3) if best is not None else 0.0,
+               "outcome": outcome(truth, picked_by[i], float(ious[best]) if best is not None else 0.0, res)}
+        if res is not None:
+            rec.update(box_score=round(float(res.score), 3), seen_box_xyxy_px=_rounded(res.box_xyxy_px),
+                       status=res.status.value, reason=res.reason, depth_source=res.depth_source,
+                       uv_px=_rounded(res.uv_px), xyz_cam_mm=_rounded(res.xyz_cam_mm))
+            if res.status is PickStatus.OK:
+                err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
+                rec.update(px_from_mask=round(mask_distance_px(truth.mask, *res.uv_px), 2),
+                           err_3d_mm=round(float(np.linalg.norm(err)), 2), dz_mm=round(float(err[2]), 2))
+        lines.append(rec)
+    used = set(j for j in picked_by if j is not None)
+    for j, res in enumerate(results):
+        if res.status is PickStatus.OK and j not in used:
+            lines.append({"kind": "stray_target", "scene_seed": scene.seed, "box_xyxy_px": _rounded(res.box_xyxy_px),
+                          "box_score": round(float(res.score), 3), "uv_px": _rounded(res.uv_px),
+                          "xyz_cam_mm": _rounded(res.xyz_cam_mm), "depth_source": res.depth_source})
+    return lines
+
+
+def evaluate_condition(name: str, detector, config, scenes: int, seed: int, bar, per_stem=None) -> dict:
+    """One condition's row: its scenes detected, picked and scored (``per_stem``: a text file for the lines)."""
     from edge.picking import pick
     from edge.sim.conditions import condition
     from edge.sim.scene import render_scene
@@ -98,6 +173,9 @@ def evaluate_condition(name: str, detector, config, scenes: int, seed: int, bar)
             totals[key] += value
         totals["detections"] += len(dets)
         totals["stems_detected"] += stems_detected(scene, dets)
+        if per_stem is not None:
+            for line in scene_records(scene, dets, results):
+                per_stem.write(json.dumps({"condition": name, **line}) + "\n")
         bar.update()
     return {"condition": name, "scenes": scenes, **totals,
             "pick_success": share(totals["picked"], totals["stems"]),
@@ -118,7 +196,12 @@ def main(args) -> int:
     t0 = time.perf_counter()
     bar = tqdm(total=args.scenes * len(names), file=sys.stderr, disable=args.no_progress, desc="eval end-to-end",
                unit="scene")
-    rows = [evaluate_condition(n, detector, config, args.scenes, args.scene_seed, bar) for n in names]
+    try:
+        sink = open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext()
+    except OSError as e:
+        raise SystemExit(f"--per-stem: cannot write {args.per_stem}: {e.strerror}") from None
+    with sink as per_stem:
+        rows = [evaluate_condition(n, detector, config, args.scenes, args.scene_seed, bar, per_stem) for n in names]
     bar.close()
     out = {"pick_success": rows[0]["pick_success"], "target_precision": rows[0]["target_precision"],
            "detector": detector.source, "detector_sha256": detector.card.sha256[:12],
@@ -129,6 +212,8 @@ def main(args) -> int:
            "scene_seed": args.scene_seed, "segmenter": "stem map" if config.picking.stem_map else "K-means",
            "models": learned_provenance(config.picking),
            "conditions": rows, "wall_s": round(time.perf_counter() - t0, 1)}
+    if args.per_stem:
+        out["per_stem"] = args.per_stem
     if not args.json:
         for r in rows:
             print(f"{r['condition']:<18} stems {r['stems']:>4}  pick_success {r['pick_success']:.4f}  "

@@ -55,9 +55,46 @@ def test_a_run_reports_shares_that_agree_with_its_counts(capsys):
     assert row["stems_detected"] <= row["stems"] and out["detector"].endswith(".xml")
 
 
+def test_per_stem_lines_say_where_each_stem_was_lost(scene):
+    import numpy as np
+
+    from edge.types import Detections
+    from tomato_edge_tools.eval_end_to_end import scene_records
+
+    first, second = scene.labelled[:2]
+    results = [_target(first), _target(second, dz_mm=25.0), _target(first, du_px=300.0),
+               PickResult(PickStatus.NO_VALID_DEPTH, first.box_xyxy_px, 0.5)]
+    dets = Detections.from_boxes([first.box_xyxy_px, second.box_xyxy_px, (0.0, 0.0, 5.0, 5.0), first.box_xyxy_px])
+    lines = scene_records(scene, dets, results)
+    stems = [ln for ln in lines if ln["kind"] == "stem"]
+    assert len(stems) == len(scene.labelled)
+    assert stems[0]["outcome"] == "picked" and stems[0]["err_3d_mm"] == 0.0 and stems[0]["best_iou"] == 1.0
+    assert stems[1]["outcome"] == "target depth off" and stems[1]["dz_mm"] == pytest.approx(25.0, abs=0.01)
+    # The stems no box covers were not detected.
+    assert all(ln["outcome"] == "not detected" for ln in stems[2:])
+    # Two targets picked nothing: the second stem's (25 mm off) and the one 300 px away.
+    strays = [ln for ln in lines if ln["kind"] == "stray_target"]
+    assert len(strays) == 2 and all(np.isfinite(ln["xyz_cam_mm"]).all() for ln in strays)
+
+
+def test_per_stem_file_agrees_with_the_row(tmp_path, capsys):
+    path = tmp_path / "stems.jsonl"
+    assert cli.main(["eval", "end-to-end", "--scenes", "2", "--condition", "default", "--json", "--no-progress",
+                     "--per-stem", str(path)]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    (row,) = out["conditions"]
+    lines = [json.loads(ln) for ln in path.read_text().splitlines()]
+    stems = [ln for ln in lines if ln["kind"] == "stem"]
+    assert out["per_stem"] == str(path) and len(stems) == row["stems"]
+    assert sum(ln["outcome"] == "picked" for ln in stems) == row["picked"]
+    assert sum(ln["kind"] == "stray_target" for ln in lines) == row["targets"] - row["good_targets"]
+    assert {ln["condition"] for ln in lines} == {"default"}
+
+
 @pytest.mark.parametrize(("argv", "message"), [
     (["--scenes", "0"], "--scenes must be >= 1"),
     (["--condition", "dusk"], "no condition 'dusk'"),
+    (["--scenes", "1", "--per-stem", "/nonexistent/dir/stems.jsonl"], "--per-stem: cannot write"),
 ])
 def test_bad_arguments_are_usage_errors(argv, message, capsys):
     assert cli.main(["eval", "end-to-end", *argv]) == 64
