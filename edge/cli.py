@@ -44,6 +44,7 @@ COMMANDS: dict[tuple[str | None, str], tuple[str, str]] = {
     ("model", "eval"): ("tomato_edge_tools.evaluate", "P, R, mAP50, mAP50-95 of an ONNX or OpenVINO artefact on a data split."),
     ("eval", "picking"): ("tomato_edge_tools.eval_picking", "Picking-point success and depth error on synthetic scenes (oracle boxes)."),
     ("eval", "end-to-end"): ("tomato_edge_tools.eval_end_to_end", "The detector's boxes into the picking path: pick success and target precision per condition."),
+    ("eval", "compare"): ("tomato_edge_tools.compare_stems", "Pair two --per-stem files stem by stem: what changed, and whether it is beyond chance (exact McNemar)."),
     ("eval", "tracking"): ("tomato_edge_tools.eval_tracking", "Single-frame against fused depth and id stability of the stem tracker on synthetic sequences."),
     ("bench", "picking"): ("tomato_edge_tools.bench_picking", "Per-ROI time of the lean picking path against the reference path."),
     ("bench", "detector"): ("tomato_edge_tools.bench_detector", "Detector latency per backend and precision."),
