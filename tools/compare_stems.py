@@ -27,15 +27,21 @@ ALPHA = 0.05
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("a", metavar="A.jsonl", help="the first run's --per-stem file (the baseline)")
     parser.add_argument("b", metavar="B.jsonl", help="the second run's --per-stem file, on the same scenes")
+    parser.add_argument("--variant-a", default=None, metavar="NAME",
+                        help="take only this variant's lines of A (an eval picking --variant label, or config), "
+                             "so two variants of one file can be paired: A.jsonl A.jsonl --variant-a config "
+                             "--variant-b NAME")
+    parser.add_argument("--variant-b", default=None, metavar="NAME", help="the same for B")
     parser.add_argument("--json", action="store_true", help="print only the JSON summary on stdout")
 
 
-def stem_outcomes(path: Path) -> dict[tuple, str]:
+def stem_outcomes(path: Path, variant: str | None = None) -> dict[tuple, str]:
     """Each stem's outcome in a ``--per-stem`` file, keyed by (condition, variant, scene seed, stem).
 
     ``eval end-to-end`` lines carry their outcome; an ``eval picking`` line is
     "picked" when its target is on the stem and within 10 mm, else its status or
-    "target off".
+    "target off the stem" / "target depth off". With ``variant`` only that
+    variant's lines are kept, keyed without it.
 
     Raises
     ------
@@ -49,7 +55,10 @@ def stem_outcomes(path: Path) -> dict[tuple, str]:
                 rec = json.loads(line)
                 if rec.get("kind", "stem") != "stem":
                     continue
-                key = (rec.get("condition", "default"), rec.get("variant"), int(rec["scene_seed"]), int(rec["stem"]))
+                if variant is not None and rec.get("variant", "config") != variant:
+                    continue
+                key = (rec.get("condition", "default"), None if variant is not None else rec.get("variant"),
+                       int(rec["scene_seed"]), int(rec["stem"]))
             except (ValueError, KeyError, TypeError, AttributeError) as e:
                 raise ValueError(f"{path}:{n}: not a --per-stem line ({e})") from None
             out[key] = rec["outcome"] if "outcome" in rec else _picking_outcome(rec)
@@ -100,7 +109,7 @@ def compare(a: dict[tuple, str], b: dict[tuple, str]) -> list[dict]:
 
 def main(args: argparse.Namespace) -> int:
     try:
-        a, b = stem_outcomes(Path(args.a)), stem_outcomes(Path(args.b))
+        a, b = stem_outcomes(Path(args.a), args.variant_a), stem_outcomes(Path(args.b), args.variant_b)
     except OSError as e:
         raise SystemExit(f"cannot read {e.filename}: {e.strerror}") from None
     except ValueError as e:
@@ -108,7 +117,8 @@ def main(args: argparse.Namespace) -> int:
     rows = compare(a, b)
     if not rows:
         raise SystemExit(f"{args.a} and {args.b} share no stem: were they run on the same scenes?")
-    out = {"a": args.a, "b": args.b, "stems_only_in_a": len(a.keys() - b.keys()),
+    out = {"a": args.a, "b": args.b, "variant_a": args.variant_a, "variant_b": args.variant_b,
+           "stems_only_in_a": len(a.keys() - b.keys()),
            "stems_only_in_b": len(b.keys() - a.keys()), "alpha": ALPHA, "conditions": rows}
     if not args.json:
         for r in rows:

@@ -52,6 +52,20 @@ def test_eval_picking_lines_get_their_outcome_and_only_shared_stems_count(tmp_pa
     assert (row["only_a"], row["only_b"], row["beyond_chance"]) == (1, 2, False)
 
 
+def test_two_variants_of_one_file_are_paired(tmp_path, capsys):
+    lines = []
+    for seed in range(6):
+        lines.append({"condition": "thin_stems", "variant": "config", "scene_seed": seed, "stem": 0, "status": "ok",
+                      "px_from_mask": 0.0, "err_3d_mm": 3.0})
+        lines.append({"condition": "thin_stems", "variant": "trust", "scene_seed": seed, "stem": 0,
+                      "status": "ok" if seed < 4 else "no_valid_depth", "px_from_mask": 0.0, "err_3d_mm": 3.0})
+    f = _write(tmp_path / "v.jsonl", lines)
+    assert cli.main(["eval", "compare", f, f, "--variant-a", "config", "--variant-b", "trust", "--json"]) == 0
+    (row,) = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["conditions"]
+    assert (row["stems"], row["only_a"], row["only_b"]) == (6, 2, 0)
+    assert row["moves"] == {"picked -> no_valid_depth": 2}
+
+
 @pytest.mark.parametrize(("content_b", "message"), [
     ([_e2e(7, 0, "picked")], "share no stem"),
     (["{not json"], "b.jsonl:1: not a --per-stem line"),
