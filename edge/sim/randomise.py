@@ -138,7 +138,10 @@ def recolour_background(cv: Canvas, family: str, rng: np.random.Generator) -> No
         tone = smooth_upsample(rng.random((18, 32)).astype(np.float32), (w, h))
         leaf = np.array([30, 75, 40], np.float32) * rng.uniform(0.6, 1.1)
         at = np.flatnonzero(gaps)   # flat indices: half the time of a boolean mask over three channels
-        cv.bgr.reshape(-1, 3)[at] = np.clip((0.5 + np.take(tone, at))[:, None] * leaf, 0, 255).astype(np.uint8)
+        pixels = cv.bgr.reshape(-1, 3)
+        if not np.shares_memory(pixels, cv.bgr):   # a copy would take the write and drop it
+            raise ValueError("the canvas's colour image must be C-contiguous")
+        pixels[at] = np.clip((0.5 + np.take(tone, at))[:, None] * leaf, 0, 255).astype(np.uint8)
     else:
         cv2.convertScaleAbs(cv.bgr, dst=cv.bgr, alpha=float(rng.uniform(0.08, 0.25)))
 
