@@ -69,7 +69,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="7" name="Constant_328079" type="Const" version="opset1">
+		<layer id="7" name="Constant_328091" type="Const" version="opset1">
 			<data element_type="i8" shape="16, 3, 3, 3" offset="63008" size="432" />
 			<output>
 				<port id="0" precision="I8">
@@ -80,7 +80,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="8" name="Convert_328080" type="Convert" version="opset1">
+		<layer id="8" name="Convert_328092" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -99,7 +99,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="9" name="Constant_328081" type="Const" version="opset1">
+		<layer id="9" name="Constant_328093" type="Const" version="opset1">
 			<data element_type="f32" shape="16, 1, 1, 1" offset="63440" size="64" />
 			<output>
 				<port id="0" precision="FP32">
@@ -261,7 +261,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="20" name="Constant_328083" type="Const" version="opset1">
+		<layer id="20" name="Constant_328095" type="Const" version="opset1">
 			<data element_type="i8" shape="32, 16, 3, 3" offset="63576" size="4608" />
 			<output>
 				<port id="0" precision="I8">
@@ -272,7 +272,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="21" name="Convert_328084" type="Convert" version="opset1">
+		<layer id="21" name="Convert_328096" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -291,7 +291,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="22" name="Constant_328085" type="Const" version="opset1">
+		<layer id="22" name="Constant_328097" type="Const" version="opset1">
 			<data element_type="f32" shape="32, 1, 1, 1" offset="68184" size="128" />
 			<output>
 				<port id="0" precision="FP32">
@@ -407,25 +407,25 @@
 			</output>
 		</layer>
 		<layer id="28" name="/model.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68440" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="29" name="/model.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68444" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="30" name="/model.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="30" name="/model.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="63568" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="31" name="/model.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68444" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -453,8 +453,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="33" name="Constant_328087" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 1, 1" offset="68448" size="1024" />
+		<layer id="33" name="Constant_328099" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 1, 1" offset="68444" size="1024" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -464,7 +464,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="34" name="Convert_328088" type="Convert" version="opset1">
+		<layer id="34" name="Convert_328100" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -483,8 +483,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="35" name="Constant_328089" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="69472" size="128" />
+		<layer id="35" name="Constant_328101" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="69468" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -545,7 +545,7 @@
 			</output>
 		</layer>
 		<layer id="38" name="Reshape_49" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="69600" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="69596" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -599,25 +599,25 @@
 			</output>
 		</layer>
 		<layer id="41" name="/model.2/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69728" size="4" />
+			<data element_type="f32" shape="" offset="69724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="42" name="/model.2/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="43" name="/model.2/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="43" name="/model.2/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="69724" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="44" name="/model.2/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -646,13 +646,13 @@
 			</output>
 		</layer>
 		<layer id="46" name="Constant_54" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="47" name="onnx::Split_140" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="69744" size="16" />
+			<data element_type="i64" shape="2" offset="69740" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_140">
 					<dim>2</dim>
@@ -688,13 +688,13 @@
 			</output>
 		</layer>
 		<layer id="49" name="Constant_57" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="50" name="onnx::Split_143" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="69760" size="16" />
+			<data element_type="i64" shape="2" offset="69756" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_143">
 					<dim>2</dim>
@@ -729,8 +729,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="52" name="Constant_328091" type="Const" version="opset1">
-			<data element_type="i8" shape="4, 4, 3, 3" offset="69776" size="144" />
+		<layer id="52" name="Constant_328103" type="Const" version="opset1">
+			<data element_type="i8" shape="4, 4, 3, 3" offset="69772" size="144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>4</dim>
@@ -740,7 +740,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="53" name="Convert_328092" type="Convert" version="opset1">
+		<layer id="53" name="Convert_328104" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -759,8 +759,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="54" name="Constant_328093" type="Const" version="opset1">
-			<data element_type="f32" shape="4, 1, 1, 1" offset="69920" size="16" />
+		<layer id="54" name="Constant_328105" type="Const" version="opset1">
+			<data element_type="f32" shape="4, 1, 1, 1" offset="69916" size="16" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>4</dim>
@@ -821,25 +821,25 @@
 			</output>
 		</layer>
 		<layer id="57" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69728" size="4" />
+			<data element_type="f32" shape="" offset="69724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="58" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="59" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="59" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="69724" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="60" name="/model.2/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -892,8 +892,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="63" name="Constant_328095" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 16, 1, 1" offset="69936" size="512" />
+		<layer id="63" name="Constant_328107" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 16, 1, 1" offset="69932" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -903,7 +903,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="64" name="Convert_328096" type="Convert" version="opset1">
+		<layer id="64" name="Convert_328108" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -922,8 +922,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="65" name="Constant_328097" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="70448" size="128" />
+		<layer id="65" name="Constant_328109" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="70444" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -984,7 +984,7 @@
 			</output>
 		</layer>
 		<layer id="68" name="Reshape_76" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="70576" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="70572" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1038,25 +1038,25 @@
 			</output>
 		</layer>
 		<layer id="71" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="70704" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="72" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="70708" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="73" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="70704" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="74" name="/model.2/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="70708" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1084,8 +1084,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="76" name="Constant_328099" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 32, 1, 1" offset="70712" size="512" />
+		<layer id="76" name="Constant_328111" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 32, 1, 1" offset="70700" size="512" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -1095,7 +1095,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="77" name="Convert_328100" type="Convert" version="opset1">
+		<layer id="77" name="Convert_328112" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1114,8 +1114,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="78" name="Constant_328101" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="71224" size="64" />
+		<layer id="78" name="Constant_328113" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="71212" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -1176,25 +1176,25 @@
 			</output>
 		</layer>
 		<layer id="81" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="71288" size="4" />
+			<data element_type="f32" shape="" offset="71276" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="82" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="71292" size="4" />
+			<data element_type="f32" shape="" offset="71280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="83" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="71288" size="4" />
+			<data element_type="f32" shape="" offset="71276" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="84" name="/model.2/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="71292" size="4" />
+			<data element_type="f32" shape="" offset="71280" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1248,25 +1248,25 @@
 			</output>
 		</layer>
 		<layer id="87" name="/model.2/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69728" size="4" />
+			<data element_type="f32" shape="" offset="69724" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="88" name="/model.2/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="89" name="/model.2/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="89" name="/model.2/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="69724" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="90" name="/model.2/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="69732" size="4" />
+			<data element_type="f32" shape="" offset="69728" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1325,8 +1325,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="93" name="Constant_328103" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 48, 1, 1" offset="71296" size="1536" />
+		<layer id="93" name="Constant_328115" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 48, 1, 1" offset="71284" size="1536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -1336,7 +1336,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="94" name="Convert_328104" type="Convert" version="opset1">
+		<layer id="94" name="Convert_328116" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1355,8 +1355,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="95" name="Constant_328105" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="72832" size="128" />
+		<layer id="95" name="Constant_328117" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="72820" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -1417,7 +1417,7 @@
 			</output>
 		</layer>
 		<layer id="98" name="Reshape_98" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 32, 1, 1" offset="72960" size="128" />
+			<data element_type="f32" shape="1, 32, 1, 1" offset="72948" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1471,25 +1471,25 @@
 			</output>
 		</layer>
 		<layer id="101" name="/model.2/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73088" size="4" />
+			<data element_type="f32" shape="" offset="73076" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="102" name="/model.2/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73092" size="4" />
+			<data element_type="f32" shape="" offset="73080" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="103" name="/model.2/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73088" size="4" />
+			<data element_type="f32" shape="" offset="73076" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="104" name="/model.2/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="73092" size="4" />
+			<data element_type="f32" shape="" offset="73080" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1517,8 +1517,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="106" name="Constant_328107" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 3, 3" offset="73096" size="18432" />
+		<layer id="106" name="Constant_328119" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 3, 3" offset="73084" size="18432" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1528,7 +1528,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="107" name="Convert_328108" type="Convert" version="opset1">
+		<layer id="107" name="Convert_328120" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1547,8 +1547,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="108" name="Constant_328109" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="91528" size="256" />
+		<layer id="108" name="Constant_328121" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="91516" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1609,7 +1609,7 @@
 			</output>
 		</layer>
 		<layer id="111" name="Reshape_115" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="91784" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="91772" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1663,25 +1663,25 @@
 			</output>
 		</layer>
 		<layer id="114" name="/model.3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92040" size="4" />
+			<data element_type="f32" shape="" offset="92028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="115" name="/model.3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92044" size="4" />
+			<data element_type="f32" shape="" offset="92032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="116" name="/model.3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92040" size="4" />
+			<data element_type="f32" shape="" offset="92028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="117" name="/model.3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92044" size="4" />
+			<data element_type="f32" shape="" offset="92032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1709,8 +1709,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="119" name="Constant_328111" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="92048" size="4096" />
+		<layer id="119" name="Constant_328123" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="92036" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1720,7 +1720,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="120" name="Convert_328112" type="Convert" version="opset1">
+		<layer id="120" name="Convert_328124" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -1739,8 +1739,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="121" name="Constant_328113" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="96144" size="256" />
+		<layer id="121" name="Constant_328125" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="96132" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1801,7 +1801,7 @@
 			</output>
 		</layer>
 		<layer id="124" name="Reshape_132" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="96400" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="96388" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1855,25 +1855,25 @@
 			</output>
 		</layer>
 		<layer id="127" name="/model.4/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="128" name="/model.4/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="129" name="/model.4/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="/model.4/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1902,13 +1902,13 @@
 			</output>
 		</layer>
 		<layer id="132" name="Constant_137" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="133" name="onnx::Split_163" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="96664" size="16" />
+			<data element_type="i64" shape="2" offset="96652" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_163">
 					<dim>2</dim>
@@ -1944,13 +1944,13 @@
 			</output>
 		</layer>
 		<layer id="135" name="Constant_140" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="136" name="onnx::Split_166" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="96680" size="16" />
+			<data element_type="i64" shape="2" offset="96668" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_166">
 					<dim>2</dim>
@@ -1985,8 +1985,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="138" name="Constant_328115" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="96696" size="576" />
+		<layer id="138" name="Constant_328127" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="96684" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -1996,7 +1996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="139" name="Convert_328116" type="Convert" version="opset1">
+		<layer id="139" name="Convert_328128" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2015,8 +2015,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="140" name="Constant_328117" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="97272" size="32" />
+		<layer id="140" name="Constant_328129" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="97260" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2077,25 +2077,25 @@
 			</output>
 		</layer>
 		<layer id="143" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="144" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="145" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="146" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2148,8 +2148,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="149" name="Constant_328119" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="97304" size="2048" />
+		<layer id="149" name="Constant_328131" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="97292" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2159,7 +2159,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="150" name="Convert_328120" type="Convert" version="opset1">
+		<layer id="150" name="Convert_328132" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2178,8 +2178,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="151" name="Constant_328121" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="99352" size="256" />
+		<layer id="151" name="Constant_328133" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="99340" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2240,7 +2240,7 @@
 			</output>
 		</layer>
 		<layer id="154" name="Reshape_159" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="99608" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="99596" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2294,25 +2294,25 @@
 			</output>
 		</layer>
 		<layer id="157" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99864" size="4" />
+			<data element_type="f32" shape="" offset="99852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="158" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99868" size="4" />
+			<data element_type="f32" shape="" offset="99856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99864" size="4" />
+			<data element_type="f32" shape="" offset="99852" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99868" size="4" />
+			<data element_type="f32" shape="" offset="99856" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2340,8 +2340,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="162" name="Constant_328123" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="99872" size="2048" />
+		<layer id="162" name="Constant_328135" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="99860" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2351,7 +2351,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="163" name="Convert_328124" type="Convert" version="opset1">
+		<layer id="163" name="Convert_328136" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2370,8 +2370,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="164" name="Constant_328125" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="101920" size="128" />
+		<layer id="164" name="Constant_328137" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="101908" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -2432,25 +2432,25 @@
 			</output>
 		</layer>
 		<layer id="167" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102048" size="4" />
+			<data element_type="f32" shape="" offset="102036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="168" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102052" size="4" />
+			<data element_type="f32" shape="" offset="102040" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="169" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102048" size="4" />
+			<data element_type="f32" shape="" offset="102036" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="170" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102052" size="4" />
+			<data element_type="f32" shape="" offset="102040" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2504,25 +2504,25 @@
 			</output>
 		</layer>
 		<layer id="173" name="/model.4/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="/model.4/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="/model.4/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="176" name="/model.4/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2551,7 +2551,7 @@
 			</output>
 		</layer>
 		<layer id="178" name="Constant_167" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -2584,8 +2584,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="180" name="Constant_328127" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="102056" size="576" />
+		<layer id="180" name="Constant_328139" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="102044" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2595,7 +2595,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="181" name="Convert_328128" type="Convert" version="opset1">
+		<layer id="181" name="Convert_328140" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2614,8 +2614,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="182" name="Constant_328129" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="102632" size="32" />
+		<layer id="182" name="Constant_328141" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="102620" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2676,25 +2676,25 @@
 			</output>
 		</layer>
 		<layer id="185" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="186" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="187" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="188" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2747,8 +2747,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="191" name="Constant_328131" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="102664" size="2048" />
+		<layer id="191" name="Constant_328143" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="102652" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2758,7 +2758,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="192" name="Convert_328132" type="Convert" version="opset1">
+		<layer id="192" name="Convert_328144" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2777,8 +2777,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="193" name="Constant_328133" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="104712" size="256" />
+		<layer id="193" name="Constant_328145" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="104700" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2839,7 +2839,7 @@
 			</output>
 		</layer>
 		<layer id="196" name="Reshape_186" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="104968" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="104956" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2893,25 +2893,25 @@
 			</output>
 		</layer>
 		<layer id="199" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="200" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="201" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="202" name="/model.4/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2939,8 +2939,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="204" name="Constant_328135" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="105232" size="2048" />
+		<layer id="204" name="Constant_328147" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="105212" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2950,7 +2950,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="205" name="Convert_328136" type="Convert" version="opset1">
+		<layer id="205" name="Convert_328148" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -2969,8 +2969,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="206" name="Constant_328137" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="107280" size="128" />
+		<layer id="206" name="Constant_328149" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="107260" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -3031,25 +3031,25 @@
 			</output>
 		</layer>
 		<layer id="209" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107408" size="4" />
+			<data element_type="f32" shape="" offset="107388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="210" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107412" size="4" />
+			<data element_type="f32" shape="" offset="107392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="211" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107408" size="4" />
+			<data element_type="f32" shape="" offset="107388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107412" size="4" />
+			<data element_type="f32" shape="" offset="107392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3103,25 +3103,25 @@
 			</output>
 		</layer>
 		<layer id="215" name="/model.4/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="216" name="/model.4/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="217" name="/model.4/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96656" size="4" />
+			<data element_type="f32" shape="" offset="96644" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="218" name="/model.4/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96660" size="4" />
+			<data element_type="f32" shape="" offset="96648" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3186,8 +3186,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="221" name="Constant_328139" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="107416" size="8192" />
+		<layer id="221" name="Constant_328151" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="107396" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -3197,7 +3197,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="222" name="Convert_328140" type="Convert" version="opset1">
+		<layer id="222" name="Convert_328152" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3216,8 +3216,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="223" name="Constant_328141" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="115608" size="256" />
+		<layer id="223" name="Constant_328153" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="115588" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -3278,7 +3278,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_208" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="115864" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="115844" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3332,25 +3332,25 @@
 			</output>
 		</layer>
 		<layer id="229" name="/model.4/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="230" name="/model.4/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="231" name="/model.4/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="232" name="/model.4/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3378,8 +3378,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="234" name="Constant_328143" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3" offset="116120" size="73728" />
+		<layer id="234" name="Constant_328155" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 3, 3" offset="116100" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3389,7 +3389,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="235" name="Convert_328144" type="Convert" version="opset1">
+		<layer id="235" name="Convert_328156" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3408,8 +3408,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="236" name="Constant_328145" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="189848" size="512" />
+		<layer id="236" name="Constant_328157" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="189828" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3470,7 +3470,7 @@
 			</output>
 		</layer>
 		<layer id="239" name="Reshape_225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="190360" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="190340" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3524,25 +3524,25 @@
 			</output>
 		</layer>
 		<layer id="242" name="/model.5/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="243" name="/model.5/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="244" name="/model.5/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="245" name="/model.5/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3570,8 +3570,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="247" name="Constant_328147" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="190872" size="16384" />
+		<layer id="247" name="Constant_328159" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 1, 1" offset="190852" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3581,7 +3581,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="248" name="Convert_328148" type="Convert" version="opset1">
+		<layer id="248" name="Convert_328160" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3600,8 +3600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="249" name="Constant_328149" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="207256" size="512" />
+		<layer id="249" name="Constant_328161" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="207236" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3662,7 +3662,7 @@
 			</output>
 		</layer>
 		<layer id="252" name="Reshape_242" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="207768" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="207748" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3716,25 +3716,25 @@
 			</output>
 		</layer>
 		<layer id="255" name="/model.6/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="256" name="/model.6/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="258" name="/model.6/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3763,13 +3763,13 @@
 			</output>
 		</layer>
 		<layer id="260" name="Constant_247" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="261" name="onnx::Split_195" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="208288" size="16" />
+			<data element_type="i64" shape="2" offset="208268" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_195">
 					<dim>2</dim>
@@ -3805,13 +3805,13 @@
 			</output>
 		</layer>
 		<layer id="263" name="Constant_250" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="264" name="onnx::Split_198" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="208304" size="16" />
+			<data element_type="i64" shape="2" offset="208284" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_198">
 					<dim>2</dim>
@@ -3846,8 +3846,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="266" name="Constant_328151" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="208320" size="2304" />
+		<layer id="266" name="Constant_328163" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="208300" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -3857,7 +3857,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="267" name="Convert_328152" type="Convert" version="opset1">
+		<layer id="267" name="Convert_328164" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -3876,8 +3876,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="268" name="Constant_328153" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="210624" size="64" />
+		<layer id="268" name="Constant_328165" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="210604" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -3938,25 +3938,25 @@
 			</output>
 		</layer>
 		<layer id="271" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="274" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4009,8 +4009,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="277" name="Constant_328155" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="210688" size="8192" />
+		<layer id="277" name="Constant_328167" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="210668" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4020,7 +4020,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="278" name="Convert_328156" type="Convert" version="opset1">
+		<layer id="278" name="Convert_328168" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4039,8 +4039,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="279" name="Constant_328157" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="218880" size="512" />
+		<layer id="279" name="Constant_328169" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="218860" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4101,7 +4101,7 @@
 			</output>
 		</layer>
 		<layer id="282" name="Reshape_269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="219392" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="219372" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4155,25 +4155,25 @@
 			</output>
 		</layer>
 		<layer id="285" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219904" size="4" />
+			<data element_type="f32" shape="" offset="219884" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="286" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219908" size="4" />
+			<data element_type="f32" shape="" offset="219888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219904" size="4" />
+			<data element_type="f32" shape="" offset="219884" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="288" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219908" size="4" />
+			<data element_type="f32" shape="" offset="219888" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4201,8 +4201,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="290" name="Constant_328159" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="219912" size="8192" />
+		<layer id="290" name="Constant_328171" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="219892" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4212,7 +4212,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="291" name="Convert_328160" type="Convert" version="opset1">
+		<layer id="291" name="Convert_328172" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4231,8 +4231,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="292" name="Constant_328161" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="228104" size="256" />
+		<layer id="292" name="Constant_328173" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="228084" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4293,25 +4293,25 @@
 			</output>
 		</layer>
 		<layer id="295" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228360" size="4" />
+			<data element_type="f32" shape="" offset="228340" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="296" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228364" size="4" />
+			<data element_type="f32" shape="" offset="228344" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228360" size="4" />
+			<data element_type="f32" shape="" offset="228340" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="298" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228364" size="4" />
+			<data element_type="f32" shape="" offset="228344" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4365,25 +4365,25 @@
 			</output>
 		</layer>
 		<layer id="301" name="/model.6/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="302" name="/model.6/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="304" name="/model.6/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4412,7 +4412,7 @@
 			</output>
 		</layer>
 		<layer id="306" name="Constant_277" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -4445,8 +4445,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="308" name="Constant_328163" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="228368" size="2304" />
+		<layer id="308" name="Constant_328175" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="228348" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -4456,7 +4456,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="309" name="Convert_328164" type="Convert" version="opset1">
+		<layer id="309" name="Convert_328176" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4475,8 +4475,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="310" name="Constant_328165" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="230672" size="64" />
+		<layer id="310" name="Constant_328177" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="230652" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -4537,25 +4537,25 @@
 			</output>
 		</layer>
 		<layer id="313" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="314" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="316" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4608,8 +4608,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="319" name="Constant_328167" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="230736" size="8192" />
+		<layer id="319" name="Constant_328179" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="230716" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4619,7 +4619,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="320" name="Convert_328168" type="Convert" version="opset1">
+		<layer id="320" name="Convert_328180" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4638,8 +4638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="321" name="Constant_328169" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="238928" size="512" />
+		<layer id="321" name="Constant_328181" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="238908" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4700,7 +4700,7 @@
 			</output>
 		</layer>
 		<layer id="324" name="Reshape_296" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="239440" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="239420" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4754,25 +4754,25 @@
 			</output>
 		</layer>
 		<layer id="327" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="239932" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="328" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="239936" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="329" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="239932" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="330" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="239936" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4800,8 +4800,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="332" name="Constant_328171" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="239956" size="8192" />
+		<layer id="332" name="Constant_328183" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="239940" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4811,7 +4811,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="333" name="Convert_328172" type="Convert" version="opset1">
+		<layer id="333" name="Convert_328184" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -4830,8 +4830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="334" name="Constant_328173" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="248148" size="256" />
+		<layer id="334" name="Constant_328185" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="248132" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4892,25 +4892,25 @@
 			</output>
 		</layer>
 		<layer id="337" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248404" size="4" />
+			<data element_type="f32" shape="" offset="248388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="338" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248408" size="4" />
+			<data element_type="f32" shape="" offset="248392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="339" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248404" size="4" />
+			<data element_type="f32" shape="" offset="248388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="340" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248408" size="4" />
+			<data element_type="f32" shape="" offset="248392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4964,25 +4964,25 @@
 			</output>
 		</layer>
 		<layer id="343" name="/model.6/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="344" name="/model.6/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208280" size="4" />
+			<data element_type="f32" shape="" offset="208260" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="346" name="/model.6/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208284" size="4" />
+			<data element_type="f32" shape="" offset="208264" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5047,8 +5047,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="349" name="Constant_328175" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="248412" size="32768" />
+		<layer id="349" name="Constant_328187" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="248396" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5058,7 +5058,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="350" name="Convert_328176" type="Convert" version="opset1">
+		<layer id="350" name="Convert_328188" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5077,8 +5077,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="351" name="Constant_328177" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="281180" size="512" />
+		<layer id="351" name="Constant_328189" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="281164" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5139,7 +5139,7 @@
 			</output>
 		</layer>
 		<layer id="354" name="Reshape_318" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="281692" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="281676" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5193,25 +5193,25 @@
 			</output>
 		</layer>
 		<layer id="357" name="/model.6/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282204" size="4" />
+			<data element_type="f32" shape="" offset="282188" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="358" name="/model.6/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282208" size="4" />
+			<data element_type="f32" shape="" offset="282192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="359" name="/model.6/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282204" size="4" />
+			<data element_type="f32" shape="" offset="282188" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/model.6/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282208" size="4" />
+			<data element_type="f32" shape="" offset="282192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5239,8 +5239,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="362" name="Constant_328179" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 3, 3" offset="282212" size="294912" />
+		<layer id="362" name="Constant_328191" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 3, 3" offset="282196" size="294912" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5250,7 +5250,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="363" name="Convert_328180" type="Convert" version="opset1">
+		<layer id="363" name="Convert_328192" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5269,8 +5269,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="364" name="Constant_328181" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="577124" size="1024" />
+		<layer id="364" name="Constant_328193" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="577108" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5331,7 +5331,7 @@
 			</output>
 		</layer>
 		<layer id="367" name="Reshape_335" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="578148" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="578132" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5385,25 +5385,25 @@
 			</output>
 		</layer>
 		<layer id="370" name="/model.7/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="579156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="371" name="/model.7/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="579160" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="372" name="/model.7/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="579156" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="373" name="/model.7/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="579160" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5431,8 +5431,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="375" name="Constant_328183" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 256, 1, 1" offset="579172" size="65536" />
+		<layer id="375" name="Constant_328195" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 256, 1, 1" offset="579164" size="65536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5442,7 +5442,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="376" name="Convert_328184" type="Convert" version="opset1">
+		<layer id="376" name="Convert_328196" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5461,8 +5461,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="377" name="Constant_328185" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="644708" size="1024" />
+		<layer id="377" name="Constant_328197" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="644700" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5523,7 +5523,7 @@
 			</output>
 		</layer>
 		<layer id="380" name="Reshape_352" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="645732" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="645724" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5577,25 +5577,25 @@
 			</output>
 		</layer>
 		<layer id="383" name="/model.8/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="384" name="/model.8/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="385" name="/model.8/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="386" name="/model.8/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5624,13 +5624,13 @@
 			</output>
 		</layer>
 		<layer id="388" name="Constant_357" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="389" name="onnx::Split_227" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="646764" size="16" />
+			<data element_type="i64" shape="2" offset="646756" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_227">
 					<dim>2</dim>
@@ -5666,13 +5666,13 @@
 			</output>
 		</layer>
 		<layer id="391" name="Constant_360" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
 		</layer>
 		<layer id="392" name="onnx::Split_230" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="646780" size="16" />
+			<data element_type="i64" shape="2" offset="646772" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_230">
 					<dim>2</dim>
@@ -5707,8 +5707,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="394" name="Constant_328187" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="646796" size="9216" />
+		<layer id="394" name="Constant_328199" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="646788" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -5718,7 +5718,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="395" name="Convert_328188" type="Convert" version="opset1">
+		<layer id="395" name="Convert_328200" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5737,8 +5737,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="396" name="Constant_328189" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="656012" size="128" />
+		<layer id="396" name="Constant_328201" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="656004" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -5799,25 +5799,25 @@
 			</output>
 		</layer>
 		<layer id="399" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="400" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="401" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="402" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5870,8 +5870,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="405" name="Constant_328191" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="656140" size="32768" />
+		<layer id="405" name="Constant_328203" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="656132" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5881,7 +5881,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="406" name="Convert_328192" type="Convert" version="opset1">
+		<layer id="406" name="Convert_328204" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -5900,8 +5900,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="407" name="Constant_328193" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="688908" size="1024" />
+		<layer id="407" name="Constant_328205" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="688900" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5962,7 +5962,7 @@
 			</output>
 		</layer>
 		<layer id="410" name="Reshape_379" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="689932" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="689924" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6016,25 +6016,25 @@
 			</output>
 		</layer>
 		<layer id="413" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="690948" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="414" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690956" size="4" />
+			<data element_type="f32" shape="" offset="690952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="415" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="690948" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="416" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690956" size="4" />
+			<data element_type="f32" shape="" offset="690952" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6062,8 +6062,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="418" name="Constant_328195" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="690960" size="32768" />
+		<layer id="418" name="Constant_328207" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="690956" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6073,7 +6073,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="419" name="Convert_328196" type="Convert" version="opset1">
+		<layer id="419" name="Convert_328208" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6092,8 +6092,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="420" name="Constant_328197" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="723728" size="512" />
+		<layer id="420" name="Constant_328209" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="723724" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6154,25 +6154,25 @@
 			</output>
 		</layer>
 		<layer id="423" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724240" size="4" />
+			<data element_type="f32" shape="" offset="724236" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="424" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724244" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="425" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="724240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="425" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="724236" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="426" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724244" size="4" />
+			<data element_type="f32" shape="" offset="724240" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6226,25 +6226,25 @@
 			</output>
 		</layer>
 		<layer id="429" name="/model.8/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="430" name="/model.8/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="431" name="/model.8/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646756" size="4" />
+			<data element_type="f32" shape="" offset="646748" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="432" name="/model.8/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646760" size="4" />
+			<data element_type="f32" shape="" offset="646752" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6303,8 +6303,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="435" name="Constant_328199" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="724248" size="98304" />
+		<layer id="435" name="Constant_328211" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="724244" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6314,7 +6314,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="436" name="Convert_328200" type="Convert" version="opset1">
+		<layer id="436" name="Convert_328212" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6333,8 +6333,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="437" name="Constant_328201" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="822552" size="1024" />
+		<layer id="437" name="Constant_328213" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="822548" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6395,7 +6395,7 @@
 			</output>
 		</layer>
 		<layer id="440" name="Reshape_401" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="823576" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="823572" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6449,25 +6449,25 @@
 			</output>
 		</layer>
 		<layer id="443" name="/model.8/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824600" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="444" name="/model.8/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824604" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="445" name="/model.8/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824600" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="446" name="/model.8/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824604" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6495,8 +6495,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="448" name="Constant_328203" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="824608" size="32768" />
+		<layer id="448" name="Constant_328215" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="824600" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6506,7 +6506,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="449" name="Convert_328204" type="Convert" version="opset1">
+		<layer id="449" name="Convert_328216" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6525,8 +6525,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="450" name="Constant_328205" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="857376" size="512" />
+		<layer id="450" name="Constant_328217" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="857368" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6587,7 +6587,7 @@
 			</output>
 		</layer>
 		<layer id="453" name="Reshape_418" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="857888" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="857880" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6641,25 +6641,25 @@
 			</output>
 		</layer>
 		<layer id="456" name="/model.9/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="858392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="457" name="/model.9/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="858396" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="458" name="/model.9/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="858392" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="459" name="/model.9/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="858396" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6799,7 +6799,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="465" name="Constant_328207" type="Const" version="opset1">
+		<layer id="465" name="Constant_328219" type="Const" version="opset1">
 			<data element_type="i8" shape="256, 512, 1, 1" offset="858400" size="131072" />
 			<output>
 				<port id="0" precision="I8">
@@ -6810,7 +6810,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="466" name="Convert_328208" type="Convert" version="opset1">
+		<layer id="466" name="Convert_328220" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -6829,7 +6829,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="467" name="Constant_328209" type="Const" version="opset1">
+		<layer id="467" name="Constant_328221" type="Const" version="opset1">
 			<data element_type="f32" shape="256, 1, 1, 1" offset="989472" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7141,7 +7141,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="490" name="Constant_328211" type="Const" version="opset1">
+		<layer id="490" name="Constant_328223" type="Const" version="opset1">
 			<data element_type="i8" shape="1, 1, 5" offset="991608" size="5" />
 			<output>
 				<port id="0" precision="I8">
@@ -7151,7 +7151,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="491" name="Convert_328212" type="Convert" version="opset1">
+		<layer id="491" name="Convert_328224" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7168,7 +7168,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="492" name="Constant_328213" type="Const" version="opset1">
+		<layer id="492" name="Constant_328225" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1" offset="991613" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7479,7 +7479,7 @@
 			</output>
 		</layer>
 		<layer id="516" name="/model.10/Constant_7_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="69736" size="8" />
+			<data element_type="i64" shape="1" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_7_output_0">
 					<dim>1</dim>
@@ -7504,7 +7504,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="518" name="Constant_328215" type="Const" version="opset1">
+		<layer id="518" name="Constant_328227" type="Const" version="opset1">
 			<data element_type="i8" shape="1, 1, 5" offset="991705" size="5" />
 			<output>
 				<port id="0" precision="I8">
@@ -7514,7 +7514,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="519" name="Convert_328216" type="Convert" version="opset1">
+		<layer id="519" name="Convert_328228" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -7531,7 +7531,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="520" name="Constant_328217" type="Const" version="opset1">
+		<layer id="520" name="Constant_328229" type="Const" version="opset1">
 			<data element_type="f32" shape="1, 1, 1" offset="991710" size="4" />
 			<output>
 				<port id="0" precision="FP32">
@@ -7890,25 +7890,25 @@
 			</output>
 		</layer>
 		<layer id="547" name="/model.10/Mul_2/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991786" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="548" name="/model.10/Mul_2/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991790" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="549" name="/model.10/Mul_2/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991786" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="550" name="/model.10/Mul_2/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991790" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7937,7 +7937,7 @@
 			</output>
 		</layer>
 		<layer id="552" name="/model.11/Constant_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="991794" size="16" />
+			<data element_type="f32" shape="4" offset="991786" size="16" />
 			<output>
 				<port id="0" precision="FP32" names="/model.11/Constant_output_0">
 					<dim>4</dim>
@@ -7967,25 +7967,25 @@
 			</output>
 		</layer>
 		<layer id="554" name="/model.11/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282204" size="4" />
+			<data element_type="f32" shape="" offset="282188" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="555" name="/model.11/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282208" size="4" />
+			<data element_type="f32" shape="" offset="282192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="556" name="/model.11/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282204" size="4" />
+			<data element_type="f32" shape="" offset="282188" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/model.11/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282208" size="4" />
+			<data element_type="f32" shape="" offset="282192" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8038,8 +8038,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="560" name="Constant_328219" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 384, 1, 1" offset="991810" size="49152" />
+		<layer id="560" name="Constant_328231" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 384, 1, 1" offset="991802" size="49152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8049,7 +8049,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="561" name="Convert_328220" type="Convert" version="opset1">
+		<layer id="561" name="Convert_328232" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8068,8 +8068,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="562" name="Constant_328221" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1040962" size="512" />
+		<layer id="562" name="Constant_328233" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1040954" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8130,7 +8130,7 @@
 			</output>
 		</layer>
 		<layer id="565" name="Reshape_496" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1041474" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1041466" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8184,25 +8184,25 @@
 			</output>
 		</layer>
 		<layer id="568" name="/model.13/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="569" name="/model.13/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="570" name="/model.13/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="571" name="/model.13/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8231,7 +8231,7 @@
 			</output>
 		</layer>
 		<layer id="573" name="Constant_500" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -8265,7 +8265,7 @@
 			</output>
 		</layer>
 		<layer id="575" name="Constant_502" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -8298,8 +8298,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="577" name="Constant_328223" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1041994" size="2304" />
+		<layer id="577" name="Constant_328235" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1041986" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -8309,7 +8309,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="578" name="Convert_328224" type="Convert" version="opset1">
+		<layer id="578" name="Convert_328236" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8328,8 +8328,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="579" name="Constant_328225" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1044298" size="64" />
+		<layer id="579" name="Constant_328237" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1044290" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -8390,25 +8390,25 @@
 			</output>
 		</layer>
 		<layer id="582" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="583" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="584" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="585" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8461,8 +8461,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="588" name="Constant_328227" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1044362" size="8192" />
+		<layer id="588" name="Constant_328239" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1044354" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8472,7 +8472,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="589" name="Convert_328228" type="Convert" version="opset1">
+		<layer id="589" name="Convert_328240" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8491,8 +8491,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="590" name="Constant_328229" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1052554" size="512" />
+		<layer id="590" name="Constant_328241" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1052546" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8553,7 +8553,7 @@
 			</output>
 		</layer>
 		<layer id="593" name="Reshape_521" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1053066" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1053058" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8607,25 +8607,25 @@
 			</output>
 		</layer>
 		<layer id="596" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1053578" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="597" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1053582" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="598" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1053578" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="599" name="/model.13/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1053582" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8653,8 +8653,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="601" name="Constant_328231" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1053586" size="8192" />
+		<layer id="601" name="Constant_328243" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1053570" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8664,7 +8664,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="602" name="Convert_328232" type="Convert" version="opset1">
+		<layer id="602" name="Convert_328244" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8683,8 +8683,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="603" name="Constant_328233" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1061778" size="256" />
+		<layer id="603" name="Constant_328245" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1061762" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8745,25 +8745,25 @@
 			</output>
 		</layer>
 		<layer id="606" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062034" size="4" />
+			<data element_type="f32" shape="" offset="1062018" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062038" size="4" />
+			<data element_type="f32" shape="" offset="1062022" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062034" size="4" />
+			<data element_type="f32" shape="" offset="1062018" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="609" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062038" size="4" />
+			<data element_type="f32" shape="" offset="1062022" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8817,25 +8817,25 @@
 			</output>
 		</layer>
 		<layer id="612" name="/model.13/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="613" name="/model.13/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="614" name="/model.13/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041986" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="615" name="/model.13/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041990" size="4" />
+			<data element_type="f32" shape="" offset="1041982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8894,8 +8894,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="618" name="Constant_328235" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1062042" size="24576" />
+		<layer id="618" name="Constant_328247" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1062026" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8905,7 +8905,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="619" name="Convert_328236" type="Convert" version="opset1">
+		<layer id="619" name="Convert_328248" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -8924,8 +8924,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="620" name="Constant_328237" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1086618" size="512" />
+		<layer id="620" name="Constant_328249" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1086602" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8986,7 +8986,7 @@
 			</output>
 		</layer>
 		<layer id="623" name="Reshape_543" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1087130" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1087114" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9040,25 +9040,25 @@
 			</output>
 		</layer>
 		<layer id="626" name="/model.13/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087642" size="4" />
+			<data element_type="f32" shape="" offset="1087626" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="627" name="/model.13/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087646" size="4" />
+			<data element_type="f32" shape="" offset="1087630" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087642" size="4" />
+			<data element_type="f32" shape="" offset="1087626" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="629" name="/model.13/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087646" size="4" />
+			<data element_type="f32" shape="" offset="1087630" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9109,25 +9109,25 @@
 			</output>
 		</layer>
 		<layer id="632" name="/model.14/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="633" name="/model.14/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="634" name="/model.14/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="635" name="/model.14/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9180,8 +9180,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="638" name="Constant_328239" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 192, 1, 1" offset="1087650" size="12288" />
+		<layer id="638" name="Constant_328251" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 192, 1, 1" offset="1087634" size="12288" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9191,7 +9191,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="639" name="Convert_328240" type="Convert" version="opset1">
+		<layer id="639" name="Convert_328252" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9210,8 +9210,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="640" name="Constant_328241" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1099938" size="256" />
+		<layer id="640" name="Constant_328253" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1099922" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9272,7 +9272,7 @@
 			</output>
 		</layer>
 		<layer id="643" name="Reshape_563" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1100194" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1100178" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9326,25 +9326,25 @@
 			</output>
 		</layer>
 		<layer id="646" name="/model.16/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="647" name="/model.16/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="649" name="/model.16/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9373,7 +9373,7 @@
 			</output>
 		</layer>
 		<layer id="651" name="Constant_567" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -9407,7 +9407,7 @@
 			</output>
 		</layer>
 		<layer id="653" name="Constant_569" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -9440,8 +9440,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="655" name="Constant_328243" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="1100458" size="576" />
+		<layer id="655" name="Constant_328255" type="Const" version="opset1">
+			<data element_type="i8" shape="8, 8, 3, 3" offset="1100442" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -9451,7 +9451,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="656" name="Convert_328244" type="Convert" version="opset1">
+		<layer id="656" name="Convert_328256" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9470,8 +9470,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="657" name="Constant_328245" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="1101034" size="32" />
+		<layer id="657" name="Constant_328257" type="Const" version="opset1">
+			<data element_type="f32" shape="8, 1, 1, 1" offset="1101018" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -9532,25 +9532,25 @@
 			</output>
 		</layer>
 		<layer id="660" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="661" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="663" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9603,8 +9603,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="666" name="Constant_328247" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="1101066" size="2048" />
+		<layer id="666" name="Constant_328259" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 32, 1, 1" offset="1101050" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9614,7 +9614,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="667" name="Convert_328248" type="Convert" version="opset1">
+		<layer id="667" name="Convert_328260" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9633,8 +9633,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="668" name="Constant_328249" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1103114" size="256" />
+		<layer id="668" name="Constant_328261" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1103098" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9695,7 +9695,7 @@
 			</output>
 		</layer>
 		<layer id="671" name="Reshape_588" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1103370" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1103354" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9749,25 +9749,25 @@
 			</output>
 		</layer>
 		<layer id="674" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="675" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="676" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="677" name="/model.16/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9795,8 +9795,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="679" name="Constant_328251" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="1103626" size="2048" />
+		<layer id="679" name="Constant_328263" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 64, 1, 1" offset="1103610" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -9806,7 +9806,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="680" name="Convert_328252" type="Convert" version="opset1">
+		<layer id="680" name="Convert_328264" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -9825,8 +9825,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="681" name="Constant_328253" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1105674" size="128" />
+		<layer id="681" name="Constant_328265" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1105658" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -9887,25 +9887,25 @@
 			</output>
 		</layer>
 		<layer id="684" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105802" size="4" />
+			<data element_type="f32" shape="" offset="1105786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="685" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105806" size="4" />
+			<data element_type="f32" shape="" offset="1105790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="686" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105802" size="4" />
+			<data element_type="f32" shape="" offset="1105786" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="687" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105806" size="4" />
+			<data element_type="f32" shape="" offset="1105790" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9959,25 +9959,25 @@
 			</output>
 		</layer>
 		<layer id="690" name="/model.16/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="691" name="/model.16/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100450" size="4" />
+			<data element_type="f32" shape="" offset="1100434" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="693" name="/model.16/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100454" size="4" />
+			<data element_type="f32" shape="" offset="1100438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10036,8 +10036,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="696" name="Constant_328255" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 96, 1, 1" offset="1105810" size="6144" />
+		<layer id="696" name="Constant_328267" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 96, 1, 1" offset="1105794" size="6144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10047,7 +10047,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="697" name="Convert_328256" type="Convert" version="opset1">
+		<layer id="697" name="Convert_328268" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10066,8 +10066,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="698" name="Constant_328257" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1111954" size="256" />
+		<layer id="698" name="Constant_328269" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1111938" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10128,7 +10128,7 @@
 			</output>
 		</layer>
 		<layer id="701" name="Reshape_610" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1112210" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1112194" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10182,25 +10182,25 @@
 			</output>
 		</layer>
 		<layer id="704" name="/model.16/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="1112450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="705" name="/model.16/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="1112454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="706" name="/model.16/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="1112450" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="707" name="/model.16/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105228" size="4" />
+			<data element_type="f32" shape="" offset="1112454" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10228,8 +10228,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="709" name="Constant_328259" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1112466" size="36864" />
+		<layer id="709" name="Constant_328271" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1112458" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10239,7 +10239,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="710" name="Convert_328260" type="Convert" version="opset1">
+		<layer id="710" name="Convert_328272" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10258,8 +10258,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="711" name="Constant_328261" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1149330" size="256" />
+		<layer id="711" name="Constant_328273" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1149322" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10320,7 +10320,7 @@
 			</output>
 		</layer>
 		<layer id="714" name="Reshape_642" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1149586" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1149578" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10374,25 +10374,25 @@
 			</output>
 		</layer>
 		<layer id="717" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="1149834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="718" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="1149838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="719" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="1149834" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="720" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="1149838" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10420,7 +10420,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="722" name="Constant_328263" type="Const" version="opset1">
+		<layer id="722" name="Constant_328275" type="Const" version="opset1">
 			<data element_type="i8" shape="64, 64, 3, 3" offset="1149842" size="36864" />
 			<output>
 				<port id="0" precision="I8">
@@ -10431,7 +10431,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="723" name="Convert_328264" type="Convert" version="opset1">
+		<layer id="723" name="Convert_328276" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10450,7 +10450,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="724" name="Constant_328265" type="Const" version="opset1">
+		<layer id="724" name="Constant_328277" type="Const" version="opset1">
 			<data element_type="f32" shape="64, 1, 1, 1" offset="1186706" size="256" />
 			<output>
 				<port id="0" precision="FP32">
@@ -10566,25 +10566,25 @@
 			</output>
 		</layer>
 		<layer id="730" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1187218" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="731" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1187222" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="732" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1187218" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="733" name="/model.23/cv2.0/cv2.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1187222" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10612,8 +10612,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="735" name="Constant_328267" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1187226" size="4096" />
+		<layer id="735" name="Constant_328279" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1187218" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10623,7 +10623,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="736" name="Convert_328268" type="Convert" version="opset1">
+		<layer id="736" name="Convert_328280" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10642,8 +10642,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="737" name="Constant_328269" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1191322" size="256" />
+		<layer id="737" name="Constant_328281" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1191314" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10704,7 +10704,7 @@
 			</output>
 		</layer>
 		<layer id="740" name="Reshape_730" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1191578" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1191570" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10740,7 +10740,7 @@
 			</output>
 		</layer>
 		<layer id="742" name="/model.23/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="1191834" size="24" />
+			<data element_type="i64" shape="3" offset="1191826" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_output_0">
 					<dim>3</dim>
@@ -10768,8 +10768,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="744" name="Constant_328271" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1191858" size="36864" />
+		<layer id="744" name="Constant_328283" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1191850" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10779,7 +10779,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="745" name="Convert_328272" type="Convert" version="opset1">
+		<layer id="745" name="Convert_328284" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -10798,8 +10798,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="746" name="Constant_328273" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1228722" size="256" />
+		<layer id="746" name="Constant_328285" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1228714" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10860,7 +10860,7 @@
 			</output>
 		</layer>
 		<layer id="749" name="Reshape_627" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1228978" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1228970" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10914,25 +10914,25 @@
 			</output>
 		</layer>
 		<layer id="752" name="/model.17/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087642" size="4" />
+			<data element_type="f32" shape="" offset="1087626" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="753" name="/model.17/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087646" size="4" />
+			<data element_type="f32" shape="" offset="1087630" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087642" size="4" />
+			<data element_type="f32" shape="" offset="1087626" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="755" name="/model.17/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087646" size="4" />
+			<data element_type="f32" shape="" offset="1087630" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10985,8 +10985,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="758" name="Constant_328275" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1229234" size="24576" />
+		<layer id="758" name="Constant_328287" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1229226" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -10996,7 +10996,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="759" name="Convert_328276" type="Convert" version="opset1">
+		<layer id="759" name="Convert_328288" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11015,8 +11015,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="760" name="Constant_328277" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1253810" size="512" />
+		<layer id="760" name="Constant_328289" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1253802" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11077,7 +11077,7 @@
 			</output>
 		</layer>
 		<layer id="763" name="Reshape_709" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1254322" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1254314" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11131,25 +11131,25 @@
 			</output>
 		</layer>
 		<layer id="766" name="/model.19/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="767" name="/model.19/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="768" name="/model.19/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="769" name="/model.19/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11178,7 +11178,7 @@
 			</output>
 		</layer>
 		<layer id="771" name="Constant_747" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -11212,7 +11212,7 @@
 			</output>
 		</layer>
 		<layer id="773" name="Constant_753" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -11245,8 +11245,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="775" name="Constant_328279" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1254842" size="2304" />
+		<layer id="775" name="Constant_328291" type="Const" version="opset1">
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1254834" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -11256,7 +11256,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="776" name="Convert_328280" type="Convert" version="opset1">
+		<layer id="776" name="Convert_328292" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11275,8 +11275,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="777" name="Constant_328281" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1257146" size="64" />
+		<layer id="777" name="Constant_328293" type="Const" version="opset1">
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1257138" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -11337,25 +11337,25 @@
 			</output>
 		</layer>
 		<layer id="780" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="781" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="782" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="783" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11408,8 +11408,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="786" name="Constant_328283" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1257210" size="8192" />
+		<layer id="786" name="Constant_328295" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1257202" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11419,7 +11419,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="787" name="Convert_328284" type="Convert" version="opset1">
+		<layer id="787" name="Convert_328296" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11438,8 +11438,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="788" name="Constant_328285" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1265402" size="512" />
+		<layer id="788" name="Constant_328297" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1265394" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11500,7 +11500,7 @@
 			</output>
 		</layer>
 		<layer id="791" name="Reshape_772" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1265914" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1265906" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11554,25 +11554,25 @@
 			</output>
 		</layer>
 		<layer id="794" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266426" size="4" />
+			<data element_type="f32" shape="" offset="1266418" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="795" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266430" size="4" />
+			<data element_type="f32" shape="" offset="1266422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="796" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266426" size="4" />
+			<data element_type="f32" shape="" offset="1266418" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="797" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266430" size="4" />
+			<data element_type="f32" shape="" offset="1266422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11600,8 +11600,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="799" name="Constant_328287" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1266434" size="8192" />
+		<layer id="799" name="Constant_328299" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1266426" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -11611,7 +11611,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="800" name="Convert_328288" type="Convert" version="opset1">
+		<layer id="800" name="Convert_328300" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11630,8 +11630,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="801" name="Constant_328289" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1274626" size="256" />
+		<layer id="801" name="Constant_328301" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1274618" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -11692,25 +11692,25 @@
 			</output>
 		</layer>
 		<layer id="804" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274882" size="4" />
+			<data element_type="f32" shape="" offset="1274874" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="805" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274886" size="4" />
+			<data element_type="f32" shape="" offset="1274878" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="806" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274882" size="4" />
+			<data element_type="f32" shape="" offset="1274874" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="807" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274886" size="4" />
+			<data element_type="f32" shape="" offset="1274878" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11764,25 +11764,25 @@
 			</output>
 		</layer>
 		<layer id="810" name="/model.19/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="811" name="/model.19/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="812" name="/model.19/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254834" size="4" />
+			<data element_type="f32" shape="" offset="1254826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="813" name="/model.19/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254838" size="4" />
+			<data element_type="f32" shape="" offset="1254830" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11841,8 +11841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="816" name="Constant_328291" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1274890" size="24576" />
+		<layer id="816" name="Constant_328303" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1274882" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11852,7 +11852,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="817" name="Convert_328292" type="Convert" version="opset1">
+		<layer id="817" name="Convert_328304" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -11871,8 +11871,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="818" name="Constant_328293" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1299466" size="512" />
+		<layer id="818" name="Constant_328305" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1299458" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11933,7 +11933,7 @@
 			</output>
 		</layer>
 		<layer id="821" name="Reshape_794" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1299978" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1299970" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11987,25 +11987,25 @@
 			</output>
 		</layer>
 		<layer id="824" name="/model.19/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1300490" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="825" name="/model.19/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1300494" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="826" name="/model.19/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1300490" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="827" name="/model.19/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1300494" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12033,8 +12033,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="829" name="Constant_328295" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="1300498" size="73728" />
+		<layer id="829" name="Constant_328307" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="1300482" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12044,7 +12044,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="830" name="Convert_328296" type="Convert" version="opset1">
+		<layer id="830" name="Convert_328308" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12063,8 +12063,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="831" name="Constant_328297" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1374226" size="256" />
+		<layer id="831" name="Constant_328309" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1374210" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12125,7 +12125,7 @@
 			</output>
 		</layer>
 		<layer id="834" name="Reshape_826" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1374482" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1374466" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12179,25 +12179,25 @@
 			</output>
 		</layer>
 		<layer id="837" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="838" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1374738" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="840" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1374738" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12225,8 +12225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="842" name="Constant_328299" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1374742" size="36864" />
+		<layer id="842" name="Constant_328311" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1374722" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12236,7 +12236,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="843" name="Convert_328300" type="Convert" version="opset1">
+		<layer id="843" name="Convert_328312" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12255,8 +12255,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="844" name="Constant_328301" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1411606" size="256" />
+		<layer id="844" name="Constant_328313" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1411586" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12317,7 +12317,7 @@
 			</output>
 		</layer>
 		<layer id="847" name="Reshape_863" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1411862" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1411842" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12371,25 +12371,25 @@
 			</output>
 		</layer>
 		<layer id="850" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1412118" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="851" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1412122" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="852" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1412118" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="853" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1412122" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12417,8 +12417,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="855" name="Constant_328303" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1412126" size="4096" />
+		<layer id="855" name="Constant_328315" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1412098" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12428,7 +12428,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="856" name="Convert_328304" type="Convert" version="opset1">
+		<layer id="856" name="Convert_328316" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12447,8 +12447,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="857" name="Constant_328305" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1416222" size="256" />
+		<layer id="857" name="Constant_328317" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1416194" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12509,7 +12509,7 @@
 			</output>
 		</layer>
 		<layer id="860" name="Reshape_914" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1416478" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1416450" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12565,8 +12565,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="863" name="Constant_328307" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 3, 3" offset="1416734" size="147456" />
+		<layer id="863" name="Constant_328319" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 128, 3, 3" offset="1416706" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -12576,7 +12576,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="864" name="Convert_328308" type="Convert" version="opset1">
+		<layer id="864" name="Convert_328320" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12595,8 +12595,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="865" name="Constant_328309" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1564190" size="512" />
+		<layer id="865" name="Constant_328321" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1564162" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -12657,7 +12657,7 @@
 			</output>
 		</layer>
 		<layer id="868" name="Reshape_811" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1564702" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1564674" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12711,25 +12711,25 @@
 			</output>
 		</layer>
 		<layer id="871" name="/model.20/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991786" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="872" name="/model.20/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991790" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="873" name="/model.20/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991786" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="874" name="/model.20/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991790" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12782,8 +12782,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="877" name="Constant_328311" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1565214" size="98304" />
+		<layer id="877" name="Constant_328323" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1565186" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -12793,7 +12793,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="878" name="Convert_328312" type="Convert" version="opset1">
+		<layer id="878" name="Convert_328324" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -12812,8 +12812,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="879" name="Constant_328313" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1663518" size="1024" />
+		<layer id="879" name="Constant_328325" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1663490" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -12874,7 +12874,7 @@
 			</output>
 		</layer>
 		<layer id="882" name="Reshape_893" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1664542" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1664514" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12928,25 +12928,25 @@
 			</output>
 		</layer>
 		<layer id="885" name="/model.22/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="886" name="/model.22/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="887" name="/model.22/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="888" name="/model.22/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12975,7 +12975,7 @@
 			</output>
 		</layer>
 		<layer id="890" name="Constant_931" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -13009,7 +13009,7 @@
 			</output>
 		</layer>
 		<layer id="892" name="Constant_935" type="Const" version="opset1">
-			<data element_type="i64" shape="" offset="69736" size="8" />
+			<data element_type="i64" shape="" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64" />
 			</output>
@@ -13042,8 +13042,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="894" name="Constant_328315" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="1665574" size="9216" />
+		<layer id="894" name="Constant_328327" type="Const" version="opset1">
+			<data element_type="i8" shape="32, 32, 3, 3" offset="1665546" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -13053,7 +13053,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="895" name="Convert_328316" type="Convert" version="opset1">
+		<layer id="895" name="Convert_328328" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13072,8 +13072,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="896" name="Constant_328317" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1674790" size="128" />
+		<layer id="896" name="Constant_328329" type="Const" version="opset1">
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1674762" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -13134,25 +13134,25 @@
 			</output>
 		</layer>
 		<layer id="899" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="900" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="901" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="902" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13205,8 +13205,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="905" name="Constant_328319" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="1674918" size="32768" />
+		<layer id="905" name="Constant_328331" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 128, 1, 1" offset="1674890" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13216,7 +13216,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="906" name="Convert_328320" type="Convert" version="opset1">
+		<layer id="906" name="Convert_328332" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13235,8 +13235,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="907" name="Constant_328321" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1707686" size="1024" />
+		<layer id="907" name="Constant_328333" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1707658" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13297,7 +13297,7 @@
 			</output>
 		</layer>
 		<layer id="910" name="Reshape_954" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1708710" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1708682" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13351,25 +13351,25 @@
 			</output>
 		</layer>
 		<layer id="913" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1709734" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="914" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1709738" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="915" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1709734" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="916" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1709738" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13397,8 +13397,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="918" name="Constant_328323" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="1709742" size="32768" />
+		<layer id="918" name="Constant_328335" type="Const" version="opset1">
+			<data element_type="i8" shape="128, 256, 1, 1" offset="1709706" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -13408,7 +13408,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="919" name="Convert_328324" type="Convert" version="opset1">
+		<layer id="919" name="Convert_328336" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13427,8 +13427,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="920" name="Constant_328325" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1742510" size="512" />
+		<layer id="920" name="Constant_328337" type="Const" version="opset1">
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1742474" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -13489,25 +13489,25 @@
 			</output>
 		</layer>
 		<layer id="923" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1743022" size="4" />
+			<data element_type="f32" shape="" offset="1742986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="924" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1743026" size="4" />
+			<data element_type="f32" shape="" offset="1742990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1743022" size="4" />
+			<data element_type="f32" shape="" offset="1742986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="926" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1743026" size="4" />
+			<data element_type="f32" shape="" offset="1742990" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13561,25 +13561,25 @@
 			</output>
 		</layer>
 		<layer id="929" name="/model.22/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="930" name="/model.22/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="931" name="/model.22/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665566" size="4" />
+			<data element_type="f32" shape="" offset="1665538" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="932" name="/model.22/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665570" size="4" />
+			<data element_type="f32" shape="" offset="1665542" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13638,8 +13638,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="935" name="Constant_328327" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1743030" size="98304" />
+		<layer id="935" name="Constant_328339" type="Const" version="opset1">
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1742994" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13649,7 +13649,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="936" name="Convert_328328" type="Convert" version="opset1">
+		<layer id="936" name="Convert_328340" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13668,8 +13668,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="937" name="Constant_328329" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1841334" size="1024" />
+		<layer id="937" name="Constant_328341" type="Const" version="opset1">
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1841298" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13730,7 +13730,7 @@
 			</output>
 		</layer>
 		<layer id="940" name="Reshape_976" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1842358" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1842322" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13784,25 +13784,25 @@
 			</output>
 		</layer>
 		<layer id="943" name="/model.22/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1843382" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="944" name="/model.22/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1843386" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="945" name="/model.22/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1843382" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="946" name="/model.22/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1843386" size="4" />
+			<data element_type="f32" shape="" offset="824596" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13830,8 +13830,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="948" name="Constant_328331" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="1843390" size="147456" />
+		<layer id="948" name="Constant_328343" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="1843346" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -13841,7 +13841,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="949" name="Convert_328332" type="Convert" version="opset1">
+		<layer id="949" name="Convert_328344" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -13860,8 +13860,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="950" name="Constant_328333" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1990846" size="256" />
+		<layer id="950" name="Constant_328345" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1990802" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -13922,7 +13922,7 @@
 			</output>
 		</layer>
 		<layer id="953" name="Reshape_993" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1991102" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1991058" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13976,25 +13976,25 @@
 			</output>
 		</layer>
 		<layer id="956" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991358" size="4" />
+			<data element_type="f32" shape="" offset="1991314" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="957" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991362" size="4" />
+			<data element_type="f32" shape="" offset="1991318" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="958" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991358" size="4" />
+			<data element_type="f32" shape="" offset="1991314" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="959" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991362" size="4" />
+			<data element_type="f32" shape="" offset="1991318" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14022,8 +14022,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="961" name="Constant_328335" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1991366" size="36864" />
+		<layer id="961" name="Constant_328347" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1991322" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14033,7 +14033,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="962" name="Convert_328336" type="Convert" version="opset1">
+		<layer id="962" name="Convert_328348" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14052,8 +14052,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="963" name="Constant_328337" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2028230" size="256" />
+		<layer id="963" name="Constant_328349" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2028186" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14114,7 +14114,7 @@
 			</output>
 		</layer>
 		<layer id="966" name="Reshape_1027" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2028486" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2028442" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14168,25 +14168,25 @@
 			</output>
 		</layer>
 		<layer id="969" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028742" size="4" />
+			<data element_type="f32" shape="" offset="2028698" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="970" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028746" size="4" />
+			<data element_type="f32" shape="" offset="2028702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="971" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028742" size="4" />
+			<data element_type="f32" shape="" offset="2028698" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="972" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028746" size="4" />
+			<data element_type="f32" shape="" offset="2028702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14214,8 +14214,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="974" name="Constant_328339" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="2028750" size="4096" />
+		<layer id="974" name="Constant_328351" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 1, 1" offset="2028706" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14225,7 +14225,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="975" name="Convert_328340" type="Convert" version="opset1">
+		<layer id="975" name="Convert_328352" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14244,8 +14244,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="976" name="Constant_328341" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2032846" size="256" />
+		<layer id="976" name="Constant_328353" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2032802" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14306,7 +14306,7 @@
 			</output>
 		</layer>
 		<layer id="979" name="Reshape_1061" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2033102" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2033058" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14390,7 +14390,7 @@
 			</output>
 		</layer>
 		<layer id="983" name="/model.23/dfl/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2033358" size="32" />
+			<data element_type="i64" shape="4" offset="2033314" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_output_0">
 					<dim>4</dim>
@@ -14419,7 +14419,7 @@
 			</output>
 		</layer>
 		<layer id="985" name="Constant_1085" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2033390" size="32" />
+			<data element_type="i64" shape="4" offset="2033346" size="32" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -14467,7 +14467,7 @@
 			</output>
 		</layer>
 		<layer id="988" name="model.23.dfl.conv.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1" offset="2033422" size="64" />
+			<data element_type="f32" shape="1, 16, 1, 1" offset="2033378" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="model.23.dfl.conv.weight">
 					<dim>1</dim>
@@ -14503,7 +14503,7 @@
 			</output>
 		</layer>
 		<layer id="990" name="/model.23/dfl/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2033486" size="24" />
+			<data element_type="i64" shape="3" offset="2033442" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_1_output_0">
 					<dim>3</dim>
@@ -14532,7 +14532,7 @@
 			</output>
 		</layer>
 		<layer id="992" name="/model.10/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033510" size="8" />
+			<data element_type="i64" shape="1" offset="2033466" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_1_output_0">
 					<dim>1</dim>
@@ -14540,7 +14540,7 @@
 			</output>
 		</layer>
 		<layer id="993" name="/model.23/Mul_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033518" size="8" />
+			<data element_type="i64" shape="1" offset="2033474" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_output_0">
 					<dim>1</dim>
@@ -14548,7 +14548,7 @@
 			</output>
 		</layer>
 		<layer id="994" name="Broadcast_1097" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="69736" size="8" />
+			<data element_type="i64" shape="1" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -14616,7 +14616,7 @@
 			</output>
 		</layer>
 		<layer id="998" name="/model.23/Mul_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033526" size="8" />
+			<data element_type="i64" shape="1" offset="2033482" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_1_output_0">
 					<dim>1</dim>
@@ -14624,7 +14624,7 @@
 			</output>
 		</layer>
 		<layer id="999" name="Broadcast_1105" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="69736" size="8" />
+			<data element_type="i64" shape="1" offset="69732" size="8" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>1</dim>
@@ -14780,7 +14780,7 @@
 			</output>
 		</layer>
 		<layer id="1007" name="Constant_6169" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 7875" offset="2033534" size="31500" />
+			<data element_type="f32" shape="1, 1, 7875" offset="2033490" size="31500" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14811,8 +14811,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1009" name="Constant_328343" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2065034" size="36864" />
+		<layer id="1009" name="Constant_328355" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2064990" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14822,7 +14822,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1010" name="Convert_328344" type="Convert" version="opset1">
+		<layer id="1010" name="Convert_328356" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -14841,8 +14841,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1011" name="Constant_328345" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2101898" size="256" />
+		<layer id="1011" name="Constant_328357" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2101854" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14903,7 +14903,7 @@
 			</output>
 		</layer>
 		<layer id="1014" name="Reshape_657" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2102154" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2102110" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14957,25 +14957,25 @@
 			</output>
 		</layer>
 		<layer id="1017" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2102410" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1018" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2102414" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1019" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2102410" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1020" name="/model.23/cv3.0/cv3.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2102414" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15003,8 +15003,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1022" name="Constant_328347" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2102418" size="36864" />
+		<layer id="1022" name="Constant_328359" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2102366" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15014,7 +15014,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1023" name="Convert_328348" type="Convert" version="opset1">
+		<layer id="1023" name="Convert_328360" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15033,8 +15033,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1024" name="Constant_328349" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2139282" size="256" />
+		<layer id="1024" name="Constant_328361" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2139230" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15095,7 +15095,7 @@
 			</output>
 		</layer>
 		<layer id="1027" name="Reshape_694" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2139538" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2139486" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15149,25 +15149,25 @@
 			</output>
 		</layer>
 		<layer id="1030" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="2139742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1031" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="2139746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1032" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="2139742" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1033" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239952" size="4" />
+			<data element_type="f32" shape="" offset="2139746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15195,8 +15195,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1035" name="Constant_328351" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2139794" size="64" />
+		<layer id="1035" name="Constant_328363" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2139750" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15206,7 +15206,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1036" name="Convert_328352" type="Convert" version="opset1">
+		<layer id="1036" name="Convert_328364" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15225,8 +15225,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1037" name="Constant_328353" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2139858" size="4" />
+		<layer id="1037" name="Constant_328365" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139814" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15287,7 +15287,7 @@
 			</output>
 		</layer>
 		<layer id="1040" name="Reshape_745" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2139862" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139818" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15323,7 +15323,7 @@
 			</output>
 		</layer>
 		<layer id="1042" name="/model.23/Constant_3_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2139866" size="24" />
+			<data element_type="i64" shape="3" offset="2139822" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_3_output_0">
 					<dim>3</dim>
@@ -15351,8 +15351,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1044" name="Constant_328355" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="2139890" size="73728" />
+		<layer id="1044" name="Constant_328367" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 128, 3, 3" offset="2139846" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15362,7 +15362,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1045" name="Convert_328356" type="Convert" version="opset1">
+		<layer id="1045" name="Convert_328368" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15381,8 +15381,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1046" name="Constant_328357" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2213618" size="256" />
+		<layer id="1046" name="Constant_328369" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2213574" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15443,7 +15443,7 @@
 			</output>
 		</layer>
 		<layer id="1049" name="Reshape_841" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2213874" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2213830" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15497,25 +15497,25 @@
 			</output>
 		</layer>
 		<layer id="1052" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214130" size="4" />
+			<data element_type="f32" shape="" offset="2214086" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1053" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214134" size="4" />
+			<data element_type="f32" shape="" offset="2214090" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1054" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214130" size="4" />
+			<data element_type="f32" shape="" offset="2214086" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1055" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214134" size="4" />
+			<data element_type="f32" shape="" offset="2214090" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15543,8 +15543,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1057" name="Constant_328359" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2214138" size="36864" />
+		<layer id="1057" name="Constant_328371" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2214094" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15554,7 +15554,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1058" name="Convert_328360" type="Convert" version="opset1">
+		<layer id="1058" name="Convert_328372" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15573,8 +15573,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1059" name="Constant_328361" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2251002" size="256" />
+		<layer id="1059" name="Constant_328373" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2250958" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15635,7 +15635,7 @@
 			</output>
 		</layer>
 		<layer id="1062" name="Reshape_878" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2251258" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2251214" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15689,25 +15689,25 @@
 			</output>
 		</layer>
 		<layer id="1065" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2251514" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1066" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2251518" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1067" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2251514" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1068" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2251518" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15735,8 +15735,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1070" name="Constant_328363" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2251522" size="64" />
+		<layer id="1070" name="Constant_328375" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2251470" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15746,7 +15746,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1071" name="Convert_328364" type="Convert" version="opset1">
+		<layer id="1071" name="Convert_328376" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15765,8 +15765,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1072" name="Constant_328365" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2251586" size="4" />
+		<layer id="1072" name="Constant_328377" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251534" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15827,7 +15827,7 @@
 			</output>
 		</layer>
 		<layer id="1075" name="Reshape_929" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2251590" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251538" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15883,8 +15883,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1078" name="Constant_328367" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="2251594" size="147456" />
+		<layer id="1078" name="Constant_328379" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 256, 3, 3" offset="2251542" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15894,7 +15894,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1079" name="Convert_328368" type="Convert" version="opset1">
+		<layer id="1079" name="Convert_328380" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -15913,8 +15913,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1080" name="Constant_328369" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2399050" size="256" />
+		<layer id="1080" name="Constant_328381" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2398998" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15975,7 +15975,7 @@
 			</output>
 		</layer>
 		<layer id="1083" name="Reshape_1008" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2399306" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2399254" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16029,25 +16029,25 @@
 			</output>
 		</layer>
 		<layer id="1086" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399562" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1087" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399566" size="4" />
+			<data element_type="f32" shape="" offset="2399510" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1088" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399562" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1089" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399566" size="4" />
+			<data element_type="f32" shape="" offset="2399510" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16075,8 +16075,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1091" name="Constant_328371" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2399570" size="36864" />
+		<layer id="1091" name="Constant_328383" type="Const" version="opset1">
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2399514" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -16086,7 +16086,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1092" name="Convert_328372" type="Convert" version="opset1">
+		<layer id="1092" name="Convert_328384" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16105,8 +16105,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1093" name="Constant_328373" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2436434" size="256" />
+		<layer id="1093" name="Constant_328385" type="Const" version="opset1">
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2436378" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -16167,7 +16167,7 @@
 			</output>
 		</layer>
 		<layer id="1096" name="Reshape_1042" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2436690" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2436634" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16221,25 +16221,25 @@
 			</output>
 		</layer>
 		<layer id="1099" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="2436890" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1100" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436946" size="4" />
+			<data element_type="f32" shape="" offset="2436894" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1101" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="105224" size="4" />
+			<data element_type="f32" shape="" offset="2436890" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1102" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436946" size="4" />
+			<data element_type="f32" shape="" offset="2436894" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16267,8 +16267,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1104" name="Constant_328375" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2436950" size="64" />
+		<layer id="1104" name="Constant_328387" type="Const" version="opset1">
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2436898" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -16278,7 +16278,7 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1105" name="Convert_328376" type="Convert" version="opset1">
+		<layer id="1105" name="Convert_328388" type="Convert" version="opset1">
 			<data destination_type="f32" />
 			<input>
 				<port id="0" precision="I8">
@@ -16297,8 +16297,8 @@
 				</port>
 			</output>
 		</layer>
-		<layer id="1106" name="Constant_328377" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2437014" size="4" />
+		<layer id="1106" name="Constant_328389" type="Const" version="opset1">
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2436962" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16359,7 +16359,7 @@
 			</output>
 		</layer>
 		<layer id="1109" name="Reshape_1076" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2437018" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2436966" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -17692,8 +17692,8 @@
 			<author value="Ultralytics" />
 			<batch value="1" />
 			<channels value="3" />
-			<date value="2026-12-23T20:54:59.750559+00:00" />
-			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix6000/data.yaml" />
+			<date value="2026-12-23T23:18:55.481661+00:00" />
+			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix9000/data.yaml" />
 			<docs value="https://docs.ultralytics.com" />
 			<end2end value="False" />
 			<head value="Detect" />
