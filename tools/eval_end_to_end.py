@@ -24,7 +24,6 @@ picked nothing, to see where a condition loses its stems.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import sys
 import time
@@ -38,6 +37,7 @@ from tomato_edge_tools.eval_picking import (
     build_config,
     learned_provenance,
     mask_distance_px,
+    open_per_stem,
     share,
 )
 
@@ -196,11 +196,7 @@ def main(args) -> int:
     t0 = time.perf_counter()
     bar = tqdm(total=args.scenes * len(names), file=sys.stderr, disable=args.no_progress, desc="eval end-to-end",
                unit="scene")
-    try:
-        sink = open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext()
-    except OSError as e:
-        raise SystemExit(f"--per-stem: cannot write {args.per_stem}: {e.strerror}") from None
-    with sink as per_stem:
+    with open_per_stem(args.per_stem) as per_stem:
         rows = [evaluate_condition(n, detector, config, args.scenes, args.scene_seed, bar, per_stem) for n in names]
     bar.close()
     out = {"pick_success": rows[0]["pick_success"], "target_precision": rows[0]["target_precision"],

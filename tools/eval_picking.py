@@ -126,6 +126,16 @@ def iter_stems(count: int, seed: int, options, *, max_scenes: int | None = None)
             yield scene, stems
 
 
+def open_per_stem(path: str | None):
+    """The ``--per-stem`` file opened for writing (a null context without one); a usage error if it cannot be."""
+    if not path:
+        return contextlib.nullcontext()
+    try:
+        return open(path, "w", encoding="utf-8")
+    except OSError as e:
+        raise SystemExit(f"--per-stem: cannot write {path}: {e.strerror}") from None
+
+
 def mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
     """Pixels from (u, v) to the nearest pixel of ``mask``; inf for an empty mask (the on-mask test)."""
     rows, cols = np.nonzero(mask)
@@ -262,7 +272,7 @@ def main(args) -> int:
     config = build_config(args)
     options = scene_options(args)
     t0 = time.perf_counter()
-    with open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext() as per_stem:
+    with open_per_stem(args.per_stem) as per_stem:
         out = evaluate(args.count, args.seed, config, options, progress=not args.no_progress, per_stem=per_stem,
                        box_jitter=args.box_jitter)
     if args.per_stem:
@@ -369,7 +379,7 @@ def _main_conditions(args) -> int:
         extra = argparse.Namespace(**{**vars(args), "set": list(args.set) + sets})
         variants.append((label, build_config(extra)))
     t0 = time.perf_counter()
-    with open(args.per_stem, "w", encoding="utf-8") if args.per_stem else contextlib.nullcontext() as per_stem:
+    with open_per_stem(args.per_stem) as per_stem:
         rows = evaluate_conditions(names, variants, args.count, args.seed, args, progress=not args.no_progress,
                                    per_stem=per_stem)
     out = {k: rows[0][k] for k in CONDITION_KEYS}

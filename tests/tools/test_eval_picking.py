@@ -205,3 +205,12 @@ def test_eval_picking_per_stem_with_conditions_tags_every_line(capsys, tmp_path)
         mine = [r for r in lines if (r["variant"], r["condition"]) == (row["variant"], row["condition"])]
         assert len(mine) == row["n_stems"]
         assert sum(r["status"] == "ok" for r in mine) == row["status_counts"]["ok"]
+
+
+@pytest.mark.parametrize("extra", [[], ["--condition", "default"]])
+def test_an_unwritable_per_stem_file_is_a_usage_error(extra, capsys):
+    from edge.cli import main
+
+    assert main(["eval", "picking", "--count", "1", "--no-progress", *extra,
+                 "--per-stem", "/nonexistent/dir/stems.jsonl"]) == 64
+    assert "--per-stem: cannot write /nonexistent/dir/stems.jsonl" in capsys.readouterr().err
