@@ -14,11 +14,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from collections import Counter
 from pathlib import Path
 
-from tomato_edge_tools.eval_picking import ON_MASK_PX, WITHIN_3D_MM
+from tomato_edge_tools.eval_picking import target_outcome
 
 #: A p-value below this is reported as a difference beyond chance.
 ALPHA = 0.05
@@ -68,9 +67,7 @@ def stem_outcomes(path: Path, variant: str | None = None) -> dict[tuple, str]:
 def _picking_outcome(rec: dict) -> str:
     if rec.get("status") != "ok":
         return str(rec.get("status"))
-    if rec["px_from_mask"] > ON_MASK_PX:
-        return "target off the stem"
-    return "picked" if rec["err_3d_mm"] <= WITHIN_3D_MM else "target depth off"
+    return target_outcome(rec["px_from_mask"], rec["err_3d_mm"])
 
 
 def mcnemar_p(only_a: int, only_b: int) -> float:
@@ -125,6 +122,6 @@ def main(args: argparse.Namespace) -> int:
             label = r["condition"] + (f" [{r['variant']}]" if r["variant"] else "")
             print(f"{label:<24} stems {r['stems']:>4}  A {r['pick_success_a']:.3f}  B {r['pick_success_b']:.3f}  "
                   f"only A {r['only_a']:>3}  only B {r['only_b']:>3}  p {r['mcnemar_p']:.3f}"
-                  + ("  (beyond chance)" if r["beyond_chance"] else ""), file=sys.stdout)
+                  + ("  (beyond chance)" if r["beyond_chance"] else ""))
     print(json.dumps(out, sort_keys=True))
     return 0

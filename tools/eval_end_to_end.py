@@ -33,12 +33,12 @@ import numpy as np
 from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
 from tomato_edge_tools.eval_picking import (
     ON_MASK_PX,
-    WITHIN_3D_MM,
     build_config,
     learned_provenance,
     mask_distance_px,
     open_per_stem,
     share,
+    target_outcome,
 )
 
 #: A box matches a true stem from this IoU (the detection benchmarks' mAP50).
@@ -59,10 +59,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "to FILE, to see where each condition loses its stems")
 
 
+def _target_errors(truth, res) -> tuple[float, np.ndarray]:
+    """An OK result's distance from the stem's mask (px) and its 3-D error against the stem's picking point (mm)."""
+    return mask_distance_px(truth.mask, *res.uv_px), np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
+
+
 def _picks(truth, res) -> bool:
     """Whether the OK result ``res`` picks the stem ``truth`` (on its mask and within 10 mm in 3-D)."""
-    err = float(np.linalg.norm(np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)))
-    return mask_distance_px(truth.mask, *res.uv_px) <= ON_MASK_PX and err <= WITHIN_3D_MM
+    px, err = _target_errors(truth, res)
+    return target_outcome(px, float(np.linalg.norm(err))) == "picked"
 
 
 def match_targets(scene, results) -> list[int | None]:
@@ -99,24 +104,24 @@ def stems_detected(scene, dets) -> int:
                for s in scene.labelled)
 
 
-def outcome(truth, picked_by: int | None, best_iou: float, res) -> str:
+def outcome(picked: bool, best_iou: float, res, px_from_mask: float | None) -> str:
     """Where a labelled stem was lost, from its best-matching box's result ``res`` (None: no box).
 
     "picked" (by any box's target); "not detected" (no box of IoU >= 0.5); "no target"
-    (its box gave none: see the line's status); "target off the stem" (more than 2 px
-    from its mask); "target depth off" (on the stem, more than 10 mm away in 3-D).
+    (its box gave none: see the line's status); else what its box's target did
+    (``px_from_mask``: its distance from the stem's mask): "target off the stem" or,
+    on the stem but not picking it, "target depth off".
     """
     from edge.types import PickStatus
 
-    if picked_by is not None:
+    if picked:
         return "picked"
     if res is None or best_iou < MATCH_IOU:
         return "not detected"
     if res.status is not PickStatus.OK:
         return "no target"
-    if mask_distance_px(truth.mask, *res.uv_px) > ON_MASK_PX:
-        return "target off the stem"
-    return "target depth off"
+    # A target on the stem that did not pick it is off in depth (or went to a stem before it).
+    return "target off the stem" if px_from_mask > ON_MASK_PX else "target depth off"
 
 
 def _rounded(values, digits: int = 2):
@@ -134,19 +139,20 @@ def scene_records(scene, dets, results) -> list[dict]:
         ious = box_iou(np.asarray(truth.box_xyxy_px, np.float32), dets.xyxy_px) if len(dets) else np.zeros(0)
         best = int(np.argmax(ious)) if len(ious) else None
         res = results[best] if best is not None else None
+        best_iou = float(ious[best]) if best is not None else 0.0
         rec = {"kind": "stem", "scene_seed": scene.seed, "stem": i, "box_xyxy_px": _rounded(truth.box_xyxy_px),
                "radius_mm": round(truth.radius_mm, 3), "visible_fraction": round(truth.visible_fraction, 3),
-               "truth_xyz_cam_mm": _rounded(truth.pick_xyz_cam_mm),
-               "best_iou": round(float(ious[best]), 3) if best is not None else 0.0,
-               "outcome": outcome(truth, picked_by[i], float(ious[best]) if best is not None else 0.0, res)}
+               "truth_xyz_cam_mm": _rounded(truth.pick_xyz_cam_mm), "best_iou": round(best_iou, 3)}
+        px = None
         if res is not None:
             rec.update(box_score=round(float(res.score), 3), seen_box_xyxy_px=_rounded(res.box_xyxy_px),
                        status=res.status.value, reason=res.reason, depth_source=res.depth_source,
                        uv_px=_rounded(res.uv_px), xyz_cam_mm=_rounded(res.xyz_cam_mm))
             if res.status is PickStatus.OK:
-                err = np.asarray(res.xyz_cam_mm) - np.asarray(truth.pick_xyz_cam_mm)
-                rec.update(px_from_mask=round(mask_distance_px(truth.mask, *res.uv_px), 2),
-                           err_3d_mm=round(float(np.linalg.norm(err)), 2), dz_mm=round(float(err[2]), 2))
+                px, err = _target_errors(truth, res)
+                rec.update(px_from_mask=round(px, 2), err_3d_mm=round(float(np.linalg.norm(err)), 2),
+                           dz_mm=round(float(err[2]), 2))
+        rec["outcome"] = outcome(picked_by[i] is not None, best_iou, res, px)
         lines.append(rec)
     used = set(j for j in picked_by if j is not None)
     for j, res in enumerate(results):

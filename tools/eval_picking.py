@@ -136,6 +136,14 @@ def open_per_stem(path: str | None):
         raise SystemExit(f"--per-stem: cannot write {path}: {e.strerror}") from None
 
 
+def target_outcome(px_from_mask: float, err_3d_mm: float) -> str:
+    """What a target did for its stem: "picked" (within 2 px of its mask and 10 mm in 3-D of its
+    picking point), "target off the stem" or "target depth off"."""
+    if px_from_mask > ON_MASK_PX:
+        return "target off the stem"
+    return "picked" if err_3d_mm <= WITHIN_3D_MM else "target depth off"
+
+
 def mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:
     """Pixels from (u, v) to the nearest pixel of ``mask``; inf for an empty mask (the on-mask test)."""
     rows, cols = np.nonzero(mask)

@@ -171,8 +171,8 @@ def texture(cv: Canvas, kind_of_id: list[str], rng: np.random.Generator) -> None
 def _per_pixel(ids: np.ndarray, n_ids: int):
     """A function mapping a float32 table indexed by id to an image: ``table[ids]``.
 
-    With fewer than 256 ids (nearly every scene) it runs through ``cv2.LUT`` on the
-    ids as uint8, a third of ``np.take``'s time on a full frame; the values are the same.
+    With at most 256 ids (nearly every scene) it runs through ``cv2.LUT`` on the ids
+    as uint8, faster than ``np.take`` on a full frame; the values are the same.
     """
     if n_ids > 256:
         return lambda table: np.take(table, ids)
