@@ -7,7 +7,7 @@ the exact McNemar test (a two-sided binomial test of the stems only A picked aga
 those only B picked). Per condition this prints both successes, the discordant
 counts, the test's p-value and, for end-to-end files, how each stem's outcome moved
 (``eval end-to-end``'s outcomes: picked, not detected, no target, target off the
-stem, target depth off). The last line on stdout is one JSON object.
+stem, target depth off, target off the point). The last line on stdout is one JSON object.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ def stem_outcomes(path: Path, variant: str | None = None) -> dict[tuple, str]:
 
     ``eval end-to-end`` lines carry their outcome; an ``eval picking`` line is
     "picked" when its target is on the stem and within 10 mm, else its status or
-    "target off the stem" / "target depth off". With ``variant`` only that
+    "target off the stem" / "target depth off" / "target off the point". With ``variant`` only that
     variant's lines are kept, keyed without it.
 
     Raises
@@ -67,7 +67,7 @@ def stem_outcomes(path: Path, variant: str | None = None) -> dict[tuple, str]:
 def _picking_outcome(rec: dict) -> str:
     if rec.get("status") != "ok":
         return str(rec.get("status"))
-    return target_outcome(rec["px_from_mask"], rec["err_3d_mm"])
+    return target_outcome(rec["px_from_mask"], rec["err_3d_mm"], rec.get("dz_mm"))
 
 
 def mcnemar_p(only_a: int, only_b: int) -> float:

@@ -32,7 +32,6 @@ import numpy as np
 
 from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
 from tomato_edge_tools.eval_picking import (
-    ON_MASK_PX,
     build_config,
     learned_provenance,
     mask_distance_px,
@@ -104,13 +103,15 @@ def stems_detected(scene, dets) -> int:
                for s in scene.labelled)
 
 
-def outcome(picked: bool, best_iou: float, res, px_from_mask: float | None) -> str:
+def outcome(picked: bool, best_iou: float, res, px_from_mask: float | None, err_3d_mm: float | None,
+            dz_mm: float | None) -> str:
     """Where a labelled stem was lost, from its best-matching box's result ``res`` (None: no box).
 
     "picked" (by any box's target); "not detected" (no box of IoU >= 0.5); "no target"
-    (its box gave none: see the line's status); else what its box's target did
-    (``px_from_mask``: its distance from the stem's mask): "target off the stem" or,
-    on the stem but not picking it, "target depth off".
+    (its box gave none: see the line's status); else what its box's target did, from
+    its distance from the stem's mask and its errors (:func:`target_outcome`): "target
+    off the stem", "target depth off" or "target off the point"; or "target picked
+    another stem" when it was close enough but went to a stem matched before this one.
     """
     from edge.types import PickStatus
 
@@ -120,8 +121,8 @@ def outcome(picked: bool, best_iou: float, res, px_from_mask: float | None) -> s
         return "not detected"
     if res.status is not PickStatus.OK:
         return "no target"
-    # A target on the stem that did not pick it is off in depth (or went to a stem before it).
-    return "target off the stem" if px_from_mask > ON_MASK_PX else "target depth off"
+    lost = target_outcome(px_from_mask, err_3d_mm, dz_mm)
+    return "target picked another stem" if lost == "picked" else lost
 
 
 def _rounded(values, digits: int = 2):
@@ -143,16 +144,16 @@ def scene_records(scene, dets, results) -> list[dict]:
         rec = {"kind": "stem", "scene_seed": scene.seed, "stem": i, "box_xyxy_px": _rounded(truth.box_xyxy_px),
                "radius_mm": round(truth.radius_mm, 3), "visible_fraction": round(truth.visible_fraction, 3),
                "truth_xyz_cam_mm": _rounded(truth.pick_xyz_cam_mm), "best_iou": round(best_iou, 3)}
-        px = None
+        px = err_mm = dz = None
         if res is not None:
             rec.update(box_score=round(float(res.score), 3), seen_box_xyxy_px=_rounded(res.box_xyxy_px),
                        status=res.status.value, reason=res.reason, depth_source=res.depth_source,
                        uv_px=_rounded(res.uv_px), xyz_cam_mm=_rounded(res.xyz_cam_mm))
             if res.status is PickStatus.OK:
                 px, err = _target_errors(truth, res)
-                rec.update(px_from_mask=round(px, 2), err_3d_mm=round(float(np.linalg.norm(err)), 2),
-                           dz_mm=round(float(err[2]), 2))
-        rec["outcome"] = outcome(picked_by[i] is not None, best_iou, res, px)
+                err_mm, dz = float(np.linalg.norm(err)), float(err[2])
+                rec.update(px_from_mask=round(px, 2), err_3d_mm=round(err_mm, 2), dz_mm=round(dz, 2))
+        rec["outcome"] = outcome(picked_by[i] is not None, best_iou, res, px, err_mm, dz)
         lines.append(rec)
     used = set(j for j in picked_by if j is not None)
     for j, res in enumerate(results):

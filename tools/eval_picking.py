@@ -136,12 +136,27 @@ def open_per_stem(path: str | None):
         raise SystemExit(f"--per-stem: cannot write {path}: {e.strerror}") from None
 
 
-def target_outcome(px_from_mask: float, err_3d_mm: float) -> str:
-    """What a target did for its stem: "picked" (within 2 px of its mask and 10 mm in 3-D of its
-    picking point), "target off the stem" or "target depth off"."""
+def target_outcome(px_from_mask: float, err_3d_mm: float, dz_mm: float | None = None) -> str:
+    """What a target did for its stem.
+
+    "picked" (within 2 px of its mask and 10 mm in 3-D of its picking point); "target
+    off the stem"; else, on the stem but too far from its point, by the larger part
+    of the error: "target depth off" (along the ray) or "target off the point" (across
+    it: the point sits elsewhere on the stem, as when a box is set high or low). With
+    ``dz_mm`` unknown every such target counts as "target depth off".
+
+    Examples
+    --------
+    >>> target_outcome(0.0, 14.0, dz_mm=13.0), target_outcome(0.0, 14.0, dz_mm=2.0)
+    ('target depth off', 'target off the point')
+    """
     if px_from_mask > ON_MASK_PX:
         return "target off the stem"
-    return "picked" if err_3d_mm <= WITHIN_3D_MM else "target depth off"
+    if err_3d_mm <= WITHIN_3D_MM:
+        return "picked"
+    if dz_mm is None or abs(dz_mm) ** 2 >= err_3d_mm ** 2 / 2.0:
+        return "target depth off"
+    return "target off the point"
 
 
 def mask_distance_px(mask: np.ndarray, u: float, v: float) -> float:

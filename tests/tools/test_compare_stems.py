@@ -52,6 +52,17 @@ def test_eval_picking_lines_get_their_outcome_and_only_shared_stems_count(tmp_pa
     assert (row["only_a"], row["only_b"], row["beyond_chance"]) == (1, 2, False)
 
 
+def test_eval_picking_lines_with_dz_tell_depth_from_point(tmp_path, capsys):
+    def pk(seed, err, dz):
+        return {"condition": "default", "variant": "config", "scene_seed": seed, "stem": 0, "status": "ok",
+                "px_from_mask": 0.0, "err_3d_mm": err, "dz_mm": dz}
+    a = [pk(1, 3.0, 1.0), pk(2, 3.0, 1.0)]
+    b = [pk(1, 14.0, -13.0), pk(2, 14.0, 2.0)]
+    assert cli.main(["eval", "compare", _write(tmp_path / "a.jsonl", a), _write(tmp_path / "b.jsonl", b), "--json"]) == 0
+    (row,) = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["conditions"]
+    assert row["moves"] == {"picked -> target depth off": 1, "picked -> target off the point": 1}
+
+
 def test_two_variants_of_one_file_are_paired(tmp_path, capsys):
     lines = []
     for seed in range(6):

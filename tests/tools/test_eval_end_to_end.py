@@ -12,11 +12,11 @@ from edge.types import PickResult, PickStatus
 pytest.importorskip("onnxruntime")
 
 
-def _target(truth, du_px: float = 0.0, dz_mm: float = 0.0) -> PickResult:
+def _target(truth, du_px: float = 0.0, dz_mm: float = 0.0, dy_mm: float = 0.0) -> PickResult:
     u, v = truth.pick_uv_px
     x, y, z = truth.pick_xyz_cam_mm
-    return PickResult(PickStatus.OK, truth.box_xyxy_px, 0.9, uv_px=(u + du_px, v), xyz_cam_mm=(x, y, z + dz_mm),
-                      xyz_base_mm=(x, y, z + dz_mm))
+    return PickResult(PickStatus.OK, truth.box_xyxy_px, 0.9, uv_px=(u + du_px, v), xyz_cam_mm=(x, y + dy_mm, z + dz_mm),
+                      xyz_base_mm=(x, y + dy_mm, z + dz_mm))
 
 
 @pytest.fixture(scope="module")
@@ -75,6 +75,16 @@ def test_per_stem_lines_say_where_each_stem_was_lost(scene):
     # Two targets picked nothing: the second stem's (25 mm off) and the one 300 px away.
     strays = [ln for ln in lines if ln["kind"] == "stray_target"]
     assert len(strays) == 2 and all(np.isfinite(ln["xyz_cam_mm"]).all() for ln in strays)
+
+
+def test_a_target_on_the_stem_but_away_from_its_point_is_off_the_point(scene):
+    from edge.types import Detections
+    from tomato_edge_tools.eval_end_to_end import scene_records
+
+    first = scene.labelled[0]
+    # On the stem's mask (the same pixel) and at its depth, but 14 mm away across the ray: a box set high or low.
+    lines = scene_records(scene, Detections.from_boxes([first.box_xyxy_px]), [_target(first, dy_mm=14.0, dz_mm=1.0)])
+    assert lines[0]["outcome"] == "target off the point" and lines[0]["err_3d_mm"] > 10.0
 
 
 def test_per_stem_file_agrees_with_the_row(tmp_path, capsys):
