@@ -17,7 +17,7 @@ import logging
 import os
 import sys
 
-from edge.errors import EX_USAGE, ConfigError, DependencyError, UsageError, exit_status_of
+from edge.errors import EX_PIPE, EX_USAGE, ConfigError, DependencyError, UsageError, exit_status_of
 
 logger = logging.getLogger(__name__)
 
@@ -257,6 +257,22 @@ def _run(key: tuple[str | None, str], args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run one command line; its exit status (the families of :data:`edge.errors.EXIT_STATUS`).
+
+    A reader that closes stdout early (``| head``) ends the command quietly with the
+    status a SIGPIPE would give (141), not a traceback: the data it wanted has gone.
+    """
+    try:
+        status = _main(argv)
+        sys.stdout.flush()
+        return status
+    except BrokenPipeError:
+        # Point stdout at /dev/null so the interpreter's last flush does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EX_PIPE
+
+
+def _main(argv: list[str] | None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         parser = build_parser(only=_which(argv))

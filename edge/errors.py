@@ -17,7 +17,7 @@ import reprlib
 
 from firmware_link.errors import LinkError
 
-# sysexits.h, plus the shell's 128 + SIGINT.
+# sysexits.h, plus the shell's 128 + SIGINT and 128 + SIGPIPE.
 EX_OK = 0
 EX_USAGE = 64
 EX_DATAERR = 65
@@ -26,6 +26,7 @@ EX_SOFTWARE = 70
 EX_IOERR = 74
 EX_CONFIG = 78
 EX_INTERRUPTED = 130
+EX_PIPE = 141
 
 
 class TomatoEdgeError(Exception):

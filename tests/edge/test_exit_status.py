@@ -159,3 +159,15 @@ def test_readme_documents_the_table():
 def test_one_definition_of_ex_config():
     text = "\n".join(p.read_text() for p in (ROOT / "edge").rglob("*.py"))
     assert len(re.findall(r"^EX_CONFIG\s*=", text, re.M)) == 1
+
+
+def test_a_reader_closing_stdout_early_ends_the_command_quietly():
+    import subprocess
+
+    # A real pipe whose reader is gone before the command writes its 20 kB.
+    proc = subprocess.Popen([sys.executable, "-m", "edge.cli", "config", "--reference"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE)
+    proc.stdout.close()
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 141, err
+    assert "Traceback" not in err and "BrokenPipeError" not in err
