@@ -30,12 +30,6 @@ from tomato_edge_tools._quant_decode import DecodeScope, name_unnamed_nodes, onn
 logger = logging.getLogger(__name__)
 
 
-#: Activation-range calibrations ``model quantise --calib-method`` offers for ONNX Runtime.
-CALIB_METHODS = frozenset({"minmax", "percentile"})
-#: The percentile of each activation's histogram that "percentile" takes as its range.
-PERCENTILE = 99.999
-
-
 def prepare_onnx(fp32: Path, out: Path) -> DecodeScope:
     """Shape-infer and optimise ``fp32`` for quantisation into ``out``; its decode scope.
 
@@ -60,8 +54,7 @@ def prepare_onnx(fp32: Path, out: Path) -> DecodeScope:
 
 def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: int | tuple[int, int], pad_value: int,
                          workdir: Path, progress: bool = True,
-                         balance_bgr: tuple[float, float, float] | None = None,
-                         calib_method: str = "minmax") -> DecodeScope:
+                         balance_bgr: tuple[float, float, float] | None = None) -> DecodeScope:
     """Write the INT8 QDQ model of ``fp32`` to ``out``.
 
     Parameters
@@ -82,11 +75,6 @@ def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: in
         Scratch folder (pre-processed and augmented models).
     progress : bool
         Progress bar over the calibration images.
-    calib_method : str
-        How each activation's range is set from the calibration images (one of
-        :data:`CALIB_METHODS`): "minmax", their extremes (ONNX Runtime's default);
-        "percentile", the 99.999th percentile of their histogram, so that a few
-        outlying values do not stretch the range.
 
     Returns
     -------
@@ -129,14 +117,11 @@ def quantise_onnxruntime(fp32: Path, out: Path, images: list[Path], *, imgsz: in
         def rewind(self) -> None:
             self._it = None
 
-    if calib_method not in CALIB_METHODS:
-        raise ValueError(f"calib_method must be one of {sorted(CALIB_METHODS)}, got {calib_method!r}")
-    method = CalibrationMethod.Percentile if calib_method == "percentile" else CalibrationMethod.MinMax
     try:
         quantize_static(str(prepared), str(out), Reader(), quant_format=QuantFormat.QDQ,
                         per_channel=True, activation_type=QuantType.QUInt8,
                         weight_type=QuantType.QInt8, nodes_to_exclude=list(scope.names),
-                        calibrate_method=method, extra_options={"CalibPercentile": PERCENTILE})
+                        calibrate_method=CalibrationMethod.MinMax)
     except (RuntimeError, ValueError) as e:
         raise ModelError(f"ONNX Runtime quantisation of {fp32} failed: {e}") from None
     check_decode_float(out, scope)

@@ -65,10 +65,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="largest accepted fall of mAP50 below FP32, in points (default: 1.0; a "
                              "negative value demands that INT8 beat FP32)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the calibration sample (default: 0)")
-    parser.add_argument("--calib-method", choices=("minmax", "percentile"), default="minmax",
-                        help="onnxruntime only: activation ranges from the calibration images' extremes "
-                             "(minmax, the default) or their 99.999th percentile (percentile), "
-                             "when outliers stretch the ranges and the gate refuses")
     parser.add_argument("--threads", type=int, default=2, help="runtime threads for the evaluation (default: 2)")
     parser.add_argument("--keep-rejected", action="store_true",
                         help="keep a refused artefact as <stem>.rejected.<suffix>, with its card")
@@ -124,9 +120,6 @@ def check_args(args: argparse.Namespace) -> None:
         raise ConfigError(f"--data {str(args.data)!r}: no such file")
     if args.calib_images < 1:
         raise ConfigError(f"--calib-images must be at least 1, got {args.calib_images}")
-    if args.backend == "openvino" and getattr(args, "calib_method", "minmax") != "minmax":
-        raise ConfigError(f"--calib-method {args.calib_method} is for --backend onnxruntime; "
-                          f"NNCF sets OpenVINO's ranges itself")
     if not math.isfinite(args.max_drop):
         raise ConfigError(f"--max-drop must be a number of mAP50 points, got {args.max_drop}")
     if not 1 <= args.threads <= 64:
@@ -160,12 +153,12 @@ def _move(artefact: Path, dest: Path) -> Path:
 
 
 def _quantise(backend: str, fp32: Path, out: Path, images: list[Path], *, imgsz: int | tuple[int, int], pad: int,
-              balance_bgr, workdir: Path, progress: bool, calib_method: str = "minmax"):
+              balance_bgr, workdir: Path, progress: bool):
     if backend == "onnxruntime":
         from tomato_edge_tools._quant_ort import quantise_onnxruntime
 
         return quantise_onnxruntime(fp32, out, images, imgsz=imgsz, pad_value=pad, workdir=workdir,
-                                    progress=progress, balance_bgr=balance_bgr, calib_method=calib_method)
+                                    progress=progress, balance_bgr=balance_bgr)
     from tomato_edge_tools._quant_openvino import quantise_openvino
 
     return quantise_openvino(fp32, out, images, imgsz=imgsz, pad_value=pad, progress=progress,
@@ -220,9 +213,8 @@ def main(args: argparse.Namespace) -> int:
         tmp_art = Path(tmp) / out.name
         scope = _quantise(args.backend, fp32, tmp_art, images, imgsz=card.network_hw,
                           pad=card.letterbox_pad_value, balance_bgr=balance,
-                          workdir=Path(tmp), progress=progress, calib_method=args.calib_method)
-        ranges = "MinMax" if args.calib_method == "minmax" else "99.999th percentile"
-        how = (f"ONNX Runtime static QDQ, per-channel int8 weights, uint8 activations, {ranges}"
+                          workdir=Path(tmp), progress=progress)
+        how = ("ONNX Runtime static QDQ, per-channel int8 weights, uint8 activations, MinMax"
                if args.backend == "onnxruntime" else "NNCF post-training quantisation, preset MIXED")
         base_notes = (f"INT8 from {fp32.name} (sha256 {card.sha256[:12]}): {how}; {len(scope.names)} "
                       f"decode nodes of the head kept float; calibrated on {len(images)} images of "

@@ -254,8 +254,6 @@ def test_a_rectangular_model_is_calibrated_and_carded_at_its_rectangle(tiny_rect
     # a split the data set does not have
     (["--eval-split", "test"], "no 'test' split"),
     (["--model", "{int8}"], "is an int8 artefact"),
-    # NNCF sets OpenVINO's ranges itself
-    (["--backend", "openvino", "--calib-method", "percentile", "--out", "o.xml"], "is for --backend onnxruntime"),
 ])
 def test_bad_arguments_exit_78(fp32_copy, tiny_export, tiny_data, tmp_path, capsys, copy_artefact,
                                extra, message):
@@ -270,18 +268,6 @@ def test_bad_arguments_exit_78(fp32_copy, tiny_export, tiny_data, tmp_path, caps
     assert cli.main(argv) == EX_CONFIG
     assert message in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
-
-
-def test_percentile_calibration_passes_the_gate_and_says_so_on_its_card(fp32_copy, tiny_data, tmp_path, capsys,
-                                                                        last_json):
-    out = tmp_path / "p" / "stem_int8.onnx"
-    rc, summary, err = _quantise(["--model", str(fp32_copy), "--data", str(tiny_data), "--backend", "onnxruntime",
-                                  "--calib-method", "percentile", "--max-drop", "25", "--out", str(out)],
-                                 capsys, last_json)
-    assert rc == 0, err[-3000:]
-    card = load_card(out)
-    assert summary["accepted"] is True and "99.999th percentile" in card.notes and "MinMax" not in card.notes
-    assert summary["int8"]["mAP50"] > 0.2
 
 
 def test_int8_name():
