@@ -1663,25 +1663,25 @@
 			</output>
 		</layer>
 		<layer id="114" name="/model.3/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92028" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="115" name="/model.3/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92032" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="116" name="/model.3/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92028" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="117" name="/model.3/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="92032" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1710,7 +1710,7 @@
 			</output>
 		</layer>
 		<layer id="119" name="Constant_328123" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="92036" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="92028" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -1740,7 +1740,7 @@
 			</output>
 		</layer>
 		<layer id="121" name="Constant_328125" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="96132" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="96124" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -1801,7 +1801,7 @@
 			</output>
 		</layer>
 		<layer id="124" name="Reshape_132" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="96388" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="96380" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -1855,25 +1855,25 @@
 			</output>
 		</layer>
 		<layer id="127" name="/model.4/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="128" name="/model.4/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="129" name="/model.4/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="130" name="/model.4/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -1908,7 +1908,7 @@
 			</output>
 		</layer>
 		<layer id="133" name="onnx::Split_163" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="96652" size="16" />
+			<data element_type="i64" shape="2" offset="96644" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_163">
 					<dim>2</dim>
@@ -1950,7 +1950,7 @@
 			</output>
 		</layer>
 		<layer id="136" name="onnx::Split_166" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="96668" size="16" />
+			<data element_type="i64" shape="2" offset="96660" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_166">
 					<dim>2</dim>
@@ -1986,7 +1986,7 @@
 			</output>
 		</layer>
 		<layer id="138" name="Constant_328127" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="96684" size="576" />
+			<data element_type="i8" shape="8, 8, 3, 3" offset="96676" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2016,7 +2016,7 @@
 			</output>
 		</layer>
 		<layer id="140" name="Constant_328129" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="97260" size="32" />
+			<data element_type="f32" shape="8, 1, 1, 1" offset="97252" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2077,25 +2077,25 @@
 			</output>
 		</layer>
 		<layer id="143" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="144" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="145" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="146" name="/model.4/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2149,7 +2149,7 @@
 			</output>
 		</layer>
 		<layer id="149" name="Constant_328131" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="97292" size="2048" />
+			<data element_type="i8" shape="64, 32, 1, 1" offset="97284" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2179,7 +2179,7 @@
 			</output>
 		</layer>
 		<layer id="151" name="Constant_328133" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="99340" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="99332" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2240,7 +2240,7 @@
 			</output>
 		</layer>
 		<layer id="154" name="Reshape_159" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="99596" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="99588" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2294,25 +2294,25 @@
 			</output>
 		</layer>
 		<layer id="157" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99852" size="4" />
+			<data element_type="f32" shape="" offset="99844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="158" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99856" size="4" />
+			<data element_type="f32" shape="" offset="99848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="159" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99852" size="4" />
+			<data element_type="f32" shape="" offset="99844" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="160" name="/model.4/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="99856" size="4" />
+			<data element_type="f32" shape="" offset="99848" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2341,7 +2341,7 @@
 			</output>
 		</layer>
 		<layer id="162" name="Constant_328135" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="99860" size="2048" />
+			<data element_type="i8" shape="32, 64, 1, 1" offset="99852" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2371,7 +2371,7 @@
 			</output>
 		</layer>
 		<layer id="164" name="Constant_328137" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="101908" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="101900" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -2432,25 +2432,25 @@
 			</output>
 		</layer>
 		<layer id="167" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102036" size="4" />
+			<data element_type="f32" shape="" offset="102028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="168" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102040" size="4" />
+			<data element_type="f32" shape="" offset="102032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="169" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102036" size="4" />
+			<data element_type="f32" shape="" offset="102028" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="170" name="/model.4/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="102040" size="4" />
+			<data element_type="f32" shape="" offset="102032" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2504,25 +2504,25 @@
 			</output>
 		</layer>
 		<layer id="173" name="/model.4/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="174" name="/model.4/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="175" name="/model.4/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="176" name="/model.4/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2585,7 +2585,7 @@
 			</output>
 		</layer>
 		<layer id="180" name="Constant_328139" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="102044" size="576" />
+			<data element_type="i8" shape="8, 8, 3, 3" offset="102036" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -2615,7 +2615,7 @@
 			</output>
 		</layer>
 		<layer id="182" name="Constant_328141" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="102620" size="32" />
+			<data element_type="f32" shape="8, 1, 1, 1" offset="102612" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -2676,25 +2676,25 @@
 			</output>
 		</layer>
 		<layer id="185" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="186" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="187" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="188" name="/model.4/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -2748,7 +2748,7 @@
 			</output>
 		</layer>
 		<layer id="191" name="Constant_328143" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="102652" size="2048" />
+			<data element_type="i8" shape="64, 32, 1, 1" offset="102644" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -2778,7 +2778,7 @@
 			</output>
 		</layer>
 		<layer id="193" name="Constant_328145" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="104700" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="104692" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -2839,7 +2839,7 @@
 			</output>
 		</layer>
 		<layer id="196" name="Reshape_186" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="104956" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="104948" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -2940,7 +2940,7 @@
 			</output>
 		</layer>
 		<layer id="204" name="Constant_328147" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="105212" size="2048" />
+			<data element_type="i8" shape="32, 64, 1, 1" offset="105204" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -2970,7 +2970,7 @@
 			</output>
 		</layer>
 		<layer id="206" name="Constant_328149" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="107260" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="107252" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -3031,25 +3031,25 @@
 			</output>
 		</layer>
 		<layer id="209" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107388" size="4" />
+			<data element_type="f32" shape="" offset="107380" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="210" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107392" size="4" />
+			<data element_type="f32" shape="" offset="107384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="211" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107388" size="4" />
+			<data element_type="f32" shape="" offset="107380" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="212" name="/model.4/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="107392" size="4" />
+			<data element_type="f32" shape="" offset="107384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3103,25 +3103,25 @@
 			</output>
 		</layer>
 		<layer id="215" name="/model.4/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="216" name="/model.4/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="217" name="/model.4/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96644" size="4" />
+			<data element_type="f32" shape="" offset="96636" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="218" name="/model.4/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="96648" size="4" />
+			<data element_type="f32" shape="" offset="96640" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3187,7 +3187,7 @@
 			</output>
 		</layer>
 		<layer id="221" name="Constant_328151" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="107396" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="107388" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -3217,7 +3217,7 @@
 			</output>
 		</layer>
 		<layer id="223" name="Constant_328153" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="115588" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="115580" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -3278,7 +3278,7 @@
 			</output>
 		</layer>
 		<layer id="226" name="Reshape_208" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="115844" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="115836" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3379,7 +3379,7 @@
 			</output>
 		</layer>
 		<layer id="234" name="Constant_328155" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 3, 3" offset="116100" size="73728" />
+			<data element_type="i8" shape="128, 64, 3, 3" offset="116092" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3409,7 +3409,7 @@
 			</output>
 		</layer>
 		<layer id="236" name="Constant_328157" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="189828" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="189820" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3470,7 +3470,7 @@
 			</output>
 		</layer>
 		<layer id="239" name="Reshape_225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="190340" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="190332" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3571,7 +3571,7 @@
 			</output>
 		</layer>
 		<layer id="247" name="Constant_328159" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 1, 1" offset="190852" size="16384" />
+			<data element_type="i8" shape="128, 128, 1, 1" offset="190844" size="16384" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -3601,7 +3601,7 @@
 			</output>
 		</layer>
 		<layer id="249" name="Constant_328161" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="207236" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="207228" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -3662,7 +3662,7 @@
 			</output>
 		</layer>
 		<layer id="252" name="Reshape_242" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="207748" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="207740" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -3716,25 +3716,25 @@
 			</output>
 		</layer>
 		<layer id="255" name="/model.6/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="256" name="/model.6/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="257" name="/model.6/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="258" name="/model.6/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -3769,7 +3769,7 @@
 			</output>
 		</layer>
 		<layer id="261" name="onnx::Split_195" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="208268" size="16" />
+			<data element_type="i64" shape="2" offset="208260" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_195">
 					<dim>2</dim>
@@ -3811,7 +3811,7 @@
 			</output>
 		</layer>
 		<layer id="264" name="onnx::Split_198" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="208284" size="16" />
+			<data element_type="i64" shape="2" offset="208276" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_198">
 					<dim>2</dim>
@@ -3847,7 +3847,7 @@
 			</output>
 		</layer>
 		<layer id="266" name="Constant_328163" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="208300" size="2304" />
+			<data element_type="i8" shape="16, 16, 3, 3" offset="208292" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -3877,7 +3877,7 @@
 			</output>
 		</layer>
 		<layer id="268" name="Constant_328165" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="210604" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="210596" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -3938,25 +3938,25 @@
 			</output>
 		</layer>
 		<layer id="271" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="272" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="273" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="274" name="/model.6/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4010,7 +4010,7 @@
 			</output>
 		</layer>
 		<layer id="277" name="Constant_328167" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="210668" size="8192" />
+			<data element_type="i8" shape="128, 64, 1, 1" offset="210660" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4040,7 +4040,7 @@
 			</output>
 		</layer>
 		<layer id="279" name="Constant_328169" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="218860" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="218852" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4101,7 +4101,7 @@
 			</output>
 		</layer>
 		<layer id="282" name="Reshape_269" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="219372" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="219364" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4155,25 +4155,25 @@
 			</output>
 		</layer>
 		<layer id="285" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219884" size="4" />
+			<data element_type="f32" shape="" offset="219876" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="286" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219888" size="4" />
+			<data element_type="f32" shape="" offset="219880" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="287" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219884" size="4" />
+			<data element_type="f32" shape="" offset="219876" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="288" name="/model.6/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="219888" size="4" />
+			<data element_type="f32" shape="" offset="219880" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4202,7 +4202,7 @@
 			</output>
 		</layer>
 		<layer id="290" name="Constant_328171" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="219892" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="219884" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4232,7 +4232,7 @@
 			</output>
 		</layer>
 		<layer id="292" name="Constant_328173" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="228084" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="228076" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4293,25 +4293,25 @@
 			</output>
 		</layer>
 		<layer id="295" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228340" size="4" />
+			<data element_type="f32" shape="" offset="228332" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="296" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228344" size="4" />
+			<data element_type="f32" shape="" offset="228336" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="297" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228340" size="4" />
+			<data element_type="f32" shape="" offset="228332" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="298" name="/model.6/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="228344" size="4" />
+			<data element_type="f32" shape="" offset="228336" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4365,25 +4365,25 @@
 			</output>
 		</layer>
 		<layer id="301" name="/model.6/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="302" name="/model.6/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="303" name="/model.6/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="304" name="/model.6/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4446,7 +4446,7 @@
 			</output>
 		</layer>
 		<layer id="308" name="Constant_328175" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="228348" size="2304" />
+			<data element_type="i8" shape="16, 16, 3, 3" offset="228340" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -4476,7 +4476,7 @@
 			</output>
 		</layer>
 		<layer id="310" name="Constant_328177" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="230652" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="230644" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -4537,25 +4537,25 @@
 			</output>
 		</layer>
 		<layer id="313" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="314" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="315" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="316" name="/model.6/m.1/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4609,7 +4609,7 @@
 			</output>
 		</layer>
 		<layer id="319" name="Constant_328179" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="230716" size="8192" />
+			<data element_type="i8" shape="128, 64, 1, 1" offset="230708" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -4639,7 +4639,7 @@
 			</output>
 		</layer>
 		<layer id="321" name="Constant_328181" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="238908" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="238900" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -4700,7 +4700,7 @@
 			</output>
 		</layer>
 		<layer id="324" name="Reshape_296" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="239420" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="239412" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -4754,25 +4754,25 @@
 			</output>
 		</layer>
 		<layer id="327" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239932" size="4" />
+			<data element_type="f32" shape="" offset="239924" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="328" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239936" size="4" />
+			<data element_type="f32" shape="" offset="239928" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="329" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239932" size="4" />
+			<data element_type="f32" shape="" offset="239924" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="330" name="/model.6/m.1/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="239936" size="4" />
+			<data element_type="f32" shape="" offset="239928" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4801,7 +4801,7 @@
 			</output>
 		</layer>
 		<layer id="332" name="Constant_328183" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="239940" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="239932" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -4831,7 +4831,7 @@
 			</output>
 		</layer>
 		<layer id="334" name="Constant_328185" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="248132" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="248124" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -4892,25 +4892,25 @@
 			</output>
 		</layer>
 		<layer id="337" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248388" size="4" />
+			<data element_type="f32" shape="" offset="248380" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="338" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248392" size="4" />
+			<data element_type="f32" shape="" offset="248384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="339" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248388" size="4" />
+			<data element_type="f32" shape="" offset="248380" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="340" name="/model.6/m.1/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="248392" size="4" />
+			<data element_type="f32" shape="" offset="248384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -4964,25 +4964,25 @@
 			</output>
 		</layer>
 		<layer id="343" name="/model.6/m.1/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="344" name="/model.6/m.1/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="345" name="/model.6/m.1/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208260" size="4" />
+			<data element_type="f32" shape="" offset="208252" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="346" name="/model.6/m.1/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="208264" size="4" />
+			<data element_type="f32" shape="" offset="208256" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5048,7 +5048,7 @@
 			</output>
 		</layer>
 		<layer id="349" name="Constant_328187" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="248396" size="32768" />
+			<data element_type="i8" shape="128, 256, 1, 1" offset="248388" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -5078,7 +5078,7 @@
 			</output>
 		</layer>
 		<layer id="351" name="Constant_328189" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="281164" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="281156" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -5139,7 +5139,7 @@
 			</output>
 		</layer>
 		<layer id="354" name="Reshape_318" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="281676" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="281668" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5193,25 +5193,25 @@
 			</output>
 		</layer>
 		<layer id="357" name="/model.6/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282188" size="4" />
+			<data element_type="f32" shape="" offset="282180" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="358" name="/model.6/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282192" size="4" />
+			<data element_type="f32" shape="" offset="282184" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="359" name="/model.6/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282188" size="4" />
+			<data element_type="f32" shape="" offset="282180" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="360" name="/model.6/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282192" size="4" />
+			<data element_type="f32" shape="" offset="282184" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5240,7 +5240,7 @@
 			</output>
 		</layer>
 		<layer id="362" name="Constant_328191" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 3, 3" offset="282196" size="294912" />
+			<data element_type="i8" shape="256, 128, 3, 3" offset="282188" size="294912" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5270,7 +5270,7 @@
 			</output>
 		</layer>
 		<layer id="364" name="Constant_328193" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="577108" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="577100" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5331,7 +5331,7 @@
 			</output>
 		</layer>
 		<layer id="367" name="Reshape_335" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="578132" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="578124" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5385,25 +5385,25 @@
 			</output>
 		</layer>
 		<layer id="370" name="/model.7/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="579156" size="4" />
+			<data element_type="f32" shape="" offset="579148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="371" name="/model.7/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="579160" size="4" />
+			<data element_type="f32" shape="" offset="579152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="372" name="/model.7/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="579156" size="4" />
+			<data element_type="f32" shape="" offset="579148" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="373" name="/model.7/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="579160" size="4" />
+			<data element_type="f32" shape="" offset="579152" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5432,7 +5432,7 @@
 			</output>
 		</layer>
 		<layer id="375" name="Constant_328195" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 256, 1, 1" offset="579164" size="65536" />
+			<data element_type="i8" shape="256, 256, 1, 1" offset="579156" size="65536" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5462,7 +5462,7 @@
 			</output>
 		</layer>
 		<layer id="377" name="Constant_328197" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="644700" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="644692" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5523,7 +5523,7 @@
 			</output>
 		</layer>
 		<layer id="380" name="Reshape_352" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="645724" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="645716" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -5577,25 +5577,25 @@
 			</output>
 		</layer>
 		<layer id="383" name="/model.8/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="384" name="/model.8/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="385" name="/model.8/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="386" name="/model.8/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5630,7 +5630,7 @@
 			</output>
 		</layer>
 		<layer id="389" name="onnx::Split_227" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="646756" size="16" />
+			<data element_type="i64" shape="2" offset="646748" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_227">
 					<dim>2</dim>
@@ -5672,7 +5672,7 @@
 			</output>
 		</layer>
 		<layer id="392" name="onnx::Split_230" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="646772" size="16" />
+			<data element_type="i64" shape="2" offset="646764" size="16" />
 			<output>
 				<port id="0" precision="I64" names="onnx::Split_230">
 					<dim>2</dim>
@@ -5708,7 +5708,7 @@
 			</output>
 		</layer>
 		<layer id="394" name="Constant_328199" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="646788" size="9216" />
+			<data element_type="i8" shape="32, 32, 3, 3" offset="646780" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -5738,7 +5738,7 @@
 			</output>
 		</layer>
 		<layer id="396" name="Constant_328201" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="656004" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="655996" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -5799,25 +5799,25 @@
 			</output>
 		</layer>
 		<layer id="399" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="400" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="401" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="402" name="/model.8/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -5871,7 +5871,7 @@
 			</output>
 		</layer>
 		<layer id="405" name="Constant_328203" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="656132" size="32768" />
+			<data element_type="i8" shape="256, 128, 1, 1" offset="656124" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -5901,7 +5901,7 @@
 			</output>
 		</layer>
 		<layer id="407" name="Constant_328205" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="688900" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="688892" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -5962,7 +5962,7 @@
 			</output>
 		</layer>
 		<layer id="410" name="Reshape_379" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="689924" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="689916" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6016,25 +6016,25 @@
 			</output>
 		</layer>
 		<layer id="413" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690948" size="4" />
+			<data element_type="f32" shape="" offset="690940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="414" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690952" size="4" />
+			<data element_type="f32" shape="" offset="690944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="415" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690948" size="4" />
+			<data element_type="f32" shape="" offset="690940" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="416" name="/model.8/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="690952" size="4" />
+			<data element_type="f32" shape="" offset="690944" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6063,7 +6063,7 @@
 			</output>
 		</layer>
 		<layer id="418" name="Constant_328207" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="690956" size="32768" />
+			<data element_type="i8" shape="128, 256, 1, 1" offset="690948" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6093,7 +6093,7 @@
 			</output>
 		</layer>
 		<layer id="420" name="Constant_328209" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="723724" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="723716" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6154,25 +6154,25 @@
 			</output>
 		</layer>
 		<layer id="423" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724236" size="4" />
+			<data element_type="f32" shape="" offset="724228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="424" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724240" size="4" />
+			<data element_type="f32" shape="" offset="724232" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="425" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724236" size="4" />
+			<data element_type="f32" shape="" offset="724228" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="426" name="/model.8/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="724240" size="4" />
+			<data element_type="f32" shape="" offset="724232" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6226,25 +6226,25 @@
 			</output>
 		</layer>
 		<layer id="429" name="/model.8/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="430" name="/model.8/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="431" name="/model.8/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646748" size="4" />
+			<data element_type="f32" shape="" offset="646740" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="432" name="/model.8/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="646752" size="4" />
+			<data element_type="f32" shape="" offset="646744" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6304,7 +6304,7 @@
 			</output>
 		</layer>
 		<layer id="435" name="Constant_328211" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="724244" size="98304" />
+			<data element_type="i8" shape="256, 384, 1, 1" offset="724236" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6334,7 +6334,7 @@
 			</output>
 		</layer>
 		<layer id="437" name="Constant_328213" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="822548" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="822540" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6395,7 +6395,7 @@
 			</output>
 		</layer>
 		<layer id="440" name="Reshape_401" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="823572" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="823564" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6455,7 +6455,7 @@
 			</output>
 		</layer>
 		<layer id="444" name="/model.8/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6467,7 +6467,7 @@
 			</output>
 		</layer>
 		<layer id="446" name="/model.8/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6496,7 +6496,7 @@
 			</output>
 		</layer>
 		<layer id="448" name="Constant_328215" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="824600" size="32768" />
+			<data element_type="i8" shape="128, 256, 1, 1" offset="824592" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -6526,7 +6526,7 @@
 			</output>
 		</layer>
 		<layer id="450" name="Constant_328217" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="857368" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="857360" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -6587,7 +6587,7 @@
 			</output>
 		</layer>
 		<layer id="453" name="Reshape_418" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="857880" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="857872" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6641,25 +6641,25 @@
 			</output>
 		</layer>
 		<layer id="456" name="/model.9/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="858392" size="4" />
+			<data element_type="f32" shape="" offset="858384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="457" name="/model.9/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="858396" size="4" />
+			<data element_type="f32" shape="" offset="858388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="458" name="/model.9/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="858392" size="4" />
+			<data element_type="f32" shape="" offset="858384" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="459" name="/model.9/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="858396" size="4" />
+			<data element_type="f32" shape="" offset="858388" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -6800,7 +6800,7 @@
 			</output>
 		</layer>
 		<layer id="465" name="Constant_328219" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 512, 1, 1" offset="858400" size="131072" />
+			<data element_type="i8" shape="256, 512, 1, 1" offset="858392" size="131072" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -6830,7 +6830,7 @@
 			</output>
 		</layer>
 		<layer id="467" name="Constant_328221" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="989472" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="989464" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -6891,7 +6891,7 @@
 			</output>
 		</layer>
 		<layer id="470" name="Reshape_439" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="990496" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="990488" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -6945,25 +6945,25 @@
 			</output>
 		</layer>
 		<layer id="473" name="/model.9/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991520" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="474" name="/model.9/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991524" size="4" />
+			<data element_type="f32" shape="" offset="991512" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="475" name="/model.9/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991520" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="476" name="/model.9/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991524" size="4" />
+			<data element_type="f32" shape="" offset="991512" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7011,25 +7011,25 @@
 			</output>
 		</layer>
 		<layer id="479" name="/model.10/AveragePool/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991528" size="4" />
+			<data element_type="f32" shape="" offset="991516" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="480" name="/model.10/AveragePool/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991532" size="4" />
+			<data element_type="f32" shape="" offset="991520" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="481" name="/model.10/AveragePool/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991528" size="4" />
+			<data element_type="f32" shape="" offset="991516" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="482" name="/model.10/AveragePool/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991532" size="4" />
+			<data element_type="f32" shape="" offset="991520" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7058,7 +7058,7 @@
 			</output>
 		</layer>
 		<layer id="484" name="/model.10/Concat_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="991536" size="24" />
+			<data element_type="i64" shape="3" offset="991524" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_output_0">
 					<dim>3</dim>
@@ -7087,7 +7087,7 @@
 			</output>
 		</layer>
 		<layer id="486" name="Constant_450" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="991560" size="24" />
+			<data element_type="i64" shape="3" offset="991548" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7114,7 +7114,7 @@
 			</output>
 		</layer>
 		<layer id="488" name="/model.10/Constant_4_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="991584" size="24" />
+			<data element_type="i64" shape="3" offset="991572" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_4_output_0">
 					<dim>3</dim>
@@ -7142,7 +7142,7 @@
 			</output>
 		</layer>
 		<layer id="490" name="Constant_328223" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="991608" size="5" />
+			<data element_type="i8" shape="1, 1, 5" offset="991596" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7169,7 +7169,7 @@
 			</output>
 		</layer>
 		<layer id="492" name="Constant_328225" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="991613" size="4" />
+			<data element_type="f32" shape="1, 1, 1" offset="991601" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7223,7 +7223,7 @@
 			</output>
 		</layer>
 		<layer id="495" name="/model.10/Constant_5_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="991617" size="24" />
+			<data element_type="i64" shape="3" offset="991605" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_5_output_0">
 					<dim>3</dim>
@@ -7251,7 +7251,7 @@
 			</output>
 		</layer>
 		<layer id="497" name="Constant_467" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="991560" size="24" />
+			<data element_type="i64" shape="3" offset="991548" size="24" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>3</dim>
@@ -7278,7 +7278,7 @@
 			</output>
 		</layer>
 		<layer id="499" name="/model.10/Constant_6_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="991641" size="32" />
+			<data element_type="i64" shape="4" offset="991629" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_6_output_0">
 					<dim>4</dim>
@@ -7325,7 +7325,7 @@
 			</output>
 		</layer>
 		<layer id="502" name="Constant_6166" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="991673" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="991661" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7367,7 +7367,7 @@
 			</output>
 		</layer>
 		<layer id="505" name="/model.10/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991677" size="4" />
+			<data element_type="f32" shape="" offset="991665" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7379,7 +7379,7 @@
 			</output>
 		</layer>
 		<layer id="507" name="/model.10/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991677" size="4" />
+			<data element_type="f32" shape="" offset="991665" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7408,7 +7408,7 @@
 			</output>
 		</layer>
 		<layer id="509" name="Constant_444" type="Const" version="opset1">
-			<data element_type="i64" shape="2" offset="991681" size="16" />
+			<data element_type="i64" shape="2" offset="991669" size="16" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>2</dim>
@@ -7436,25 +7436,25 @@
 			</output>
 		</layer>
 		<layer id="511" name="/model.10/ReduceMean/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991697" size="4" />
+			<data element_type="f32" shape="" offset="991685" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="512" name="/model.10/ReduceMean/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991701" size="4" />
+			<data element_type="f32" shape="" offset="991689" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="513" name="/model.10/ReduceMean/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991697" size="4" />
+			<data element_type="f32" shape="" offset="991685" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="514" name="/model.10/ReduceMean/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991701" size="4" />
+			<data element_type="f32" shape="" offset="991689" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7505,7 +7505,7 @@
 			</output>
 		</layer>
 		<layer id="518" name="Constant_328227" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 1, 5" offset="991705" size="5" />
+			<data element_type="i8" shape="1, 1, 5" offset="991693" size="5" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -7532,7 +7532,7 @@
 			</output>
 		</layer>
 		<layer id="520" name="Constant_328229" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="991710" size="4" />
+			<data element_type="f32" shape="1, 1, 1" offset="991698" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7586,7 +7586,7 @@
 			</output>
 		</layer>
 		<layer id="523" name="/model.10/Constant_8_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="991714" size="32" />
+			<data element_type="i64" shape="4" offset="991702" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_8_output_0">
 					<dim>4</dim>
@@ -7633,7 +7633,7 @@
 			</output>
 		</layer>
 		<layer id="526" name="Constant_6167" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="991673" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="991661" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -7675,7 +7675,7 @@
 			</output>
 		</layer>
 		<layer id="529" name="/model.10/Mul_1/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991746" size="4" />
+			<data element_type="f32" shape="" offset="991734" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7687,7 +7687,7 @@
 			</output>
 		</layer>
 		<layer id="531" name="/model.10/Mul_1/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991746" size="4" />
+			<data element_type="f32" shape="" offset="991734" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7747,7 +7747,7 @@
 			</output>
 		</layer>
 		<layer id="535" name="/model.10/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991750" size="4" />
+			<data element_type="f32" shape="" offset="991738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7759,7 +7759,7 @@
 			</output>
 		</layer>
 		<layer id="537" name="/model.10/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991750" size="4" />
+			<data element_type="f32" shape="" offset="991738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7788,7 +7788,7 @@
 			</output>
 		</layer>
 		<layer id="539" name="/model.10/Concat_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="991754" size="32" />
+			<data element_type="i64" shape="4" offset="991742" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Concat_1_output_0">
 					<dim>4</dim>
@@ -7824,7 +7824,7 @@
 			</output>
 		</layer>
 		<layer id="542" name="/model.10/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991750" size="4" />
+			<data element_type="f32" shape="" offset="991738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7836,7 +7836,7 @@
 			</output>
 		</layer>
 		<layer id="544" name="/model.10/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="991750" size="4" />
+			<data element_type="f32" shape="" offset="991738" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7890,25 +7890,25 @@
 			</output>
 		</layer>
 		<layer id="547" name="/model.10/Mul_2/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="991774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="548" name="/model.10/Mul_2/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="991778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="549" name="/model.10/Mul_2/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="991774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="550" name="/model.10/Mul_2/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="991778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -7937,7 +7937,7 @@
 			</output>
 		</layer>
 		<layer id="552" name="/model.11/Constant_output_0" type="Const" version="opset1">
-			<data element_type="f32" shape="4" offset="991786" size="16" />
+			<data element_type="f32" shape="4" offset="991782" size="16" />
 			<output>
 				<port id="0" precision="FP32" names="/model.11/Constant_output_0">
 					<dim>4</dim>
@@ -7967,25 +7967,25 @@
 			</output>
 		</layer>
 		<layer id="554" name="/model.11/Resize/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282188" size="4" />
+			<data element_type="f32" shape="" offset="282180" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="555" name="/model.11/Resize/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282192" size="4" />
+			<data element_type="f32" shape="" offset="282184" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="556" name="/model.11/Resize/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282188" size="4" />
+			<data element_type="f32" shape="" offset="282180" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="557" name="/model.11/Resize/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="282192" size="4" />
+			<data element_type="f32" shape="" offset="282184" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8039,7 +8039,7 @@
 			</output>
 		</layer>
 		<layer id="560" name="Constant_328231" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 384, 1, 1" offset="991802" size="49152" />
+			<data element_type="i8" shape="128, 384, 1, 1" offset="991798" size="49152" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8069,7 +8069,7 @@
 			</output>
 		</layer>
 		<layer id="562" name="Constant_328233" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1040954" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1040950" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8130,7 +8130,7 @@
 			</output>
 		</layer>
 		<layer id="565" name="Reshape_496" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1041466" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1041462" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8184,25 +8184,25 @@
 			</output>
 		</layer>
 		<layer id="568" name="/model.13/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041978" size="4" />
+			<data element_type="f32" shape="" offset="1041974" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="569" name="/model.13/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="570" name="/model.13/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="570" name="/model.13/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1041974" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="571" name="/model.13/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8299,7 +8299,7 @@
 			</output>
 		</layer>
 		<layer id="577" name="Constant_328235" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1041986" size="2304" />
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1041982" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -8329,7 +8329,7 @@
 			</output>
 		</layer>
 		<layer id="579" name="Constant_328237" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1044290" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1044286" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -8390,25 +8390,25 @@
 			</output>
 		</layer>
 		<layer id="582" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041978" size="4" />
+			<data element_type="f32" shape="" offset="1041974" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="583" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="584" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="584" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1041974" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="585" name="/model.13/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8462,7 +8462,7 @@
 			</output>
 		</layer>
 		<layer id="588" name="Constant_328239" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1044354" size="8192" />
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1044350" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8492,7 +8492,7 @@
 			</output>
 		</layer>
 		<layer id="590" name="Constant_328241" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1052546" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1052542" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8553,7 +8553,7 @@
 			</output>
 		</layer>
 		<layer id="593" name="Reshape_521" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1053058" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1053054" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -8654,7 +8654,7 @@
 			</output>
 		</layer>
 		<layer id="601" name="Constant_328243" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1053570" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1053566" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -8684,7 +8684,7 @@
 			</output>
 		</layer>
 		<layer id="603" name="Constant_328245" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1061762" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1061758" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -8745,25 +8745,25 @@
 			</output>
 		</layer>
 		<layer id="606" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062018" size="4" />
+			<data element_type="f32" shape="" offset="1062014" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="607" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062022" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1062018" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="608" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1062014" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="609" name="/model.13/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1062022" size="4" />
+			<data element_type="f32" shape="" offset="1062018" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8817,25 +8817,25 @@
 			</output>
 		</layer>
 		<layer id="612" name="/model.13/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041978" size="4" />
+			<data element_type="f32" shape="" offset="1041974" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="613" name="/model.13/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="614" name="/model.13/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="614" name="/model.13/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1041974" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="615" name="/model.13/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1041982" size="4" />
+			<data element_type="f32" shape="" offset="1041978" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -8895,7 +8895,7 @@
 			</output>
 		</layer>
 		<layer id="618" name="Constant_328247" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1062026" size="24576" />
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1062022" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -8925,7 +8925,7 @@
 			</output>
 		</layer>
 		<layer id="620" name="Constant_328249" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1086602" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1086598" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -8986,7 +8986,7 @@
 			</output>
 		</layer>
 		<layer id="623" name="Reshape_543" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1087114" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1087110" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9040,25 +9040,25 @@
 			</output>
 		</layer>
 		<layer id="626" name="/model.13/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087626" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="627" name="/model.13/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087630" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="628" name="/model.13/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087626" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="629" name="/model.13/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087630" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9181,7 +9181,7 @@
 			</output>
 		</layer>
 		<layer id="638" name="Constant_328251" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 192, 1, 1" offset="1087634" size="12288" />
+			<data element_type="i8" shape="64, 192, 1, 1" offset="1087622" size="12288" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9211,7 +9211,7 @@
 			</output>
 		</layer>
 		<layer id="640" name="Constant_328253" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1099922" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1099910" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9272,7 +9272,7 @@
 			</output>
 		</layer>
 		<layer id="643" name="Reshape_563" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1100178" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1100166" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9326,25 +9326,25 @@
 			</output>
 		</layer>
 		<layer id="646" name="/model.16/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="647" name="/model.16/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="648" name="/model.16/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="649" name="/model.16/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9441,7 +9441,7 @@
 			</output>
 		</layer>
 		<layer id="655" name="Constant_328255" type="Const" version="opset1">
-			<data element_type="i8" shape="8, 8, 3, 3" offset="1100442" size="576" />
+			<data element_type="i8" shape="8, 8, 3, 3" offset="1100430" size="576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>8</dim>
@@ -9471,7 +9471,7 @@
 			</output>
 		</layer>
 		<layer id="657" name="Constant_328257" type="Const" version="opset1">
-			<data element_type="f32" shape="8, 1, 1, 1" offset="1101018" size="32" />
+			<data element_type="f32" shape="8, 1, 1, 1" offset="1101006" size="32" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>8</dim>
@@ -9532,25 +9532,25 @@
 			</output>
 		</layer>
 		<layer id="660" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="661" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="662" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="663" name="/model.16/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9604,7 +9604,7 @@
 			</output>
 		</layer>
 		<layer id="666" name="Constant_328259" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 32, 1, 1" offset="1101050" size="2048" />
+			<data element_type="i8" shape="64, 32, 1, 1" offset="1101038" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -9634,7 +9634,7 @@
 			</output>
 		</layer>
 		<layer id="668" name="Constant_328261" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1103098" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1103086" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -9695,7 +9695,7 @@
 			</output>
 		</layer>
 		<layer id="671" name="Reshape_588" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1103354" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1103342" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -9796,7 +9796,7 @@
 			</output>
 		</layer>
 		<layer id="679" name="Constant_328263" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 64, 1, 1" offset="1103610" size="2048" />
+			<data element_type="i8" shape="32, 64, 1, 1" offset="1103598" size="2048" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -9826,7 +9826,7 @@
 			</output>
 		</layer>
 		<layer id="681" name="Constant_328265" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1105658" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1105646" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -9887,25 +9887,25 @@
 			</output>
 		</layer>
 		<layer id="684" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105786" size="4" />
+			<data element_type="f32" shape="" offset="1105774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="685" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105790" size="4" />
+			<data element_type="f32" shape="" offset="1105778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="686" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105786" size="4" />
+			<data element_type="f32" shape="" offset="1105774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="687" name="/model.16/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1105790" size="4" />
+			<data element_type="f32" shape="" offset="1105778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -9959,25 +9959,25 @@
 			</output>
 		</layer>
 		<layer id="690" name="/model.16/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="691" name="/model.16/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="692" name="/model.16/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100434" size="4" />
+			<data element_type="f32" shape="" offset="1100422" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="693" name="/model.16/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1100438" size="4" />
+			<data element_type="f32" shape="" offset="1100426" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10037,7 +10037,7 @@
 			</output>
 		</layer>
 		<layer id="696" name="Constant_328267" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 96, 1, 1" offset="1105794" size="6144" />
+			<data element_type="i8" shape="64, 96, 1, 1" offset="1105782" size="6144" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10067,7 +10067,7 @@
 			</output>
 		</layer>
 		<layer id="698" name="Constant_328269" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1111938" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1111926" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10128,7 +10128,7 @@
 			</output>
 		</layer>
 		<layer id="701" name="Reshape_610" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1112194" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1112182" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10182,25 +10182,25 @@
 			</output>
 		</layer>
 		<layer id="704" name="/model.16/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1112450" size="4" />
+			<data element_type="f32" shape="" offset="1112438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="705" name="/model.16/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1112454" size="4" />
+			<data element_type="f32" shape="" offset="1112442" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="706" name="/model.16/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1112450" size="4" />
+			<data element_type="f32" shape="" offset="1112438" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="707" name="/model.16/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1112454" size="4" />
+			<data element_type="f32" shape="" offset="1112442" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10229,7 +10229,7 @@
 			</output>
 		</layer>
 		<layer id="709" name="Constant_328271" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1112458" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1112446" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10259,7 +10259,7 @@
 			</output>
 		</layer>
 		<layer id="711" name="Constant_328273" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1149322" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1149310" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10320,7 +10320,7 @@
 			</output>
 		</layer>
 		<layer id="714" name="Reshape_642" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1149578" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1149566" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10374,25 +10374,25 @@
 			</output>
 		</layer>
 		<layer id="717" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1149834" size="4" />
+			<data element_type="f32" shape="" offset="1149822" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="718" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1149838" size="4" />
+			<data element_type="f32" shape="" offset="1149826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="719" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1149834" size="4" />
+			<data element_type="f32" shape="" offset="1149822" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="720" name="/model.23/cv2.0/cv2.0.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1149838" size="4" />
+			<data element_type="f32" shape="" offset="1149826" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10421,7 +10421,7 @@
 			</output>
 		</layer>
 		<layer id="722" name="Constant_328275" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1149842" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1149830" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10451,7 +10451,7 @@
 			</output>
 		</layer>
 		<layer id="724" name="Constant_328277" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1186706" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1186694" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10512,7 +10512,7 @@
 			</output>
 		</layer>
 		<layer id="727" name="Reshape_679" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1186962" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1186950" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10613,7 +10613,7 @@
 			</output>
 		</layer>
 		<layer id="735" name="Constant_328279" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1187218" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1187206" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10643,7 +10643,7 @@
 			</output>
 		</layer>
 		<layer id="737" name="Constant_328281" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1191314" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1191302" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10704,7 +10704,7 @@
 			</output>
 		</layer>
 		<layer id="740" name="Reshape_730" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1191570" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1191558" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10740,7 +10740,7 @@
 			</output>
 		</layer>
 		<layer id="742" name="/model.23/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="1191826" size="24" />
+			<data element_type="i64" shape="3" offset="1191814" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_output_0">
 					<dim>3</dim>
@@ -10769,7 +10769,7 @@
 			</output>
 		</layer>
 		<layer id="744" name="Constant_328283" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1191850" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1191838" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -10799,7 +10799,7 @@
 			</output>
 		</layer>
 		<layer id="746" name="Constant_328285" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1228714" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1228702" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -10860,7 +10860,7 @@
 			</output>
 		</layer>
 		<layer id="749" name="Reshape_627" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1228970" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1228958" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -10914,25 +10914,25 @@
 			</output>
 		</layer>
 		<layer id="752" name="/model.17/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087626" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="753" name="/model.17/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087630" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="754" name="/model.17/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087626" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="755" name="/model.17/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1087630" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -10986,7 +10986,7 @@
 			</output>
 		</layer>
 		<layer id="758" name="Constant_328287" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1229226" size="24576" />
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1229214" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11016,7 +11016,7 @@
 			</output>
 		</layer>
 		<layer id="760" name="Constant_328289" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1253802" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1253790" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11077,7 +11077,7 @@
 			</output>
 		</layer>
 		<layer id="763" name="Reshape_709" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1254314" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1254302" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11131,25 +11131,25 @@
 			</output>
 		</layer>
 		<layer id="766" name="/model.19/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="767" name="/model.19/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="768" name="/model.19/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="769" name="/model.19/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11246,7 +11246,7 @@
 			</output>
 		</layer>
 		<layer id="775" name="Constant_328291" type="Const" version="opset1">
-			<data element_type="i8" shape="16, 16, 3, 3" offset="1254834" size="2304" />
+			<data element_type="i8" shape="16, 16, 3, 3" offset="1254822" size="2304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>16</dim>
@@ -11276,7 +11276,7 @@
 			</output>
 		</layer>
 		<layer id="777" name="Constant_328293" type="Const" version="opset1">
-			<data element_type="f32" shape="16, 1, 1, 1" offset="1257138" size="64" />
+			<data element_type="f32" shape="16, 1, 1, 1" offset="1257126" size="64" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>16</dim>
@@ -11337,25 +11337,25 @@
 			</output>
 		</layer>
 		<layer id="780" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="781" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="782" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="783" name="/model.19/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11409,7 +11409,7 @@
 			</output>
 		</layer>
 		<layer id="786" name="Constant_328295" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 64, 1, 1" offset="1257202" size="8192" />
+			<data element_type="i8" shape="128, 64, 1, 1" offset="1257190" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11439,7 +11439,7 @@
 			</output>
 		</layer>
 		<layer id="788" name="Constant_328297" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1265394" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1265382" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11500,7 +11500,7 @@
 			</output>
 		</layer>
 		<layer id="791" name="Reshape_772" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1265906" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1265894" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11554,25 +11554,25 @@
 			</output>
 		</layer>
 		<layer id="794" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266418" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="795" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266422" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="796" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266418" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="797" name="/model.19/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1266422" size="4" />
+			<data element_type="f32" shape="" offset="68440" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11601,7 +11601,7 @@
 			</output>
 		</layer>
 		<layer id="799" name="Constant_328299" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 1, 1" offset="1266426" size="8192" />
+			<data element_type="i8" shape="64, 128, 1, 1" offset="1266406" size="8192" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -11631,7 +11631,7 @@
 			</output>
 		</layer>
 		<layer id="801" name="Constant_328301" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1274618" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1274598" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -11692,25 +11692,25 @@
 			</output>
 		</layer>
 		<layer id="804" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274874" size="4" />
+			<data element_type="f32" shape="" offset="1274854" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="805" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274878" size="4" />
+			<data element_type="f32" shape="" offset="1274858" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="806" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274874" size="4" />
+			<data element_type="f32" shape="" offset="1274854" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="807" name="/model.19/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1274878" size="4" />
+			<data element_type="f32" shape="" offset="1274858" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11764,25 +11764,25 @@
 			</output>
 		</layer>
 		<layer id="810" name="/model.19/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="811" name="/model.19/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="812" name="/model.19/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254826" size="4" />
+			<data element_type="f32" shape="" offset="1254814" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="813" name="/model.19/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1254830" size="4" />
+			<data element_type="f32" shape="" offset="1254818" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -11842,7 +11842,7 @@
 			</output>
 		</layer>
 		<layer id="816" name="Constant_328303" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 192, 1, 1" offset="1274882" size="24576" />
+			<data element_type="i8" shape="128, 192, 1, 1" offset="1274862" size="24576" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -11872,7 +11872,7 @@
 			</output>
 		</layer>
 		<layer id="818" name="Constant_328305" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1299458" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1299438" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -11933,7 +11933,7 @@
 			</output>
 		</layer>
 		<layer id="821" name="Reshape_794" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1299970" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1299950" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -11993,7 +11993,7 @@
 			</output>
 		</layer>
 		<layer id="825" name="/model.19/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68440" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12005,7 +12005,7 @@
 			</output>
 		</layer>
 		<layer id="827" name="/model.19/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68440" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12034,7 +12034,7 @@
 			</output>
 		</layer>
 		<layer id="829" name="Constant_328307" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="1300482" size="73728" />
+			<data element_type="i8" shape="64, 128, 3, 3" offset="1300462" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12064,7 +12064,7 @@
 			</output>
 		</layer>
 		<layer id="831" name="Constant_328309" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1374210" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1374190" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12125,7 +12125,7 @@
 			</output>
 		</layer>
 		<layer id="834" name="Reshape_826" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1374466" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1374446" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12179,25 +12179,25 @@
 			</output>
 		</layer>
 		<layer id="837" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1374702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="838" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1374706" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="839" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1374702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="840" name="/model.23/cv2.1/cv2.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1374706" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12226,7 +12226,7 @@
 			</output>
 		</layer>
 		<layer id="842" name="Constant_328311" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1374722" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1374710" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12256,7 +12256,7 @@
 			</output>
 		</layer>
 		<layer id="844" name="Constant_328313" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1411586" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1411574" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12317,7 +12317,7 @@
 			</output>
 		</layer>
 		<layer id="847" name="Reshape_863" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1411842" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1411830" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12377,7 +12377,7 @@
 			</output>
 		</layer>
 		<layer id="851" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12389,7 +12389,7 @@
 			</output>
 		</layer>
 		<layer id="853" name="/model.23/cv2.1/cv2.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="63572" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12418,7 +12418,7 @@
 			</output>
 		</layer>
 		<layer id="855" name="Constant_328315" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="1412098" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="1412086" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -12448,7 +12448,7 @@
 			</output>
 		</layer>
 		<layer id="857" name="Constant_328317" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1416194" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1416182" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -12509,7 +12509,7 @@
 			</output>
 		</layer>
 		<layer id="860" name="Reshape_914" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1416450" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1416438" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12566,7 +12566,7 @@
 			</output>
 		</layer>
 		<layer id="863" name="Constant_328319" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 128, 3, 3" offset="1416706" size="147456" />
+			<data element_type="i8" shape="128, 128, 3, 3" offset="1416694" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -12596,7 +12596,7 @@
 			</output>
 		</layer>
 		<layer id="865" name="Constant_328321" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1564162" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1564150" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -12657,7 +12657,7 @@
 			</output>
 		</layer>
 		<layer id="868" name="Reshape_811" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 128, 1, 1" offset="1564674" size="512" />
+			<data element_type="f32" shape="1, 128, 1, 1" offset="1564662" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12711,25 +12711,25 @@
 			</output>
 		</layer>
 		<layer id="871" name="/model.20/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="991774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="872" name="/model.20/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="991778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="873" name="/model.20/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="991774" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="874" name="/model.20/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="991778" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -12783,7 +12783,7 @@
 			</output>
 		</layer>
 		<layer id="877" name="Constant_328323" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1565186" size="98304" />
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1565174" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -12813,7 +12813,7 @@
 			</output>
 		</layer>
 		<layer id="879" name="Constant_328325" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1663490" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1663478" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -12874,7 +12874,7 @@
 			</output>
 		</layer>
 		<layer id="882" name="Reshape_893" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1664514" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1664502" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -12928,25 +12928,25 @@
 			</output>
 		</layer>
 		<layer id="885" name="/model.22/cv1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="886" name="/model.22/cv1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="887" name="/model.22/cv1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="888" name="/model.22/cv1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13043,7 +13043,7 @@
 			</output>
 		</layer>
 		<layer id="894" name="Constant_328327" type="Const" version="opset1">
-			<data element_type="i8" shape="32, 32, 3, 3" offset="1665546" size="9216" />
+			<data element_type="i8" shape="32, 32, 3, 3" offset="1665534" size="9216" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>32</dim>
@@ -13073,7 +13073,7 @@
 			</output>
 		</layer>
 		<layer id="896" name="Constant_328329" type="Const" version="opset1">
-			<data element_type="f32" shape="32, 1, 1, 1" offset="1674762" size="128" />
+			<data element_type="f32" shape="32, 1, 1, 1" offset="1674750" size="128" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>32</dim>
@@ -13134,25 +13134,25 @@
 			</output>
 		</layer>
 		<layer id="899" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="900" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="901" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="902" name="/model.22/m.0/spatial_mixing/conv/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13206,7 +13206,7 @@
 			</output>
 		</layer>
 		<layer id="905" name="Constant_328331" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 128, 1, 1" offset="1674890" size="32768" />
+			<data element_type="i8" shape="256, 128, 1, 1" offset="1674878" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13236,7 +13236,7 @@
 			</output>
 		</layer>
 		<layer id="907" name="Constant_328333" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1707658" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1707646" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13297,7 +13297,7 @@
 			</output>
 		</layer>
 		<layer id="910" name="Reshape_954" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1708682" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1708670" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13351,25 +13351,25 @@
 			</output>
 		</layer>
 		<layer id="913" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1709694" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="914" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1709698" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="915" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1709694" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="916" name="/model.22/m.0/mlp/mlp.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1709698" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13398,7 +13398,7 @@
 			</output>
 		</layer>
 		<layer id="918" name="Constant_328335" type="Const" version="opset1">
-			<data element_type="i8" shape="128, 256, 1, 1" offset="1709706" size="32768" />
+			<data element_type="i8" shape="128, 256, 1, 1" offset="1709702" size="32768" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>128</dim>
@@ -13428,7 +13428,7 @@
 			</output>
 		</layer>
 		<layer id="920" name="Constant_328337" type="Const" version="opset1">
-			<data element_type="f32" shape="128, 1, 1, 1" offset="1742474" size="512" />
+			<data element_type="f32" shape="128, 1, 1, 1" offset="1742470" size="512" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>128</dim>
@@ -13489,25 +13489,25 @@
 			</output>
 		</layer>
 		<layer id="923" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1742986" size="4" />
+			<data element_type="f32" shape="" offset="1742982" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="924" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1742990" size="4" />
-			<output>
-				<port id="0" precision="FP32" />
-			</output>
-		</layer>
-		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
 			<data element_type="f32" shape="" offset="1742986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
+		<layer id="925" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_low" type="Const" version="opset1">
+			<data element_type="f32" shape="" offset="1742982" size="4" />
+			<output>
+				<port id="0" precision="FP32" />
+			</output>
+		</layer>
 		<layer id="926" name="/model.22/m.0/mlp/mlp.1/Conv/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1742990" size="4" />
+			<data element_type="f32" shape="" offset="1742986" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13561,25 +13561,25 @@
 			</output>
 		</layer>
 		<layer id="929" name="/model.22/m.0/Add/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="930" name="/model.22/m.0/Add/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="931" name="/model.22/m.0/Add/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665538" size="4" />
+			<data element_type="f32" shape="" offset="1665526" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="932" name="/model.22/m.0/Add/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1665542" size="4" />
+			<data element_type="f32" shape="" offset="1665530" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13639,7 +13639,7 @@
 			</output>
 		</layer>
 		<layer id="935" name="Constant_328339" type="Const" version="opset1">
-			<data element_type="i8" shape="256, 384, 1, 1" offset="1742994" size="98304" />
+			<data element_type="i8" shape="256, 384, 1, 1" offset="1742990" size="98304" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>256</dim>
@@ -13669,7 +13669,7 @@
 			</output>
 		</layer>
 		<layer id="937" name="Constant_328341" type="Const" version="opset1">
-			<data element_type="f32" shape="256, 1, 1, 1" offset="1841298" size="1024" />
+			<data element_type="f32" shape="256, 1, 1, 1" offset="1841294" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>256</dim>
@@ -13730,7 +13730,7 @@
 			</output>
 		</layer>
 		<layer id="940" name="Reshape_976" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 256, 1, 1" offset="1842322" size="1024" />
+			<data element_type="f32" shape="1, 256, 1, 1" offset="1842318" size="1024" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13784,25 +13784,25 @@
 			</output>
 		</layer>
 		<layer id="943" name="/model.22/cv2/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1843342" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="944" name="/model.22/cv2/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1843346" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="945" name="/model.22/cv2/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="1843342" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="946" name="/model.22/cv2/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="824596" size="4" />
+			<data element_type="f32" shape="" offset="1843346" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -13831,7 +13831,7 @@
 			</output>
 		</layer>
 		<layer id="948" name="Constant_328343" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="1843346" size="147456" />
+			<data element_type="i8" shape="64, 256, 3, 3" offset="1843350" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -13861,7 +13861,7 @@
 			</output>
 		</layer>
 		<layer id="950" name="Constant_328345" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="1990802" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="1990806" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -13922,7 +13922,7 @@
 			</output>
 		</layer>
 		<layer id="953" name="Reshape_993" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="1991058" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="1991062" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -13976,25 +13976,25 @@
 			</output>
 		</layer>
 		<layer id="956" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991314" size="4" />
+			<data element_type="f32" shape="" offset="1991318" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="957" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991318" size="4" />
+			<data element_type="f32" shape="" offset="1991322" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="958" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991314" size="4" />
+			<data element_type="f32" shape="" offset="1991318" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="959" name="/model.23/cv2.2/cv2.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="1991318" size="4" />
+			<data element_type="f32" shape="" offset="1991322" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14023,7 +14023,7 @@
 			</output>
 		</layer>
 		<layer id="961" name="Constant_328347" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="1991322" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="1991326" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14053,7 +14053,7 @@
 			</output>
 		</layer>
 		<layer id="963" name="Constant_328349" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2028186" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2028190" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14114,7 +14114,7 @@
 			</output>
 		</layer>
 		<layer id="966" name="Reshape_1027" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2028442" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2028446" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14168,25 +14168,25 @@
 			</output>
 		</layer>
 		<layer id="969" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028698" size="4" />
+			<data element_type="f32" shape="" offset="2028702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="970" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028702" size="4" />
+			<data element_type="f32" shape="" offset="2028706" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="971" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028698" size="4" />
+			<data element_type="f32" shape="" offset="2028702" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="972" name="/model.23/cv2.2/cv2.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2028702" size="4" />
+			<data element_type="f32" shape="" offset="2028706" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -14215,7 +14215,7 @@
 			</output>
 		</layer>
 		<layer id="974" name="Constant_328351" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 1, 1" offset="2028706" size="4096" />
+			<data element_type="i8" shape="64, 64, 1, 1" offset="2028710" size="4096" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14245,7 +14245,7 @@
 			</output>
 		</layer>
 		<layer id="976" name="Constant_328353" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2032802" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2032806" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14306,7 +14306,7 @@
 			</output>
 		</layer>
 		<layer id="979" name="Reshape_1061" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2033058" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2033062" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14390,7 +14390,7 @@
 			</output>
 		</layer>
 		<layer id="983" name="/model.23/dfl/Constant_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2033314" size="32" />
+			<data element_type="i64" shape="4" offset="2033318" size="32" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_output_0">
 					<dim>4</dim>
@@ -14419,7 +14419,7 @@
 			</output>
 		</layer>
 		<layer id="985" name="Constant_1085" type="Const" version="opset1">
-			<data element_type="i64" shape="4" offset="2033346" size="32" />
+			<data element_type="i64" shape="4" offset="2033350" size="32" />
 			<output>
 				<port id="0" precision="I64">
 					<dim>4</dim>
@@ -14467,7 +14467,7 @@
 			</output>
 		</layer>
 		<layer id="988" name="model.23.dfl.conv.weight" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 16, 1, 1" offset="2033378" size="64" />
+			<data element_type="f32" shape="1, 16, 1, 1" offset="2033382" size="64" />
 			<output>
 				<port id="0" precision="FP32" names="model.23.dfl.conv.weight">
 					<dim>1</dim>
@@ -14503,7 +14503,7 @@
 			</output>
 		</layer>
 		<layer id="990" name="/model.23/dfl/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2033442" size="24" />
+			<data element_type="i64" shape="3" offset="2033446" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/dfl/Constant_1_output_0">
 					<dim>3</dim>
@@ -14532,7 +14532,7 @@
 			</output>
 		</layer>
 		<layer id="992" name="/model.10/Constant_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033466" size="8" />
+			<data element_type="i64" shape="1" offset="2033470" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.10/Constant_1_output_0">
 					<dim>1</dim>
@@ -14540,7 +14540,7 @@
 			</output>
 		</layer>
 		<layer id="993" name="/model.23/Mul_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033474" size="8" />
+			<data element_type="i64" shape="1" offset="2033478" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_output_0">
 					<dim>1</dim>
@@ -14616,7 +14616,7 @@
 			</output>
 		</layer>
 		<layer id="998" name="/model.23/Mul_1_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="1" offset="2033482" size="8" />
+			<data element_type="i64" shape="1" offset="2033486" size="8" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Mul_1_output_0">
 					<dim>1</dim>
@@ -14704,7 +14704,7 @@
 			</output>
 		</layer>
 		<layer id="1003" name="Constant_6168" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1" offset="991673" size="4" />
+			<data element_type="f32" shape="1, 1, 1" offset="991661" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14780,7 +14780,7 @@
 			</output>
 		</layer>
 		<layer id="1007" name="Constant_6169" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 7875" offset="2033490" size="31500" />
+			<data element_type="f32" shape="1, 1, 7875" offset="2033494" size="31500" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -14812,7 +14812,7 @@
 			</output>
 		</layer>
 		<layer id="1009" name="Constant_328355" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2064990" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2064994" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -14842,7 +14842,7 @@
 			</output>
 		</layer>
 		<layer id="1011" name="Constant_328357" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2101854" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2101858" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -14903,7 +14903,7 @@
 			</output>
 		</layer>
 		<layer id="1014" name="Reshape_657" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2102110" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2102114" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15004,7 +15004,7 @@
 			</output>
 		</layer>
 		<layer id="1022" name="Constant_328359" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2102366" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2102370" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15034,7 +15034,7 @@
 			</output>
 		</layer>
 		<layer id="1024" name="Constant_328361" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2139230" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2139234" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15095,7 +15095,7 @@
 			</output>
 		</layer>
 		<layer id="1027" name="Reshape_694" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2139486" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2139490" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15149,25 +15149,25 @@
 			</output>
 		</layer>
 		<layer id="1030" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2139742" size="4" />
+			<data element_type="f32" shape="" offset="2139746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1031" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2139746" size="4" />
+			<data element_type="f32" shape="" offset="2139750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1032" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2139742" size="4" />
+			<data element_type="f32" shape="" offset="2139746" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1033" name="/model.23/cv3.0/cv3.0.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2139746" size="4" />
+			<data element_type="f32" shape="" offset="2139750" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15196,7 +15196,7 @@
 			</output>
 		</layer>
 		<layer id="1035" name="Constant_328363" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2139750" size="64" />
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2139754" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15226,7 +15226,7 @@
 			</output>
 		</layer>
 		<layer id="1037" name="Constant_328365" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2139814" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139818" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15287,7 +15287,7 @@
 			</output>
 		</layer>
 		<layer id="1040" name="Reshape_745" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2139818" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2139822" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15323,7 +15323,7 @@
 			</output>
 		</layer>
 		<layer id="1042" name="/model.23/Constant_3_output_0" type="Const" version="opset1">
-			<data element_type="i64" shape="3" offset="2139822" size="24" />
+			<data element_type="i64" shape="3" offset="2139826" size="24" />
 			<output>
 				<port id="0" precision="I64" names="/model.23/Constant_3_output_0">
 					<dim>3</dim>
@@ -15352,7 +15352,7 @@
 			</output>
 		</layer>
 		<layer id="1044" name="Constant_328367" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 128, 3, 3" offset="2139846" size="73728" />
+			<data element_type="i8" shape="64, 128, 3, 3" offset="2139850" size="73728" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15382,7 +15382,7 @@
 			</output>
 		</layer>
 		<layer id="1046" name="Constant_328369" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2213574" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2213578" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15443,7 +15443,7 @@
 			</output>
 		</layer>
 		<layer id="1049" name="Reshape_841" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2213830" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2213834" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15497,25 +15497,25 @@
 			</output>
 		</layer>
 		<layer id="1052" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214086" size="4" />
+			<data element_type="f32" shape="" offset="2214090" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1053" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214090" size="4" />
+			<data element_type="f32" shape="" offset="2214094" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1054" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214086" size="4" />
+			<data element_type="f32" shape="" offset="2214090" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1055" name="/model.23/cv3.1/cv3.1.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2214090" size="4" />
+			<data element_type="f32" shape="" offset="2214094" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15544,7 +15544,7 @@
 			</output>
 		</layer>
 		<layer id="1057" name="Constant_328371" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2214094" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2214098" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15574,7 +15574,7 @@
 			</output>
 		</layer>
 		<layer id="1059" name="Constant_328373" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2250958" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2250962" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15635,7 +15635,7 @@
 			</output>
 		</layer>
 		<layer id="1062" name="Reshape_878" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2251214" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2251218" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15689,25 +15689,25 @@
 			</output>
 		</layer>
 		<layer id="1065" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="2251474" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1066" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68440" size="4" />
+			<data element_type="f32" shape="" offset="2251478" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1067" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="63568" size="4" />
+			<data element_type="f32" shape="" offset="2251474" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1068" name="/model.23/cv3.1/cv3.1.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="68440" size="4" />
+			<data element_type="f32" shape="" offset="2251478" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -15736,7 +15736,7 @@
 			</output>
 		</layer>
 		<layer id="1070" name="Constant_328375" type="Const" version="opset1">
-			<data element_type="i8" shape="1, 64, 1, 1" offset="2251470" size="64" />
+			<data element_type="i8" shape="1, 64, 1, 1" offset="2251482" size="64" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>1</dim>
@@ -15766,7 +15766,7 @@
 			</output>
 		</layer>
 		<layer id="1072" name="Constant_328377" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2251534" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251546" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15827,7 +15827,7 @@
 			</output>
 		</layer>
 		<layer id="1075" name="Reshape_929" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 1, 1, 1" offset="2251538" size="4" />
+			<data element_type="f32" shape="1, 1, 1, 1" offset="2251550" size="4" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -15884,7 +15884,7 @@
 			</output>
 		</layer>
 		<layer id="1078" name="Constant_328379" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 256, 3, 3" offset="2251542" size="147456" />
+			<data element_type="i8" shape="64, 256, 3, 3" offset="2251554" size="147456" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -15914,7 +15914,7 @@
 			</output>
 		</layer>
 		<layer id="1080" name="Constant_328381" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2398998" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2399010" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -15975,7 +15975,7 @@
 			</output>
 		</layer>
 		<layer id="1083" name="Reshape_1008" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2399254" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2399266" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16035,7 +16035,7 @@
 			</output>
 		</layer>
 		<layer id="1087" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399510" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16047,7 +16047,7 @@
 			</output>
 		</layer>
 		<layer id="1089" name="/model.23/cv3.2/cv3.2.0/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2399510" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -16076,7 +16076,7 @@
 			</output>
 		</layer>
 		<layer id="1091" name="Constant_328383" type="Const" version="opset1">
-			<data element_type="i8" shape="64, 64, 3, 3" offset="2399514" size="36864" />
+			<data element_type="i8" shape="64, 64, 3, 3" offset="2399522" size="36864" />
 			<output>
 				<port id="0" precision="I8">
 					<dim>64</dim>
@@ -16106,7 +16106,7 @@
 			</output>
 		</layer>
 		<layer id="1093" name="Constant_328385" type="Const" version="opset1">
-			<data element_type="f32" shape="64, 1, 1, 1" offset="2436378" size="256" />
+			<data element_type="f32" shape="64, 1, 1, 1" offset="2436386" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>64</dim>
@@ -16167,7 +16167,7 @@
 			</output>
 		</layer>
 		<layer id="1096" name="Reshape_1042" type="Const" version="opset1">
-			<data element_type="f32" shape="1, 64, 1, 1" offset="2436634" size="256" />
+			<data element_type="f32" shape="1, 64, 1, 1" offset="2436642" size="256" />
 			<output>
 				<port id="0" precision="FP32">
 					<dim>1</dim>
@@ -16221,25 +16221,25 @@
 			</output>
 		</layer>
 		<layer id="1099" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436890" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1100" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/input_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436894" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1101" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_low" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436890" size="4" />
+			<data element_type="f32" shape="" offset="63568" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
 		</layer>
 		<layer id="1102" name="/model.23/cv3.2/cv3.2.1/act/Mul/fq_output_0/output_high" type="Const" version="opset1">
-			<data element_type="f32" shape="" offset="2436894" size="4" />
+			<data element_type="f32" shape="" offset="824588" size="4" />
 			<output>
 				<port id="0" precision="FP32" />
 			</output>
@@ -17692,8 +17692,8 @@
 			<author value="Ultralytics" />
 			<batch value="1" />
 			<channels value="3" />
-			<date value="2026-12-23T23:18:55.481661+00:00" />
-			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix9000/data.yaml" />
+			<date value="2026-12-24T01:40:25.520258+00:00" />
+			<description value="Ultralytics fastmlca-YOLOv8n model trained on /work/data/mix10000/data.yaml" />
 			<docs value="https://docs.ultralytics.com" />
 			<end2end value="False" />
 			<head value="Detect" />
