@@ -216,15 +216,18 @@ def predict(net, patches: np.ndarray, batch: int = 256) -> np.ndarray:
     return np.concatenate(out) if out else np.zeros((0,) + patches.shape[2:], np.float32)
 
 
-def validation_metrics(prob: np.ndarray, val: dict, threshold: float) -> dict[str, float]:
-    """The card's figures (see the module notes) from the validation maps ``prob`` (n, P, P)."""
+def validation_metrics(prob: np.ndarray, val: dict, thresholds: tuple[float, float | None]) -> dict[str, float]:
+    """The card's figures (see the module notes) from the validation maps ``prob`` (n, P, P).
+
+    ``thresholds`` are the picking path's (stem_map_threshold, stem_map_low_threshold).
+    """
     from edge.picking.stem_map import centre_pixel, map_to_box, mask_from_map
     from tomato_edge_tools.eval_picking import ON_MASK_PX, mask_distance_px
 
     ious, on_stem = [], []
     for p, truth, row in zip(prob, val["box_masks"], val["centre_rows"], strict=True):
         prob_box = map_to_box(p, truth.shape)
-        mask = mask_from_map(prob_box, row, threshold)
+        mask = mask_from_map(prob_box, row, *thresholds)
         if mask is None:
             ious.append(0.0)
         else:
@@ -268,17 +271,17 @@ def held_out_sets(args, config, *, progress: bool) -> dict[str, dict]:
             for i, name in enumerate(HELD_OUT)}
 
 
-def held_out_metrics(net, sets: dict[str, dict], threshold: float) -> dict[str, dict]:
+def held_out_metrics(net, sets: dict[str, dict], thresholds: tuple[float, float | None]) -> dict[str, dict]:
     """The card's validation figures of ``net`` on each held-out set."""
-    return {name: validation_metrics(predict(net, v["patches"]), v, threshold) for name, v in sets.items()}
+    return {name: validation_metrics(predict(net, v["patches"]), v, thresholds) for name, v in sets.items()}
 
 
-def learning_curve(data: dict, sets: dict[str, dict], args, threshold: float, *, progress: bool) -> list[dict]:
+def learning_curve(data: dict, sets: dict[str, dict], args, thresholds: tuple[float, float | None], *, progress: bool) -> list[dict]:
     """Held-out figures of a model trained on the first N training stems, for each ``--curve`` size."""
     points = []
     for n in curve_sizes(args):
         net = train(_subset(data, n), args, progress=progress)
-        points.append({"train_stems": min(n, len(data["patches"])), "held_out": held_out_metrics(net, sets, threshold)})
+        points.append({"train_stems": min(n, len(data["patches"])), "held_out": held_out_metrics(net, sets, thresholds)})
     return points
 
 
@@ -290,7 +293,7 @@ def main(args) -> int:
     _check_args(args)
     train_opts, val_opts = scene_options(args)
     config = load_config(args.config)
-    threshold = config.picking.stem_map_threshold
+    thresholds = (config.picking.stem_map_threshold, config.picking.stem_map_low_threshold)
     progress = not args.no_progress
     t0 = time.perf_counter()
     data = collect_each(collect, args.count, args.seed, train_opts, config=config, progress=progress,
@@ -301,14 +304,14 @@ def main(args) -> int:
     if len(data["patches"]) == 0:
         raise TomatoEdgeError("no training stem had a ROI the picking path would take; raise --count")
     t_data = time.perf_counter() - t0
-    curve = learning_curve(data, sets, args, threshold, progress=progress) if args.curve else []
+    curve = learning_curve(data, sets, args, thresholds, progress=progress) if args.curve else []
     net = train(data, args, progress=progress)
     t_train = time.perf_counter() - t0 - t_data
     val_prob = predict(net, val["patches"])
-    metrics = validation_metrics(val_prob, val, threshold)
+    metrics = validation_metrics(val_prob, val, thresholds)
     metrics["train_stems"] = len(data["patches"])
     if curve:
-        curve.append({"train_stems": metrics["train_stems"], "held_out": held_out_metrics(net, sets, threshold)})
+        curve.append({"train_stems": metrics["train_stems"], "held_out": held_out_metrics(net, sets, thresholds)})
     out = Path(args.out)
     command = training_command("train-stem-map")
     card = export(net, out, {

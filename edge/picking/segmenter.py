@@ -102,6 +102,7 @@ class StemMapSegmenter:
     def __init__(self, picking: PickingConfig) -> None:
         self.model = load_stem_map(picking.stem_map)
         self.threshold = picking.stem_map_threshold
+        self.low_threshold = picking.stem_map_low_threshold
         self.window_mm = picking.depth_window_mm
 
     def choose(self, roi: Roi, *, keep_images: bool = False) -> Segmented:
@@ -109,7 +110,8 @@ class StemMapSegmenter:
             # Nothing in the box to see a stem by; the map would give its prior alone.
             return Segmented(None, SINGLE_COLOUR)
         choice, prob_box = choose_stem_by_map(roi.bgr, roi.depth_mm, roi.box, roi.centre_row, self.model,
-                                              window_mm=self.window_mm, threshold=self.threshold)
+                                              window_mm=self.window_mm, threshold=self.threshold,
+                                              low_threshold=self.low_threshold)
         labels = None
         if keep_images:
             c0, r0, c1, r1 = roi.box

@@ -46,6 +46,7 @@ class PickingConfig(BaseModel):
     seed: int = Field(0, description="Seed of the sampling and K-means++ initialisation, so a frame always gives the same answer.")
     stem_map: str | None = Field("shipped", description="Beyond the paper: the stem's mask comes from a small learned stem map of the box's colour and depth (edge.picking.stem_map) instead of K-means and the choice of a cluster's piece. 'shipped' is models/stem_map.onnx; a path names a model made by `tomato-edge model train-stem-map`; null runs the paper's K-means segmentation (feature_space .. max_iter) and chooses the stem's piece by stem_ranker or the shape score.")
     stem_map_threshold: float = Field(0.5, gt=0.0, lt=1.0, description="Stem probability from which a pixel of the stem map counts as stem; the stem's mask is the connected piece through the most probable pixel of the box's centre row.")
+    stem_map_low_threshold: float | None = Field(0.3, gt=0.0, lt=1.0, description="Where the most probable pixel of the box's centre row is below stem_map_threshold but reaches this, the stem's mask is the piece through it at this lower threshold (hysteresis): a thin stem's map fades where the centre row crosses it. Null: the piece with the most probability mass at stem_map_threshold.")
     stem_search_k: bool = Field(True, description="When the silhouette's k holds no piece scoring stem_min_score, search the clusterings of the other k too (edge.picking.stem). Off keeps the paper's single clustering. Used only with stem_map and stem_ranker null (the ranker looks at every k).")
     stem_min_score: float = Field(0.7, ge=-2.0, le=1.0, description="Stem-piece score (edge.picking.stem) that ends the search at the silhouette's k; below it the other k are searched too. Used only with stem_map and stem_ranker null.")
     stem_ranker: str | None = Field("shipped", description="Used with stem_map null. Beyond the paper: a small learned model that chooses the stem among the pieces with the best shape scores (edge.picking.ranker). 'shipped' is models/stem_ranker.onnx; a path names a model made by `tomato-edge model train-ranker`; null keeps the shape-score rule alone, with its search over k (stem_search_k, stem_min_score).")
@@ -84,6 +85,9 @@ class PickingConfig(BaseModel):
         lo, hi = self.depth_window_mm
         if not 0 < lo < hi <= 65535:
             raise ValueError(f"depth_window_mm must be 0 < min < max <= 65535, got {self.depth_window_mm}")
+        if self.stem_map_low_threshold is not None and not self.stem_map_low_threshold < self.stem_map_threshold:
+            raise ValueError(f"stem_map_low_threshold ({self.stem_map_low_threshold}) must be below "
+                             f"stem_map_threshold ({self.stem_map_threshold})")
         ring = self.d_beside_ring_px
         if ring is not None and not 1 <= ring[0] <= ring[1] <= 16:
             raise ValueError(f"d_beside_ring_px must be [nearest, farthest] with 1 <= nearest <= farthest <= 16, got {list(ring)}")

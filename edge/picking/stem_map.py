@@ -18,8 +18,12 @@ is thin, crosses the centre line near the middle) together with colour and depth
 
 The map is resized to the box (bilinear), thresholded at ``picking.stem_map_threshold``,
 and the stem's mask is the 8-connected piece holding the most probable pixel of the
-box's centre row; where that pixel is below the threshold, the piece with the most
-probability mass. The rest of the path (thinning, picking point, secondary
+box's centre row. A thin stem's map fades where it is thinnest, often right on the
+centre row; where that pixel is below the threshold but reaches
+``picking.stem_map_low_threshold``, the piece is taken at the lower threshold, so
+that the stem the centre row crosses is still the one chosen (hysteresis, as in
+Canny's edge linking, seeded on the centre row). Below both, the piece with the
+most probability mass. The rest of the path (thinning, picking point, secondary
 extraction of depth, 3-D point) is the same as on the K-means path.
 
 It runs in ONNX Runtime, the detector's runtime and a core dependency, on one
@@ -132,19 +136,30 @@ def centre_pixel(prob_box: np.ndarray, centre_row: int) -> tuple[int, int]:
     return row, int(np.argmax(prob_box[row]))
 
 
-def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float) -> np.ndarray | None:
+def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float,
+                  low_threshold: float | None = None) -> np.ndarray | None:
     """The stem's mask in a box-sized probability map, or None when no pixel reaches ``threshold``.
 
     The 8-connected piece of ``prob_box >= threshold`` that holds the most probable
-    pixel of row ``centre_row``; when that pixel is below the threshold, the piece
-    with the most probability mass.
+    pixel of row ``centre_row``. When that pixel is below ``threshold`` but reaches
+    ``low_threshold``, the same at ``low_threshold``; when it reaches neither, the
+    piece (at ``threshold``) with the most probability mass.
 
     Examples
     --------
     >>> p = np.zeros((5, 6), np.float32); p[:, 1] = 0.9; p[:, 4] = 0.6
     >>> mask_from_map(p, 2, 0.5).nonzero()[1].tolist()
     [1, 1, 1, 1, 1]
+    >>> p[2, 4] = 0.95; p[2, 1] = 0.4     # the centre row: one stem fades, the other peaks
+    >>> mask_from_map(p, 2, 0.5).nonzero()[1].tolist()
+    [4, 4, 4, 4, 4]
+    >>> p[2, 4] = 0.35                    # both fade there; the brighter one is kept
+    >>> mask_from_map(p, 2, 0.5, low_threshold=0.3).nonzero()[1].tolist()
+    [1, 1, 1, 1, 1]
     """
+    seed_p = prob_box[centre_pixel(prob_box, centre_row)]
+    if low_threshold is not None and low_threshold <= seed_p < threshold:
+        threshold = low_threshold
     above = (prob_box >= threshold).astype(np.uint8)
     n, labels = cv2.connectedComponents(above, connectivity=8)
     if n < 2:
@@ -158,17 +173,19 @@ def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float) -> np
 
 def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
                        centre_row: float, model: StemMap, *, window_mm: tuple[float, float] = (400, 1000),
-                       threshold: float = 0.5) -> tuple[StemChoice | None, np.ndarray]:
+                       threshold: float = 0.5, low_threshold: float | None = None,
+                       ) -> tuple[StemChoice | None, np.ndarray]:
     """The stem's piece from the stem map, and the map resized to the box.
 
     Returns ``(choice, prob_box)``; ``choice`` is None when no pixel of the box
-    reaches ``threshold``. The choice's mask is ROI-sized; its ``score`` is the mean
+    reaches ``threshold`` (nor, on the centre row, ``low_threshold``; see
+    :func:`mask_from_map`). The choice's mask is ROI-sized; its ``score`` is the mean
     probability under it, its ``k`` and ``cluster`` are 0 and -1 (no clustering).
     """
     c0, r0, c1, r1 = box
     prob = model.probabilities(map_inputs(roi_bgr, depth_roi_mm, box, window_mm=window_mm))[0]
     prob_box = map_to_box(prob, (r1 - r0, c1 - c0))
-    piece = mask_from_map(prob_box, int(round(centre_row)) - r0, threshold)
+    piece = mask_from_map(prob_box, int(round(centre_row)) - r0, threshold, low_threshold)
     if piece is None:
         return None, prob_box
     mask = np.zeros(roi_bgr.shape[:2], bool)

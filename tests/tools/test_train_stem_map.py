@@ -58,9 +58,9 @@ def test_validation_metrics_score_a_perfect_map_as_perfect():
     truth = np.zeros((24, 24), bool)
     truth[:, 10:13] = True
     val = {"box_masks": [truth], "centre_rows": [12]}
-    m = validation_metrics(truth[None].astype(np.float32), val, 0.5)
+    m = validation_metrics(truth[None].astype(np.float32), val, (0.5, None))
     assert m == {"val_iou_median": 1.0, "val_centre_on_stem": 1.0, "val_stems": 1}
-    m = validation_metrics(np.roll(truth, 8, axis=1)[None].astype(np.float32), val, 0.5)
+    m = validation_metrics(np.roll(truth, 8, axis=1)[None].astype(np.float32), val, (0.5, None))
     assert m["val_iou_median"] == 0.0 and m["val_centre_on_stem"] == 0.0
 
 

@@ -73,6 +73,27 @@ def test_where_the_centre_row_is_below_threshold_the_heaviest_piece_is_taken():
     assert mask_from_map(np.full((5, 5), 0.2, np.float32), 2, 0.5) is None
 
 
+def test_where_the_centre_row_fades_below_threshold_the_stem_through_it_is_kept_at_the_low_one():
+    p = np.zeros((9, 12), np.float32)
+    p[:, 2] = 0.8                      # a vine, bright all along, away from the centre row's peak
+    p[:, 8] = 0.7                      # the stem the centre row crosses ...
+    p[4, 2] = 0.3
+    p[4, 8] = 0.4                      # ... fading below threshold there, as thin stems do
+    assert mask_from_map(p, 4, 0.5)[:, 2].any()          # without hysteresis: the heavier vine piece
+    mask = mask_from_map(p, 4, 0.5, low_threshold=0.35)
+    assert mask[:, 8].all() and mask.sum() == 9
+    assert mask_from_map(p, 4, 0.5, low_threshold=0.45)[:, 2].any()   # the seed is below the low one too
+
+
+def test_the_low_threshold_must_lie_below_the_threshold():
+    from edge.config import parse_config
+    from edge.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="stem_map_low_threshold"):
+        parse_config({"picking": {"stem_map_threshold": 0.4, "stem_map_low_threshold": 0.4}})
+    assert parse_config({"picking": {"stem_map_low_threshold": None}}).picking.stem_map_low_threshold is None
+
+
 def test_the_shipped_map_loads_with_its_card(shipped):
     assert shipped.card.patch_px == PATCH_PX
     assert shipped.card.metrics["val_centre_on_stem"] >= 0.9
