@@ -18,13 +18,9 @@ is thin, crosses the centre line near the middle) together with colour and depth
 
 The map is resized to the box (bilinear), thresholded at ``picking.stem_map_threshold``,
 and the stem's mask is the 8-connected piece holding the most probable pixel of the
-box's centre row. A thin stem's map fades where it is thinnest, often right on the
-centre row; where that pixel is below the threshold but reaches
-``picking.stem_map_low_threshold``, the piece is taken at the lower threshold, so
-that the stem the centre row crosses is still the one chosen (hysteresis, as in
-Canny's edge linking, seeded on the centre row). Below both, the piece with the
-most probability mass. The rest of the path (thinning, picking point, secondary
-extraction of depth, 3-D point) is the same as on the K-means path.
+box's centre row, taken at ``picking.stem_map_low_threshold`` where a thin stem's
+map fades there (hysteresis; :func:`mask_from_map`). The rest of the path is the
+same as on the K-means path.
 
 It runs in ONNX Runtime, the detector's runtime and a core dependency, on one
 thread. ``picking.stem_map: null`` turns it off and the K-means path runs;
@@ -142,8 +138,9 @@ def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float,
 
     The 8-connected piece of ``prob_box >= threshold`` that holds the most probable
     pixel of row ``centre_row``. When that pixel is below ``threshold`` but reaches
-    ``low_threshold``, the same at ``low_threshold``; when it reaches neither, the
-    piece (at ``threshold``) with the most probability mass.
+    ``low_threshold``, the same at ``low_threshold`` (hysteresis seeded on the centre
+    row: a thin stem's map fades where it is thinnest, often right there); when it
+    reaches neither, the piece (at ``threshold``) with the most probability mass.
 
     Examples
     --------
@@ -157,14 +154,14 @@ def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float,
     >>> mask_from_map(p, 2, 0.5, low_threshold=0.3).nonzero()[1].tolist()
     [1, 1, 1, 1, 1]
     """
-    seed_p = prob_box[centre_pixel(prob_box, centre_row)]
-    if low_threshold is not None and low_threshold <= seed_p < threshold:
+    seed = centre_pixel(prob_box, centre_row)
+    if low_threshold is not None and low_threshold <= prob_box[seed] < threshold:
         threshold = low_threshold
     above = (prob_box >= threshold).astype(np.uint8)
     n, labels = cv2.connectedComponents(above, connectivity=8)
     if n < 2:
         return None
-    keep = labels[centre_pixel(prob_box, centre_row)]
+    keep = labels[seed]
     if keep == 0:
         mass = np.bincount(labels.ravel(), weights=prob_box.ravel(), minlength=n)
         keep = 1 + int(np.argmax(mass[1:]))
