@@ -2,8 +2,9 @@
 
 ``<seq>_<i>_fig8.png``: (A) the segmentation, every cluster in its own colour with
 the chosen stem piece outlined in white (with the stem map: the ROI outside the
-box, the box, and the box's pixels at or above ``stem_map_threshold``, each in its
-own colour), (B) the eroded stem mask, (C) the pruned skeleton. ``<seq>_<i>_fig9.png``: the ROI with the box, its horizontal centre line,
+box, the box, its pixels at or above ``stem_map_low_threshold`` and those at or
+above ``stem_map_threshold``, each in its own colour; see
+:func:`edge.picking.segmenter.map_levels`), (B) the eroded stem mask, (C) the pruned skeleton. ``<seq>_<i>_fig9.png``: the ROI with the box, its horizontal centre line,
 the skeleton and the picking point, and the depth and coordinates found. Written
 only when ``picking.debug_dir`` is set; never on the appliance's hot path.
 """

@@ -116,10 +116,29 @@ class StemMapSegmenter:
         if keep_images:
             c0, r0, c1, r1 = roi.box
             labels = np.zeros(roi.bgr.shape[:2], np.int32)
-            labels[r0:r1, c0:c1] = 1 + (prob_box >= self.threshold)
+            labels[r0:r1, c0:c1] = map_levels(prob_box, self.threshold, self.low_threshold)
         reason = "" if choice is not None else \
             f"no pixel of the stem map reaches stem_map_threshold={self.threshold}"
         return Segmented(choice, reason, {"k": None, "segmenter": "stem_map"}, labels)
+
+
+def map_levels(prob_box: np.ndarray, threshold: float, low_threshold: float | None) -> np.ndarray:
+    """The stem map's levels in the box, for the debug figures: 1 below every threshold, 2 at or above
+    ``low_threshold`` (where the hysteresis may take the stem), 3 at or above ``threshold``.
+
+    Without a low threshold there is no level 2.
+
+    Examples
+    --------
+    >>> map_levels(np.array([[0.1, 0.35, 0.7]]), 0.5, 0.3).tolist()
+    [[1, 2, 3]]
+    >>> map_levels(np.array([[0.1, 0.35, 0.7]]), 0.5, None).tolist()
+    [[1, 1, 3]]
+    """
+    levels = np.where(prob_box >= threshold, 3, 1).astype(np.int32)
+    if low_threshold is not None:
+        levels[(prob_box >= low_threshold) & (prob_box < threshold)] = 2
+    return levels
 
 
 class KMeansSegmenter:
