@@ -136,6 +136,17 @@ def detection_table(results: list[dict]) -> list[str]:
                   list(columns), cells)
 
 
+def _settings_note(result: dict) -> str:
+    """How a run's picking settings departed from its code's defaults, for its column; nothing where it did not
+    record them (the runs from before they were recorded)."""
+    changed = result.get("picking_settings_changed")
+    if changed is None:
+        return ""
+    if not changed:
+        return ", default picking settings"
+    return ", picking " + ", ".join(f"{k}={'null' if v is None else v}" for k, v in sorted(changed.items()))
+
+
 def end_to_end_table(results: list[dict]) -> list[str]:
     """Per condition: pick_success / target precision of each (detector, picking model) pair."""
     if not results:
@@ -145,7 +156,7 @@ def end_to_end_table(results: list[dict]) -> list[str]:
         det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""), _input_of(result),
                            str(result.get("input_size", "640")))
         pick, _ = _picking_model(result.get("models"))
-        label = f"detector {det}, {result['segmenter']} {pick}"
+        label = f"detector {det}, {result['segmenter']} {pick}{_settings_note(result)}"
         profile = trained_on_profile(result.get("trained_on", ""))
         for row in result["conditions"]:
             columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": profile}
@@ -154,7 +165,8 @@ def end_to_end_table(results: list[dict]) -> list[str]:
     seeds = sorted({r["scene_seed"] for r in results})
     intro = (f"`tomato-edge eval end-to-end --conditions all --scenes {'/'.join(map(str, scenes))} --scene-seed "
              f"{'/'.join(map(str, seeds))}`: the detector's boxes into the picking path; pick_success (labelled "
-             "stems picked) / target precision (targets sent that picked a stem). `*`: a condition the detector's "
-             "training never showed.")
+             "stems picked) / target precision (targets sent that picked a stem). A column names the picking "
+             "settings its run changed from the defaults of its day, where the run recorded them. `*`: a condition "
+             "the detector's training never showed.")
     return _table("## End to end by condition (`tomato-edge eval end-to-end --conditions all`)", intro,
                   list(columns), cells)

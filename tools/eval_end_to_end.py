@@ -33,6 +33,7 @@ import numpy as np
 from tomato_edge_tools._condition_args import add_condition_arguments, requested_conditions
 from tomato_edge_tools.eval_picking import (
     build_config,
+    changed_settings,
     learned_provenance,
     mask_distance_px,
     open_per_stem,
@@ -214,6 +215,7 @@ def main(args) -> int:
            "scenes_per_condition": args.scenes,
            "scene_seed": args.scene_seed, "segmenter": "stem map" if config.picking.stem_map else "K-means",
            "models": learned_provenance(config.picking),
+           "picking_settings_changed": changed_settings(config.picking),
            "conditions": rows, "wall_s": round(time.perf_counter() - t0, 1)}
     if args.per_stem:
         out["per_stem"] = args.per_stem

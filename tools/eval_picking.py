@@ -375,6 +375,28 @@ def learned_provenance(picking) -> dict[str, dict[str, str]]:
     return out
 
 
+#: Picking fields that name a learned model: the models' provenance says which, not these.
+_MODEL_FIELDS = frozenset({"stem_map", "stem_ranker"})
+
+
+def changed_settings(picking) -> dict:
+    """The picking settings of a run that differ from this code's defaults, {field: value} (models left out).
+
+    An eval result records them, so that two runs of the same models under other
+    settings never share a column of the generated tables.
+
+    Examples
+    --------
+    >>> from edge.config import PickingConfig
+    >>> changed_settings(PickingConfig())
+    {}
+    >>> changed_settings(PickingConfig(stem_map_low_threshold=None, stem_map=None))
+    {'stem_map_low_threshold': None}
+    """
+    defaults = type(picking)().model_dump(mode="json")
+    return {k: v for k, v in picking.model_dump(mode="json").items() if k not in _MODEL_FIELDS and v != defaults[k]}
+
+
 def _segmenter(picking) -> str:
     if picking.stem_map is not None:
         return "stem map"

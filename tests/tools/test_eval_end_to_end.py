@@ -53,6 +53,14 @@ def test_a_run_reports_shares_that_agree_with_its_counts(capsys):
     assert row["pick_success"] == round(row["picked"] / row["stems"], 4)
     assert row["good_targets"] <= row["targets"] and row["picked"] == row["good_targets"]
     assert row["stems_detected"] <= row["stems"] and out["detector"].endswith(".xml")
+    assert out["picking_settings_changed"] == {}
+
+
+def test_a_run_records_the_picking_settings_it_changed(capsys):
+    assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
+                     "--set", "stem_map_low_threshold=null", "--set", "roi_margin_px=6"]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["picking_settings_changed"] == {"roi_margin_px": 6, "stem_map_low_threshold": None}
 
 
 def test_per_stem_lines_say_where_each_stem_was_lost(scene):

@@ -133,3 +133,18 @@ def test_a_run_on_other_inputs_leaves_the_pages_alone(tmp_path, monkeypatch):
     assert "kept" in page.read_text()                                  # not named, not touched
     assert results_doc.main([str(tmp_path / "in"), "--out", str(tmp_path / "r.md"), "--embed", str(page)]) == 0
     assert "kept" not in page.read_text()                              # named: updated
+
+
+def test_end_to_end_runs_under_other_picking_settings_get_columns_of_their_own():
+    from tomato_edge_tools._results_conditions import end_to_end_table
+
+    base = {"detector_sha256": "ddd", "trained_on": "", "segmenter": "stem map",
+            "models": {"stem_map": {"sha256": "mmm", "training_data": "synthetic scenes: 9"}},
+            "scenes_per_condition": 40, "scene_seed": 20000}
+    runs = [{**base, "picking_settings_changed": changes,
+             "conditions": [{"condition": "default", "pick_success": p, "target_precision": 0.7}]}
+            for changes, p in (({}, 0.5), ({"stem_map_low_threshold": None}, 0.4))]
+    header = next(line for line in end_to_end_table(runs) if line.startswith("| condition"))
+    assert "stem map mmm (default scenes), default picking settings |" in header
+    assert "stem map mmm (default scenes), picking stem_map_low_threshold=null |" in header
+    assert "| default | 0.50 / 0.70 | 0.40 / 0.70 |" in end_to_end_table(runs)
