@@ -4,9 +4,11 @@
 the chosen stem piece outlined in white (with the stem map: the ROI outside the
 box, the box, its pixels at or above ``stem_map_low_threshold`` and those at or
 above ``stem_map_threshold``, each in its own colour; see
-:func:`edge.picking.segmenter.map_levels`), (B) the eroded stem mask, (C) the pruned skeleton. ``<seq>_<i>_fig9.png``: the ROI with the box, its horizontal centre line,
-the skeleton and the picking point, and the depth and coordinates found. Written
-only when ``picking.debug_dir`` is set; never on the appliance's hot path.
+:func:`edge.picking.segmenter.map_levels`), (B) the eroded stem mask, (C) the
+pruned skeleton. ``<seq>_<i>_fig9.png``: the ROI with the box, its horizontal
+centre line, the skeleton and the picking point, and the depth and coordinates
+found. Written only when ``picking.debug_dir`` is set; never on the appliance's
+hot path.
 """
 
 from __future__ import annotations
