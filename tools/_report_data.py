@@ -10,7 +10,8 @@ The detector runs once per frame with the evaluation thresholds of ``model eval`
 (confidence 0.001, NMS IoU 0.7, up to 300 boxes), so the precision-recall curve
 and mAP are those of :mod:`tomato_edge_tools.evaluate` (boxes in frame pixels, its
 ``--boxes image``). The picking path then gets what the appliance would: the boxes
-at or above the runtime's ``conf_threshold``, after the runtime's own NMS. The
+at or above the runtime's ``conf_threshold``, after the runtime's own NMS and box
+voting (``detector.box_merge_iou``, among the boxes the first pass kept). The
 metric functions are the tools' own (``box_iou``, ``match_predictions``,
 ``DetectionStats``, the picking tolerances of ``eval picking``), imported from the
 installed ``tomato_edge_tools``: the report stays comparable with ``model eval``
@@ -39,7 +40,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from edge.detect.postprocess import nms
+from edge.detect.postprocess import merge_boxes, nms
 from edge.operator.annotate import annotate
 from edge.operator.inputs import StillInput, still_frame
 from edge.types import Detections, Frame, Intrinsics, PickResult, PickStatus
@@ -139,13 +140,16 @@ def recording_samples(path: Path, camera_cfg) -> Iterator[Sample]:
 
 
 # -- evaluation ----------------------------------------------------------------------------
-def runtime_subset(dets: Detections, conf: float, iou: float, max_det: int) -> Detections:
-    """The boxes the appliance would act on: score at or above ``conf``, then its NMS."""
+def runtime_subset(dets: Detections, conf: float, iou: float, max_det: int,
+                   merge_iou: float | None = None) -> Detections:
+    """The boxes the appliance would act on: score at or above ``conf``, then its NMS and box voting."""
     keep = np.flatnonzero(dets.score >= conf)
-    if keep.size:
-        keep = keep[nms(dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep], iou_threshold=iou,
-                        max_det=max_det)]
-    return Detections(dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep])
+    if not keep.size:
+        return Detections(dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep])
+    xyxy, score, cls = dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep]
+    kept = nms(xyxy, score, cls, iou_threshold=iou, max_det=max_det)
+    boxes = xyxy[kept] if merge_iou is None else merge_boxes(xyxy, score, cls, kept, iou_threshold=merge_iou)
+    return Detections(boxes, score[kept], cls[kept])
 
 
 def match_labels(truth_xyxy: np.ndarray, dets: Detections, iou_min: float = MATCH_IOU) -> dict[int, int]:
@@ -200,7 +204,7 @@ class Evaluation:
         Built with the evaluation thresholds.
     pick_fn : callable
         ``pick_fn(frame, detections) -> list[PickResult]``, images kept for drawing.
-    runtime : (conf, iou, max_det)
+    runtime : (conf, iou, max_det, merge_iou)
         The appliance's thresholds, for the boxes the picking path gets.
     worst : int
         Frames kept for the gallery of worst misses.
@@ -208,7 +212,7 @@ class Evaluation:
 
     detector: object
     pick_fn: Callable
-    runtime: tuple[float, float, int]
+    runtime: tuple[float, float, int, float | None]
     worst: int = 6
     stats: DetectionStats = field(default_factory=DetectionStats)
     tp50: list = field(default_factory=list)

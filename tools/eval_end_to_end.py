@@ -216,6 +216,7 @@ def main(args) -> int:
            "scene_seed": args.scene_seed, "segmenter": "stem map" if config.picking.stem_map else "K-means",
            "models": learned_provenance(config.picking),
            "picking_settings_changed": changed_settings(config.picking),
+           "detector_box_merge_iou": config.detector.box_merge_iou,
            "conditions": rows, "wall_s": round(time.perf_counter() - t0, 1)}
     if args.per_stem:
         out["per_stem"] = args.per_stem

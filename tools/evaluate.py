@@ -82,6 +82,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help=f"NMS IoU threshold (default: {EVAL_IOU}, as ultralytics val)")
     parser.add_argument("--max-det", type=int, default=EVAL_MAX_DET,
                         help=f"boxes kept per image (default: {EVAL_MAX_DET})")
+    parser.add_argument("--box-merge-iou", type=float, default=None, metavar="IOU",
+                        help="box voting after NMS at this IoU, as detector.box_merge_iou does at run time "
+                             "(default: none, plain NMS as ultralytics val)")
     parser.add_argument("--boxes", choices=BOX_SPACES, default="input",
                         help="compare boxes in the letterboxed input as ultralytics does (default), or "
                              "in frame pixels as the appliance reports them")
@@ -115,11 +118,13 @@ def resolve_backend(model: Path, backend: str) -> str:
     return backend
 
 
-def _check_thresholds(conf: float, iou: float, max_det: int, threads: int) -> None:
+def _check_thresholds(conf: float, iou: float, max_det: int, threads: int, merge_iou: float | None = None) -> None:
     if not (math.isfinite(conf) and 0.0 <= conf <= 1.0):
         raise ConfigError(f"--conf must be in [0, 1], got {conf}")
     if not (math.isfinite(iou) and 0.0 <= iou <= 1.0):
         raise ConfigError(f"--iou must be in [0, 1], got {iou}")
+    if merge_iou is not None and not (math.isfinite(merge_iou) and 0.0 <= merge_iou <= 1.0):
+        raise ConfigError(f"--box-merge-iou must be in [0, 1], got {merge_iou}")
     if not 1 <= max_det <= EVAL_MAX_DET:
         raise ConfigError(f"--max-det must be in 1..{EVAL_MAX_DET}, got {max_det}")
     if not 1 <= threads <= 64:
@@ -128,8 +133,8 @@ def _check_thresholds(conf: float, iou: float, max_det: int, threads: int) -> No
 
 def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = "CPU",
                   conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
-                  colour_balance: str = "model"):
-    """The runtime's detector for ``model``, with evaluation thresholds.
+                  colour_balance: str = "model", merge_iou: float | None = None):
+    """The runtime's detector for ``model``, with evaluation thresholds (and box voting at ``merge_iou``).
 
     Raises
     ------
@@ -145,7 +150,7 @@ def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = 
         disable_openvino_telemetry()
     cfg = DetectorConfig(backend=backend, model_path=str(model), threads=threads, device=device,
                          conf_threshold=conf, iou_threshold=iou, max_detections=max_det,
-                         colour_balance=colour_balance, warmup_runs=1)
+                         box_merge_iou=merge_iou, colour_balance=colour_balance, warmup_runs=1)
     return build_detector(cfg)
 
 
@@ -168,7 +173,7 @@ def _check_classes(card, ds: DataSet, model: Path) -> None:
 
 
 def score_image(detector, stats: DetectionStats, bgr: np.ndarray, cls: np.ndarray, xywhn: np.ndarray, *,
-                boxes: str, conf: float, iou: float, max_det: int, nc: int) -> None:
+                boxes: str, conf: float, iou: float, max_det: int, nc: int, merge_iou: float | None = None) -> None:
     """Detect on one image and add its predictions and labels to ``stats``, in the ``boxes`` space."""
     geometry = detector.preprocess(bgr)
     raw = detector.infer()
@@ -177,7 +182,7 @@ def score_image(detector, stats: DetectionStats, bgr: np.ndarray, cls: np.ndarra
         h, w = bgr.shape[:2]
         stats.add(dets.xyxy_px, dets.score, dets.class_id, xywhn_to_xyxy(xywhn, w, h), cls)
     else:
-        stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc),
+        stats.add(*input_space_predictions(raw, conf=conf, iou=iou, max_det=max_det, nc=nc, merge_iou=merge_iou),
                   labels_in_input(xywhn, geometry), cls)
 
 
@@ -185,7 +190,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
                    backend: str = "auto", threads: int = 2, device: str = "CPU",
                    conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
                    boxes: str = "input", limit: int | None = None, progress: bool = True,
-                   colour_balance: str = "model") -> dict:
+                   colour_balance: str = "model", merge_iou: float | None = None) -> dict:
     """Run ``model`` over a split with the runtime's detector and score it.
 
     Parameters
@@ -202,6 +207,9 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         Runtime settings (see ``DetectorConfig``).
     conf, iou, max_det
         Decode and NMS settings; the defaults are ultralytics' val defaults.
+    merge_iou : float, optional
+        Box voting after NMS at this IoU (``detector.box_merge_iou``); None: plain
+        NMS, as ultralytics' val.
     boxes : str
         "input" (letterboxed, as ultralytics) or "image" (frame pixels, clipped).
     limit : int, optional
@@ -228,14 +236,14 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     model = Path(model)
     if not model.is_file():
         raise ConfigError(f"--model {str(model)!r}: no such file")
-    _check_thresholds(conf, iou, max_det, threads)
+    _check_thresholds(conf, iou, max_det, threads, merge_iou)
     if boxes not in BOX_SPACES:
         raise ConfigError(f"--boxes must be one of {BOX_SPACES}, got {boxes!r}")
     backend = resolve_backend(model, backend)
     ds = data if isinstance(data, DataSet) else load_data_yaml(data)
     images = _first_images(ds, split, limit)
     detector = open_detector(model, backend, threads=threads, device=device, conf=conf, iou=iou,
-                             max_det=max_det, colour_balance=colour_balance)
+                             max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou)
     card = detector.card
     _check_classes(card, ds, model)
 
@@ -252,7 +260,8 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
             skipped += 1
             continue
         cls, xywhn = read_labels(image, len(ds.names))
-        score_image(detector, stats, bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou, max_det=max_det, nc=nc)
+        score_image(detector, stats, bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou, max_det=max_det, nc=nc,
+                    merge_iou=merge_iou)
     bar.close()
     seconds = time.perf_counter() - t0
     result = stats.summary()
@@ -270,6 +279,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         "input_normalisation": detector.input_normalisation,
         "conf": conf,
         "iou": iou,
+        "box_merge_iou": merge_iou,
         "boxes": boxes,
         "skipped_images": skipped,
         "seconds": round(seconds, 2),
@@ -280,9 +290,9 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     return result
 
 
-def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det: int,
-                            nc: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The runtime's decode and NMS of one raw output, boxes left in input pixels.
+def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det: int, nc: int,
+                            merge_iou: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The runtime's decode and NMS (box voting at ``merge_iou``) of one raw output, boxes left in input pixels.
 
     Returns
     -------
@@ -291,13 +301,14 @@ def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det
     class_id : ndarray, shape (K,)
         Best score first, as ultralytics' NMS gives them.
     """
-    from edge.detect.postprocess import decode_yolov8, nms
+    from edge.detect.postprocess import decode_yolov8, merge_boxes, nms
 
     xyxy, score, class_id = decode_yolov8(raw, conf_threshold=conf, nc=nc)
     if not score.size:
         return xyxy, score, class_id
     keep = nms(xyxy, score, class_id, iou_threshold=iou, max_det=max_det)
-    return xyxy[keep], score[keep], class_id[keep]
+    kept = xyxy[keep] if merge_iou is None else merge_boxes(xyxy, score, class_id, keep, iou_threshold=merge_iou)
+    return kept, score[keep], class_id[keep]
 
 
 def labels_in_input(xywhn: np.ndarray, geometry) -> np.ndarray:
@@ -324,7 +335,7 @@ def main(args: argparse.Namespace) -> int:
     model = Path(args.model)
     if not model.is_file():
         raise ConfigError(f"--model {str(model)!r}: no such file")
-    _check_thresholds(args.conf, args.iou, args.max_det, args.threads)
+    _check_thresholds(args.conf, args.iou, args.max_det, args.threads, args.box_merge_iou)
     resolve_backend(model, args.backend)
     if args.condition or args.conditions:
         return _main_conditions(args)
@@ -334,7 +345,8 @@ def main(args: argparse.Namespace) -> int:
     result = evaluate_model(model, data, split=args.split, backend=args.backend,
                             threads=args.threads, device=args.device, conf=args.conf,
                             iou=args.iou, max_det=args.max_det, boxes=args.boxes, limit=args.limit,
-                            progress=not args.no_progress, colour_balance=args.colour_balance)
+                            progress=not args.no_progress, colour_balance=args.colour_balance,
+                            merge_iou=args.box_merge_iou)
     if not args.json:
         print(f"{model.name} on {data.yaml_path.name}/{args.split}: {result['images']} images, "
               f"{result['labels']} labels | P {result['precision']:.4f}  R {result['recall']:.4f}  "
@@ -352,7 +364,8 @@ def metrics_for_card(result: dict) -> dict[str, float]:
 def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30, seed: int = 20000,
                         backend: str = "auto", threads: int = 2, device: str = "CPU", conf: float = EVAL_CONF,
                         iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET, boxes: str = "input",
-                        progress: bool = True, colour_balance: str = "model") -> list[dict]:
+                        progress: bool = True, colour_balance: str = "model",
+                        merge_iou: float | None = None) -> list[dict]:
     """Score ``model`` on ``scenes`` rendered scenes of each condition, apart.
 
     Parameters
@@ -364,7 +377,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
     scenes, seed : int
         Scenes per condition, from seed ``seed`` upwards (the same scenes' layout for
         every condition).
-    backend, threads, device, conf, iou, max_det, boxes, colour_balance
+    backend, threads, device, conf, iou, max_det, boxes, colour_balance, merge_iou
         As :func:`evaluate_model`.
     progress : bool
         Show a progress bar on stderr.
@@ -383,10 +396,10 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
 
     if scenes < 1:
         raise ConfigError(f"--scenes must be at least 1, got {scenes}")
-    _check_thresholds(conf, iou, max_det, threads)
+    _check_thresholds(conf, iou, max_det, threads, merge_iou)
     options = {n: condition(n) for n in names}
     detector = open_detector(Path(model), resolve_backend(Path(model), backend), threads=threads, device=device,
-                             conf=conf, iou=iou, max_det=max_det, colour_balance=colour_balance)
+                             conf=conf, iou=iou, max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou)
     nc = len(detector.card.class_names)
     rows = []
     bar = tqdm(total=scenes * len(names), desc=f"eval {Path(model).name} conditions", unit="img",
@@ -397,7 +410,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
             scene = render_scene(seed + i, options[name], seq=i)
             cls, xywhn = scene_labels(scene)
             score_image(detector, stats, scene.frame.bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou,
-                        max_det=max_det, nc=nc)
+                        max_det=max_det, nc=nc, merge_iou=merge_iou)
             bar.update()
         rows.append({"condition": name, **stats.summary()})
     bar.close()
@@ -413,7 +426,7 @@ def _main_conditions(args: argparse.Namespace) -> int:
     rows = evaluate_conditions(args.model, names, scenes=args.scenes, seed=args.scene_seed, backend=args.backend,
                                threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,
                                max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress,
-                               colour_balance=args.colour_balance)
+                               colour_balance=args.colour_balance, merge_iou=args.box_merge_iou)
     out = {k: rows[0][k] for k in ("precision", "recall", "mAP50", "mAP50_95", "images", "labels")}
     from edge.detect.card import load_card
 
@@ -423,7 +436,8 @@ def _main_conditions(args: argparse.Namespace) -> int:
                backend=resolve_backend(Path(args.model), args.backend),
                normalisation=card.normalisation, colour_balance=args.colour_balance,
                input_normalisation=input_normalisation(card, args.colour_balance, args.model),
-               scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes, conditions=rows,
+               scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes,
+               box_merge_iou=args.box_merge_iou, conditions=rows,
                seconds=round(time.perf_counter() - t0, 2))
     if not args.json:
         for r in rows:

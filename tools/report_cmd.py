@@ -94,7 +94,7 @@ def _detector(cfg: AppConfig, synthetic: bool, current: list):
 
         disable_openvino_telemetry()
     det_cfg = cfg.detector.model_copy(update={"conf_threshold": EVAL_CONF, "iou_threshold": EVAL_IOU,
-                                              "max_detections": EVAL_MAX_DET})
+                                              "max_detections": EVAL_MAX_DET, "box_merge_iou": None})
     return build_detector(det_cfg, ground_truth=lambda: Detections.from_boxes(current[0].labels_xyxy_px))
 
 
@@ -121,7 +121,7 @@ def evaluate(args: argparse.Namespace, cfg: AppConfig, work: Path) -> tuple[dict
     run = DetectRun(cfg, detector, work, figures=False)   # its pick keeps the images the gallery draws
     ev = report_data.Evaluation(detector, lambda frame, dets: run.pick(frame, dets, None),
                                 (cfg.detector.conf_threshold, cfg.detector.iou_threshold,
-                                 cfg.detector.max_detections), worst=args.worst)
+                                 cfg.detector.max_detections, cfg.detector.box_merge_iou), worst=args.worst)
     with tqdm(total=total, unit="frame", file=sys.stderr, disable=args.no_progress, desc="report") as bar:
         t0 = time.perf_counter()
         for sample in samples:

@@ -7,6 +7,13 @@ rows 0..3 are the box centre and size (cx, cy, w, h) in network-input pixels, ro
 by a per-class coordinate offset, at most ``max_nms`` candidates, ``max_det`` kept)
 and ``scale_boxes`` (per-axis gain, padding rounded the same way, clipped to the
 image), so the boxes agree with ultralytics' predictions. Pure NumPy.
+
+One step goes beyond ultralytics' default: with ``merge_iou`` set, NMS is followed
+by box voting (:func:`merge_boxes`, YOLOv5's "merge-NMS"): each kept box moves to
+the score-weighted mean of the candidates that overlap it. The network places a
+stem's box a few pixels high or low, differently from anchor to anchor; the picking
+point sits on the box's centre row, so the mean of the overlapping candidates puts
+it nearer the stem's true middle than the best-scored candidate alone does.
 """
 
 from __future__ import annotations
@@ -177,6 +184,59 @@ def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None = None,
     return order[np.asarray(keep, np.int64)]
 
 
+def pairwise_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """IoU of every box of ``a`` (M, 4) with every box of ``b`` (K, 4); (M, K), 0 where a union is empty.
+
+    Examples
+    --------
+    >>> pairwise_iou(np.array([[0, 0, 2, 2.]]), np.array([[1, 0, 3, 2.], [0, 0, 2, 2]])).round(3).tolist()
+    [[0.333, 1.0]]
+    """
+    wh = np.minimum(a[:, None, 2:], b[None, :, 2:]) - np.maximum(a[:, None, :2], b[None, :, :2])
+    inter = np.clip(wh, 0, None).prod(axis=2)
+    area_a = (a[:, 2] - a[:, 0]) * (a[:, 3] - a[:, 1])
+    area_b = (b[:, 2] - b[:, 0]) * (b[:, 3] - b[:, 1])
+    union = area_a[:, None] + area_b[None, :] - inter
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(union > 0, inter / union, 0.0)
+
+
+def merge_boxes(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None, keep: np.ndarray, *,
+                iou_threshold: float) -> np.ndarray:
+    """Box voting: each kept box as the score-weighted mean of the candidates that overlap it.
+
+    Parameters
+    ----------
+    xyxy, score, class_id : ndarray, shapes (K, 4), (K,), (K,) or None
+        All candidates, as :func:`nms` took them.
+    keep : ndarray, shape (M,), int
+        The indices :func:`nms` kept.
+    iou_threshold : float
+        A candidate of the kept box's class votes where its IoU with the kept box is
+        above this; the kept box always votes for itself.
+
+    Returns
+    -------
+    ndarray, shape (M, 4), float32
+        The merged boxes, in ``keep``'s order. Scores are left as they were: voting
+        moves a box, it does not make it surer.
+
+    Examples
+    --------
+    >>> b = np.array([[0, 0, 10, 10], [0, 2, 10, 12], [50, 50, 60, 60]], np.float32)
+    >>> merge_boxes(b, np.array([0.6, 0.2, 0.9]), None, np.array([2, 0]), iou_threshold=0.5).tolist()
+    [[50.0, 50.0, 60.0, 60.0], [0.0, 0.5, 10.0, 10.5]]
+    """
+    if not keep.size:
+        return np.zeros((0, 4), np.float32)
+    vote = pairwise_iou(xyxy[keep], xyxy) > iou_threshold
+    if class_id is not None:
+        vote &= class_id[keep][:, None] == class_id[None, :]
+    vote[np.arange(keep.size), keep] = True
+    weight = vote * score.astype(np.float64)[None, :]
+    return ((weight @ xyxy.astype(np.float64)) / weight.sum(axis=1, keepdims=True)).astype(np.float32)
+
+
 def scale_boxes(xyxy: np.ndarray, geometry: LetterboxGeometry) -> np.ndarray:
     """Map boxes from the letterboxed input back to the source image, in place.
 
@@ -211,7 +271,8 @@ def scale_boxes(xyxy: np.ndarray, geometry: LetterboxGeometry) -> np.ndarray:
 
 
 def postprocess(raw: np.ndarray, geometry: LetterboxGeometry, *, conf_threshold: float,
-                iou_threshold: float, max_det: int, nc: int | None = None) -> Detections:
+                iou_threshold: float, max_det: int, nc: int | None = None,
+                merge_iou: float | None = None) -> Detections:
     """Decode, suppress and rescale one raw output into :class:`Detections`.
 
     Parameters
@@ -226,6 +287,8 @@ def postprocess(raw: np.ndarray, geometry: LetterboxGeometry, *, conf_threshold:
         Boxes kept at most, best first.
     nc : int, optional
         Number of classes; default from the shape of ``raw``.
+    merge_iou : float, optional
+        Box voting after NMS (:func:`merge_boxes`) at this IoU; None: plain NMS.
 
     Returns
     -------
@@ -236,5 +299,6 @@ def postprocess(raw: np.ndarray, geometry: LetterboxGeometry, *, conf_threshold:
     if not score.size:
         return Detections.empty()
     keep = nms(xyxy, score, class_id, iou_threshold=iou_threshold, max_det=max_det)
-    boxes = scale_boxes(xyxy[keep], geometry)
+    kept = xyxy[keep] if merge_iou is None else merge_boxes(xyxy, score, class_id, keep, iou_threshold=merge_iou)
+    boxes = scale_boxes(kept, geometry)
     return Detections(boxes, score[keep], class_id[keep])

@@ -26,6 +26,8 @@ class DetectorConfig(BaseModel):
         "model", description="Colour balance of the frames before the network. 'model': what the model card's normalisation says (a model trained on grey-world balanced frames gets them). 'grey_world': each frame's channel means are brought to the simulator's balance, which divides a colour cast out, for a model trained on plain frames too. 'none': plain frames, x/255 (the paper's way).")
     conf_threshold: float = Field(0.25, ge=0.0, le=1.0, description="Minimum class score kept.")
     iou_threshold: float = Field(0.45, ge=0.0, le=1.0, description="IoU above which NMS suppresses a box.")
+    box_merge_iou: float | None = Field(
+        0.6, ge=0.0, le=1.0, description="Box voting after NMS (merge-NMS): each kept box moves to the score-weighted mean of the candidates of its class that overlap it by more than this IoU, which places it, and the picking point on its centre row, nearer the stem's middle. null: plain NMS, as ultralytics and the paper.")
     max_detections: int = Field(32, ge=1, le=300, description="Boxes kept per frame after NMS.")
     threads: int = Field(2, ge=1, le=64, description="Intra-op threads of the runtime.")
     inter_op_threads: int = Field(1, ge=1, le=64, description="ONNX Runtime inter-op threads (only used when the graph runs ops in parallel).")

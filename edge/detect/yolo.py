@@ -99,10 +99,10 @@ class YoloDetector:
         return self.engine.run()
 
     def postprocess(self, raw: np.ndarray, geometry: LetterboxGeometry) -> Detections:
-        """Decode, NMS and rescale ``raw`` to the frame described by ``geometry``."""
+        """Decode, NMS (and box voting, where configured) and rescale ``raw`` to the frame of ``geometry``."""
         cfg = self.config
-        return postprocess(raw, geometry, conf_threshold=cfg.conf_threshold,
-                           iou_threshold=cfg.iou_threshold, max_det=cfg.max_detections, nc=self.nc)
+        return postprocess(raw, geometry, conf_threshold=cfg.conf_threshold, iou_threshold=cfg.iou_threshold,
+                           max_det=cfg.max_detections, nc=self.nc, merge_iou=cfg.box_merge_iou)
 
     def detect(self, bgr: np.ndarray) -> Detections:
         """Detect stems in one BGR (H, W, 3) uint8 frame; boxes in its pixels."""

@@ -54,6 +54,7 @@ def test_a_run_reports_shares_that_agree_with_its_counts(capsys):
     assert row["good_targets"] <= row["targets"] and row["picked"] == row["good_targets"]
     assert row["stems_detected"] <= row["stems"] and out["detector"].endswith(".xml")
     assert out["picking_settings_changed"] == {}
+    assert out["detector_box_merge_iou"] == 0.6        # the runtime's box voting, as shipped
 
 
 def test_a_run_records_the_picking_settings_it_changed(capsys):
@@ -61,6 +62,15 @@ def test_a_run_records_the_picking_settings_it_changed(capsys):
                      "--set", "stem_map_low_threshold=null", "--set", "roi_margin_px=6"]) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert out["picking_settings_changed"] == {"roi_margin_px": 6, "stem_map_low_threshold": None}
+
+
+def test_a_run_with_plain_nms_records_it(capsys, tmp_path):
+    config = tmp_path / "plain.yaml"
+    config.write_text("detector:\n  box_merge_iou: null\n")
+    assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
+                     "--config", str(config)]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["detector_box_merge_iou"] is None
 
 
 def test_per_stem_lines_say_where_each_stem_was_lost(scene):

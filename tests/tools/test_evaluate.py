@@ -86,6 +86,7 @@ def test_eval_command_prints_json(tiny_export, tiny_data, capsys, last_json):
     (["--split", "test"], "no 'test' split"),
     (["--conf", "2"], "--conf"),
     (["--max-det", "0"], "--max-det"),
+    (["--box-merge-iou", "1.5"], "--box-merge-iou"),
     # ONNX Runtime cannot run OpenVINO IR
     (["--backend", "onnxruntime", "--model", "{xml}"], "runs .onnx artefacts"),
     # a checkpoint is not an artefact
@@ -287,6 +288,18 @@ def test_eval_conditions_scores_each_condition_apart(capsys, last_json):
     # A colour cast moves no stem: the same labels, scored apart.
     assert rows[0]["labels"] == rows[1]["labels"] > 0 and all(r["images"] == 1 for r in rows)
     assert out["mAP50"] == rows[0]["mAP50"] and out["scenes_per_condition"] == 1
+    assert out["box_merge_iou"] is None                # plain NMS unless asked, as ultralytics val
+
+
+@pytest.mark.skipif(not SHIPPED_DETECTOR.is_file(), reason="no shipped detector")
+def test_eval_conditions_with_box_voting_moves_boxes_not_scores():
+    from tomato_edge_tools.evaluate import evaluate_conditions
+
+    common = dict(scenes=2, threads=1, progress=False)
+    plain = evaluate_conditions(SHIPPED_DETECTOR, ["default"], **common)[0]
+    voted = evaluate_conditions(SHIPPED_DETECTOR, ["default"], merge_iou=0.6, **common)[0]
+    assert voted["labels"] == plain["labels"] and voted["predictions"] == plain["predictions"]
+    assert voted["mAP50_95"] != plain["mAP50_95"]      # the same boxes, placed otherwise
 
 
 @pytest.mark.parametrize("extra, message", [

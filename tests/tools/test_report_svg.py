@@ -64,6 +64,16 @@ def test_runtime_subset_keeps_what_the_appliance_would():
     assert kept.score.tolist() == pytest.approx([0.9, 0.6])
 
 
+
+def test_runtime_subset_votes_as_the_appliance_does():
+    d = _dets([[0, 0, 10, 10], [0, 2, 10, 12], [50, 50, 60, 60], [0, 4, 10, 14]], [0.6, 0.2, 0.9, 0.1])
+    kept = runtime_subset(d, conf=0.15, iou=0.45, max_det=32, merge_iou=0.6)
+    assert kept.score.tolist() == pytest.approx([0.9, 0.6])
+    # the box below the threshold does not vote; the second (IoU 0.67) does, with a quarter of the weight
+    np.testing.assert_allclose(kept.xyxy_px, [[50, 50, 60, 60], [0, 0.5, 10, 10.5]], rtol=0, atol=1e-5)
+    assert runtime_subset(d, conf=0.15, iou=0.45, max_det=32).xyxy_px[1].tolist() == pytest.approx([0, 0, 10, 10])
+
+
 def test_match_labels_gives_each_label_one_box_best_score_first():
     truth = np.array([[0, 0, 10, 10], [100, 100, 110, 110]], np.float64)
     d = _dets([[0, 0, 10, 9], [0, 0, 10, 10], [300, 300, 310, 310]], [0.5, 0.9, 0.8])

@@ -148,3 +148,28 @@ def test_end_to_end_runs_under_other_picking_settings_get_columns_of_their_own()
     assert "stem map mmm (default scenes), default picking settings |" in header
     assert "stem map mmm (default scenes), picking stem_map_low_threshold=null |" in header
     assert "| default | 0.50 / 0.70 | 0.40 / 0.70 |" in end_to_end_table(runs)
+
+
+def test_a_detector_scored_with_box_voting_is_a_column_of_its_own():
+    plain = {"model": "models/m.xml", "backend": "openvino", "model_sha256": "ccc",
+             "trained_on": "synthetic scenes (training)", "scenes_per_condition": 40, "scene_seed": 20000,
+             "box_merge_iou": None,
+             "conditions": [{"condition": "led_cast", "mAP50": 0.5, "precision": 0.6, "recall": 0.7}]}
+    voted = {**plain, "box_merge_iou": 0.6,
+             "conditions": [{"condition": "led_cast", "mAP50": 0.4, "precision": 0.6, "recall": 0.7}]}
+    head = detection_table([plain, voted])[4]
+    assert "ccc (training scenes) |" in head and "ccc (training scenes), box voting IoU 0.6 |" in head
+    assert "| led_cast | 0.500 (0.60, 0.70) * | 0.400 (0.60, 0.70) * |" in detection_table([plain, voted])
+
+
+def test_end_to_end_runs_with_and_without_box_voting_get_columns_of_their_own():
+    base = {"detector_sha256": "ddd", "trained_on": "", "segmenter": "stem map",
+            "models": {"stem_map": {"sha256": "mmm", "training_data": "synthetic scenes: 9"}},
+            "scenes_per_condition": 40, "scene_seed": 20000, "picking_settings_changed": {}}
+    runs = [{**base, "detector_box_merge_iou": merge,
+             "conditions": [{"condition": "default", "pick_success": p, "target_precision": 0.7}]}
+            for merge, p in ((None, 0.5), (0.6, 0.6))]
+    header = next(line for line in end_to_end_table(runs) if line.startswith("| condition"))
+    assert "detector ddd (default scenes), stem map mmm (default scenes), default picking settings |" in header
+    assert "detector ddd (default scenes), box voting IoU 0.6, stem map mmm" in header
+    assert "| default | 0.50 / 0.70 | 0.60 / 0.70 |" in end_to_end_table(runs)

@@ -17,9 +17,10 @@ CONF, IOU, MAX_DET = 0.25, 0.45, 100
 
 
 def _config(backend, path, **kw):
+    """Plain NMS, as ultralytics' predict (box voting moves boxes: ``test_detect_postprocess``)."""
     return DetectorConfig(backend=backend, model_path=str(path), precision="fp32",
                           conf_threshold=CONF, iou_threshold=IOU, max_detections=MAX_DET,
-                          threads=1, **kw)
+                          threads=1, **{"box_merge_iou": None, **kw})
 
 
 def _ultralytics(tiny, bgr):

@@ -7,7 +7,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from edge.detect.postprocess import box_iou, decode_yolov8, nms, postprocess, scale_boxes
+from edge.detect.postprocess import (
+    box_iou,
+    decode_yolov8,
+    merge_boxes,
+    nms,
+    pairwise_iou,
+    postprocess,
+    scale_boxes,
+)
 from edge.detect.preprocess import letterbox_geometry
 
 FIXTURE = Path(__file__).parent / "data" / "yolov8n_raw_320.npz"
@@ -181,3 +189,61 @@ def test_postprocess_empty_gives_empty_detections(recorded):
     geo = letterbox_geometry((720, 1280), 320)
     dets = postprocess(recorded["raw"], geo, conf_threshold=1.0, iou_threshold=0.45, max_det=32)
     assert len(dets) == 0 and dets.xyxy_px.shape == (0, 4)
+
+
+# --- box voting ----------------------------------------------------------------------------
+
+def test_pairwise_iou_agrees_with_box_iou_row_by_row():
+    rng = np.random.default_rng(3)
+    a = np.sort(rng.uniform(0, 50, (5, 2, 2)), axis=1).transpose(0, 2, 1).reshape(5, 4)[:, [0, 2, 1, 3]]
+    b = np.sort(rng.uniform(0, 50, (7, 2, 2)), axis=1).transpose(0, 2, 1).reshape(7, 4)[:, [0, 2, 1, 3]]
+    m = pairwise_iou(a, b)
+    assert m.shape == (5, 7)
+    for i in range(5):
+        np.testing.assert_allclose(m[i], box_iou(a[i], b), rtol=0, atol=1e-12)
+
+
+def test_merge_moves_each_kept_box_to_the_score_weighted_mean_of_its_voters():
+    boxes = np.array([[0, 0, 10, 20], [0, 4, 10, 24], [1, 0, 11, 20],    # one stem, three anchors (IoU 0.67, 0.82)
+                      [0, 15, 10, 35],                                   # another stem below (IoU 0.14)
+                      [0, 2, 10, 22]], np.float32)                       # another class (IoU 0.82)
+    score = np.array([0.9, 0.3, 0.6, 0.8, 0.7], np.float32)
+    cls = np.array([0, 0, 0, 0, 1])
+    keep = nms(boxes, score, cls, iou_threshold=0.45)
+    assert keep.tolist() == [0, 3, 4]
+    merged = merge_boxes(boxes, score, cls, keep, iou_threshold=0.6)
+    w = np.array([0.9, 0.3, 0.6])
+    np.testing.assert_allclose(merged[0], (w[:, None] * boxes[:3]).sum(0) / w.sum(), rtol=0, atol=1e-5)
+    # nothing overlaps the stem below, nor the other class's box, by more than 0.6: each keeps its own place
+    np.testing.assert_array_equal(merged[1:], boxes[[3, 4]])
+
+
+def test_merge_with_no_voter_but_itself_leaves_the_boxes_as_nms_kept_them():
+    boxes = np.array([[0, 0, 10, 10], [30, 30, 40, 40]], np.float32)
+    score = np.array([0.5, 0.9], np.float32)
+    keep = nms(boxes, score, None, iou_threshold=0.45)
+    np.testing.assert_array_equal(merge_boxes(boxes, score, None, keep, iou_threshold=0.6), boxes[keep])
+    assert merge_boxes(boxes, score, None, keep[:0], iou_threshold=0.6).shape == (0, 4)
+
+
+def test_merge_matches_the_torch_formulation(recorded):
+    """Against YOLOv5's merge-NMS written with torchvision's IoU: weights = (iou > t) * score, boxes = w @ b / sum w."""
+    torch = pytest.importorskip("torch")
+    tv = pytest.importorskip("torchvision")
+    xyxy, score, cls = decode_yolov8(recorded["raw"], conf_threshold=0.05)
+    keep = nms(xyxy, score, cls, iou_threshold=0.45)
+    assert keep.size > 1
+    b, s = torch.from_numpy(xyxy).double(), torch.from_numpy(score).double()
+    weights = (tv.ops.box_iou(b[torch.from_numpy(keep)], b) > 0.6).double() * s[None]
+    theirs = (weights @ b / weights.sum(1, keepdim=True)).numpy()
+    np.testing.assert_allclose(merge_boxes(xyxy, score, cls, keep, iou_threshold=0.6), theirs, rtol=0, atol=1e-3)
+
+
+def test_postprocess_merges_only_when_asked(recorded):
+    geo = letterbox_geometry(tuple(recorded["src_hw"]), int(recorded["imgsz"]))
+    common = dict(conf_threshold=0.05, iou_threshold=0.45, max_det=32)
+    plain = postprocess(recorded["raw"], geo, **common)
+    voted = postprocess(recorded["raw"], geo, **common, merge_iou=0.6)
+    np.testing.assert_array_equal(plain.score, voted.score)
+    assert not np.allclose(plain.xyxy_px, voted.xyxy_px)          # some boxes had voters
+    assert np.abs(plain.xyxy_px - voted.xyxy_px).max() < 0.5 * np.median(plain.xyxy_px[:, 2] - plain.xyxy_px[:, 0])
