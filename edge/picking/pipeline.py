@@ -2,7 +2,9 @@
 
 For each box, the paper's steps (sections 2.3.4 to 2.3.7), one function each:
 
-1. crop the ROI around the box (:mod:`edge.picking.roi`);
+1. crop the ROI around the box (:mod:`edge.picking.roi`), with the stem map its top
+   and bottom first moved out to the stem's ends where the box stops short of them
+   (:func:`edge.picking.stem_map.extend_box_rows`, ``picking.box_extend_frac``);
 2. make the stem's mask, by the segmenter the settings choose
    (:mod:`edge.picking.segmenter`: the learned stem map by default, or the paper's
    K-means and a choice of the stem's piece);
@@ -47,9 +49,9 @@ from edge.picking.point import PickPoint, main_branch, pick_point, stem_directio
 from edge.picking.ranker import IN_CHANNELS, N_SCALARS, PATCH_PX, load_ranker
 from edge.picking.roi import Roi, crop_roi
 from edge.picking.segment import warm_up as _warm_up_colour
-from edge.picking.segmenter import Segmenter, segmenter_for
+from edge.picking.segmenter import Segmenter, StemMapSegmenter, segmenter_for
 from edge.picking.stem_map import IN_CHANNELS as MAP_IN_CHANNELS
-from edge.picking.stem_map import load_stem_map
+from edge.picking.stem_map import extend_box_rows, load_stem_map
 from edge.types import Detections, Frame, PickResult, PickStatus
 
 if TYPE_CHECKING:
@@ -138,6 +140,19 @@ def _camera_point(frame: Frame, uv_px, depth_mm: float, stem_mask: np.ndarray, t
     return surface_to_axis(xyz_cam, radius)
 
 
+def _box_along_stem(frame: Frame, box: tuple, picking: PickingConfig, segmenter: Segmenter, dbg: dict) -> tuple:
+    """The box the ROI is cut from: ``box``, its rows moved out to the stem's ends by the stem map
+    (``picking.box_extend_frac``; the K-means segmenters have no map and keep the box)."""
+    if picking.box_extend_frac is None or not isinstance(segmenter, StemMapSegmenter):
+        return box
+    grown = extend_box_rows(frame.bgr, frame.depth_mm, box, segmenter.model, frac=picking.box_extend_frac,
+                            threshold=segmenter.threshold, low_threshold=segmenter.low_threshold,
+                            window_mm=segmenter.window_mm)
+    if grown != box:
+        dbg["box_rows_px"] = (round(grown[1], 1), round(grown[3], 1))
+    return grown
+
+
 def pick_one(frame: Frame, box_xyxy_px, score: float, picking: PickingConfig, geometry: GeometryConfig,
              T_base_cam: np.ndarray, *, segmenter: Segmenter | None = None, keep_images: bool = False) -> PickResult:
     """Run the picking path on one detection box.
@@ -170,14 +185,15 @@ def pick_one(frame: Frame, box_xyxy_px, score: float, picking: PickingConfig, ge
     dbg: dict = {}
     if not all(math.isfinite(b) for b in box):
         return _fail(PickStatus.BAD_INPUT, box, score, "box is not finite", dbg)
-    # Step 1 (section 2.3.4): the ROI.
-    roi = crop_roi(frame.bgr, frame.depth_mm, box, margin_px=picking.roi_margin_px)
+    segmenter = segmenter if segmenter is not None else segmenter_for(picking)
+    # Step 1 (section 2.3.4): the ROI, of the box extended to the stem's ends where it stops short.
+    roi_box = _box_along_stem(frame, box, picking, segmenter, dbg)
+    roi = crop_roi(frame.bgr, frame.depth_mm, roi_box, margin_px=picking.roi_margin_px)
     if roi.width < picking.min_roi_px or roi.height < picking.min_roi_px:
         return _fail(PickStatus.ROI_TOO_SMALL, box, score, f"ROI {roi.width}x{roi.height} px after clipping "
                      f"is below min_roi_px={picking.min_roi_px}", dbg)
 
     # Step 2 (section 2.3.5): the stem's mask.
-    segmenter = segmenter if segmenter is not None else segmenter_for(picking)
     seg = segmenter.choose(roi, keep_images=keep_images)
     t_mask = time.perf_counter()
     dbg.update(seg.trace)

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import functools
 import logging
+import math
 from pathlib import Path
 
 import cv2
@@ -188,3 +189,58 @@ def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple
     mask = np.zeros(roi_bgr.shape[:2], bool)
     mask[r0:r1, c0:c1] = piece
     return StemChoice(mask, 0, -1, float(prob_box[piece].mean()), False), prob_box
+
+
+def extend_box_rows(bgr: np.ndarray, depth_mm: np.ndarray, box_xyxy_px, model: StemMap, *, frac: float,
+                    threshold: float = 0.5, low_threshold: float | None = None,
+                    window_mm: tuple[float, float] = (400, 1000)) -> tuple[float, float, float, float]:
+    """The box with its top and bottom moved out to where the stem map's stem ends.
+
+    A detector's box often ends short of the stem at one end (where it runs into the
+    calyx, the rachis or a leaf), and the picking point on the box's centre row moves
+    along the stem with it. The stem map is run on the box grown by ``frac`` of its
+    height at each end (clipped to the image); the rows of the piece through the
+    centre row (:func:`mask_from_map`) extend the box where they run beyond it by
+    more than one cell of the map (the resized map's edge is that uncertain, so a
+    box that already ends where the stem does is left alone). The box never
+    shrinks, its columns stay, and with no piece it is returned as it was.
+
+    Parameters
+    ----------
+    bgr : (H, W, 3) uint8
+    depth_mm : (H, W) uint16
+        The frame's colour and aligned depth.
+    box_xyxy_px : sequence of 4 float
+        The detection box, full-image pixels, finite.
+    model : StemMap
+    frac : float
+        Share of the box's height added above and below for the look.
+    threshold, low_threshold, window_mm
+        As the picking path's stem map uses them.
+
+    Examples
+    --------
+    >>> class Band:   # a stand-in map: stem in the middle columns, all the way down
+    ...     def probabilities(self, patches):
+    ...         p = np.zeros((len(patches), PATCH_PX, PATCH_PX), np.float32); p[:, :, 10:14] = 0.9; return p
+    >>> img, dep = np.zeros((100, 60, 3), np.uint8), np.full((100, 60), 600, np.uint16)
+    >>> extend_box_rows(img, dep, (20.0, 40.0, 40.0, 60.0), Band(), frac=0.25)
+    (20.0, 35.0, 40.0, 65.0)
+    """
+    x1, y1, x2, y2 = (float(b) for b in box_xyxy_px)
+    img_h, img_w = bgr.shape[:2]
+    grow = frac * (y2 - y1)
+    r0, r1 = max(0, math.floor(y1 - grow)), min(img_h, math.ceil(y2 + grow))
+    c0, c1 = max(0, math.floor(x1)), min(img_w, math.ceil(x2))
+    if r1 - r0 < 2 or c1 - c0 < 2:
+        return x1, y1, x2, y2
+    patch = map_inputs(bgr[r0:r1, c0:c1], depth_mm[r0:r1, c0:c1], (0, 0, c1 - c0, r1 - r0), window_mm=window_mm)
+    prob_box = map_to_box(model.probabilities(patch)[0], (r1 - r0, c1 - c0))
+    piece = mask_from_map(prob_box, round((y1 + y2) / 2) - r0, threshold, low_threshold)
+    if piece is None:
+        return x1, y1, x2, y2
+    rows = np.flatnonzero(piece.any(axis=1))
+    top, bottom = float(r0 + rows[0]), float(r0 + rows[-1] + 1)
+    cell = (r1 - r0) / PATCH_PX
+    return x1, (top if top < y1 - cell else y1), x2, (bottom if bottom > y2 + cell else y2)
+

@@ -14,6 +14,7 @@ from edge.picking.stem_map import (
     IN_CHANNELS,
     StemMap,
     choose_stem_by_map,
+    extend_box_rows,
     load_stem_map,
     map_inputs,
     mask_from_map,
@@ -366,3 +367,35 @@ def test_a_picking_model_named_by_the_config_exits_78_in_one_line(tmp_path, caps
     said = [line for line in capsys.readouterr().err.splitlines() if not re.match(r"\d{4}-\d\d-\d\d ", line)]
     assert len(said) == 1 and said[0].startswith("tomato-edge: ") and re.search(message, said[0]), said
     assert len(said[0]) < 500, said[0]
+
+
+class _RowsMap:
+    """A stand-in stem map: stem probability 0.9 in the patch's middle columns, on patch rows [lo, hi)."""
+
+    def __init__(self, lo: int, hi: int) -> None:
+        self.lo, self.hi = lo, hi
+
+    def probabilities(self, patches):
+        p = np.zeros((len(patches), PATCH_PX, PATCH_PX), np.float32)
+        p[:, self.lo:self.hi, 10:14] = 0.9
+        return p
+
+
+def _frame(h=100, w=60):
+    return np.zeros((h, w, 3), np.uint8), np.full((h, w), 600, np.uint16)
+
+
+def test_extend_box_rows_moves_only_the_end_the_stem_runs_beyond():
+    bgr, dep = _frame()
+    # box rows 40..64 (24 rows), looked at 36..68 (32 rows, 4/3 px a patch row): the stem fills patch rows 0..21,
+    # image rows 36..65.3: the top moves out by 4 rows, the bottom's 1.3 rows are within a cell and stay.
+    assert extend_box_rows(bgr, dep, (20.0, 40.0, 40.0, 64.0), _RowsMap(0, 22), frac=1 / 6) == (20.0, 36.0, 40.0, 64.0)
+
+
+def test_extend_box_rows_leaves_the_box_without_a_stem_or_room():
+    bgr, dep = _frame()
+    box = (20.0, 40.0, 40.0, 64.0)
+    assert extend_box_rows(bgr, dep, box, _RowsMap(0, 0), frac=0.15) == box            # no stem in the map
+    assert extend_box_rows(bgr, dep, (20.0, 40.0, 21.0, 64.0), _RowsMap(0, 24), frac=0.15) == (20.0, 40.0, 21.0, 64.0)
+    # at the image's edge the look is clipped: the box grows to the frame's first row, no further
+    assert extend_box_rows(bgr, dep, (20.0, 5.0, 40.0, 45.0), _RowsMap(0, 24), frac=0.25)[1] == 0.0
