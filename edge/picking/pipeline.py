@@ -2,9 +2,10 @@
 
 For each box, the paper's steps (sections 2.3.4 to 2.3.7), one function each:
 
-1. crop the ROI around the box (:mod:`edge.picking.roi`), with the stem map its top
-   and bottom first moved out to the stem's ends where the box stops short of them
-   (:func:`edge.picking.stem_map.extend_box_rows`, ``picking.box_extend_frac``);
+1. crop the ROI around the box (:mod:`edge.picking.roi`); with
+   ``picking.box_extend_frac`` set and the stem map, the box's top and bottom are
+   first moved out to the stem's ends where it stops short of them
+   (:func:`edge.picking.stem_map.extend_box_rows`);
 2. make the stem's mask, by the segmenter the settings choose
    (:mod:`edge.picking.segmenter`: the learned stem map by default, or the paper's
    K-means and a choice of the stem's piece);

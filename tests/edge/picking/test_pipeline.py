@@ -74,8 +74,7 @@ class GivenMask:
 
 
 def test_a_clean_stem_is_picked_on_its_centre_line_with_its_depth():
-    # The detector's own box, as the paper reads it (the box's extension to the stem's ends: below).
-    res = run(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, box_extend_frac=None))
+    res = run(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))
     assert len(res) == 1
     r = res[0]
     assert r.status is PickStatus.OK and r.reason.startswith(r.rule)
@@ -92,8 +91,8 @@ def test_a_clean_stem_is_picked_on_its_centre_line_with_its_depth():
 def test_a_box_that_stops_short_of_the_stem_is_extended_to_its_end():
     """The box covers the stem's rows 30 to 65 of 29 to 91; the stem map looks 15 % further and moves the bottom down."""
     short = (60.0, 30.0, 75.0, 65.0)
-    cut = run(make_frame(), Detections.from_boxes([short]), config(surface_to_axis=False, box_extend_frac=None))[0]
-    grown = run(make_frame(), Detections.from_boxes([short]), config(surface_to_axis=False))[0]
+    cut = run(make_frame(), Detections.from_boxes([short]), config(surface_to_axis=False))[0]   # off by default
+    grown = run(make_frame(), Detections.from_boxes([short]), config(surface_to_axis=False, box_extend_frac=0.15))[0]
     assert cut.status is grown.status is PickStatus.OK
     assert cut.uv_px[1] == pytest.approx(47.5, abs=0.5) and "box_rows_px" not in cut.debug
     top, bottom = grown.debug["box_rows_px"]
@@ -101,9 +100,10 @@ def test_a_box_that_stops_short_of_the_stem_is_extended_to_its_end():
     assert grown.uv_px[1] >= cut.uv_px[1] + 1.5                     # nearer the stem's middle (row 60)
     assert grown.box_xyxy_px == short                               # the result names the detector's box
     # The other end likewise; on the stem's own box the map's blur grows both ends alike, the point stays.
-    upper = run(make_frame(), Detections.from_boxes([(60.0, 50.0, 75.0, 91.0)]), config(surface_to_axis=False))[0]
+    upper = run(make_frame(), Detections.from_boxes([(60.0, 50.0, 75.0, 91.0)]),
+                config(surface_to_axis=False, box_extend_frac=0.15))[0]
     assert upper.debug["box_rows_px"][0] < 50.0 - 2 and upper.debug["box_rows_px"][1] == 91.0
-    exact = run(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False))[0]
+    exact = run(make_frame(), Detections.from_boxes([STEM_BOX]), config(surface_to_axis=False, box_extend_frac=0.15))[0]
     assert exact.uv_px[1] == pytest.approx(60.0, abs=1.5)
 
 
