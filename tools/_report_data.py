@@ -40,7 +40,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from edge.detect.postprocess import merge_boxes, nms
+from edge.detect.postprocess import suppress
 from edge.operator.annotate import annotate
 from edge.operator.inputs import StillInput, still_frame
 from edge.types import Detections, Frame, Intrinsics, PickResult, PickStatus
@@ -146,9 +146,8 @@ def runtime_subset(dets: Detections, conf: float, iou: float, max_det: int,
     keep = np.flatnonzero(dets.score >= conf)
     if not keep.size:
         return Detections(dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep])
-    xyxy, score, cls = dets.xyxy_px[keep], dets.score[keep], dets.class_id[keep]
-    kept = nms(xyxy, score, cls, iou_threshold=iou, max_det=max_det)
-    boxes = xyxy[kept] if merge_iou is None else merge_boxes(xyxy, score, cls, kept, iou_threshold=merge_iou)
+    score, cls = dets.score[keep], dets.class_id[keep]
+    boxes, kept = suppress(dets.xyxy_px[keep], score, cls, iou_threshold=iou, max_det=max_det, merge_iou=merge_iou)
     return Detections(boxes, score[kept], cls[kept])
 
 

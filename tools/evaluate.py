@@ -230,9 +230,6 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     ModelError
         The artefact cannot be loaded or run.
     """
-    import cv2
-    from tqdm import tqdm
-
     model = Path(model)
     if not model.is_file():
         raise ConfigError(f"--model {str(model)!r}: no such file")
@@ -247,22 +244,10 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     card = detector.card
     _check_classes(card, ds, model)
 
-    nc = len(card.class_names)
-    stats = DetectionStats()
-    skipped = 0
     t0 = time.perf_counter()
-    bar = tqdm(images, desc=f"eval {model.name} ({backend})", unit="img", file=sys.stderr,
-               disable=not progress, dynamic_ncols=True)
-    for image in bar:
-        bgr = cv2.imread(str(image), cv2.IMREAD_COLOR)
-        if bgr is None:
-            logger.warning("cannot read image %s: skipped", image)
-            skipped += 1
-            continue
-        cls, xywhn = read_labels(image, len(ds.names))
-        score_image(detector, stats, bgr, cls, xywhn, boxes=boxes, conf=conf, iou=iou, max_det=max_det, nc=nc,
-                    merge_iou=merge_iou)
-    bar.close()
+    stats, skipped = _score_images(detector, images, len(ds.names), desc=f"eval {model.name} ({backend})",
+                                   progress=progress, boxes=boxes, conf=conf, iou=iou, max_det=max_det,
+                                   merge_iou=merge_iou)
     seconds = time.perf_counter() - t0
     result = stats.summary()
     result.update({
@@ -290,6 +275,29 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     return result
 
 
+def _score_images(detector, images: list[Path], n_names: int, *, desc: str, progress: bool,
+                  **score_kw) -> tuple[DetectionStats, int]:
+    """Detect on each image file and score it against its labels; ``(stats, images that could not be read)``.
+
+    ``score_kw``: :func:`score_image`'s box space and thresholds.
+    """
+    import cv2
+    from tqdm import tqdm
+
+    stats = DetectionStats()
+    skipped = 0
+    nc = len(detector.card.class_names)
+    for image in tqdm(images, desc=desc, unit="img", file=sys.stderr, disable=not progress, dynamic_ncols=True):
+        bgr = cv2.imread(str(image), cv2.IMREAD_COLOR)
+        if bgr is None:
+            logger.warning("cannot read image %s: skipped", image)
+            skipped += 1
+            continue
+        cls, xywhn = read_labels(image, n_names)
+        score_image(detector, stats, bgr, cls, xywhn, nc=nc, **score_kw)
+    return stats, skipped
+
+
 def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det: int, nc: int,
                             merge_iou: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The runtime's decode and NMS (box voting at ``merge_iou``) of one raw output, boxes left in input pixels.
@@ -301,13 +309,12 @@ def input_space_predictions(raw: np.ndarray, *, conf: float, iou: float, max_det
     class_id : ndarray, shape (K,)
         Best score first, as ultralytics' NMS gives them.
     """
-    from edge.detect.postprocess import decode_yolov8, merge_boxes, nms
+    from edge.detect.postprocess import decode_yolov8, suppress
 
     xyxy, score, class_id = decode_yolov8(raw, conf_threshold=conf, nc=nc)
     if not score.size:
         return xyxy, score, class_id
-    keep = nms(xyxy, score, class_id, iou_threshold=iou, max_det=max_det)
-    kept = xyxy[keep] if merge_iou is None else merge_boxes(xyxy, score, class_id, keep, iou_threshold=merge_iou)
+    kept, keep = suppress(xyxy, score, class_id, iou_threshold=iou, max_det=max_det, merge_iou=merge_iou)
     return kept, score[keep], class_id[keep]
 
 

@@ -102,14 +102,7 @@ def box_iou(box: np.ndarray, boxes: np.ndarray) -> np.ndarray:
     >>> box_iou(np.array([0, 0, 2, 2.]), np.array([[1, 0, 3, 2.], [5, 5, 6, 6]])).round(3).tolist()
     [0.333, 0.0]
     """
-    iw = np.minimum(box[2], boxes[:, 2]) - np.maximum(box[0], boxes[:, 0])
-    ih = np.minimum(box[3], boxes[:, 3]) - np.maximum(box[1], boxes[:, 1])
-    inter = np.clip(iw, 0, None) * np.clip(ih, 0, None)
-    area = (box[2] - box[0]) * (box[3] - box[1])
-    areas = (boxes[:, 2] - boxes[:, 0]) * (boxes[:, 3] - boxes[:, 1])
-    union = area + areas - inter
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(union > 0, inter / union, 0.0)
+    return pairwise_iou(np.asarray(box)[None], boxes)[0]
 
 
 def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None = None, *,
@@ -237,6 +230,17 @@ def merge_boxes(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None
     return ((weight @ xyxy.astype(np.float64)) / weight.sum(axis=1, keepdims=True)).astype(np.float32)
 
 
+def suppress(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None, *, iou_threshold: float,
+             max_det: int, merge_iou: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """NMS, then box voting where ``merge_iou`` is set: ``(boxes, keep)``, the kept boxes (moved by the
+    vote) and their indices into the candidates, best score first. The one place the runtime, ``model
+    eval`` and the report turn candidates into detections."""
+    keep = nms(xyxy, score, class_id, iou_threshold=iou_threshold, max_det=max_det)
+    if merge_iou is None:
+        return xyxy[keep], keep
+    return merge_boxes(xyxy, score, class_id, keep, iou_threshold=merge_iou), keep
+
+
 def scale_boxes(xyxy: np.ndarray, geometry: LetterboxGeometry) -> np.ndarray:
     """Map boxes from the letterboxed input back to the source image, in place.
 
@@ -298,7 +302,7 @@ def postprocess(raw: np.ndarray, geometry: LetterboxGeometry, *, conf_threshold:
     xyxy, score, class_id = decode_yolov8(raw, conf_threshold=conf_threshold, nc=nc)
     if not score.size:
         return Detections.empty()
-    keep = nms(xyxy, score, class_id, iou_threshold=iou_threshold, max_det=max_det)
-    kept = xyxy[keep] if merge_iou is None else merge_boxes(xyxy, score, class_id, keep, iou_threshold=merge_iou)
+    kept, keep = suppress(xyxy, score, class_id, iou_threshold=iou_threshold, max_det=max_det,
+                          merge_iou=merge_iou)
     boxes = scale_boxes(kept, geometry)
     return Detections(boxes, score[keep], class_id[keep])

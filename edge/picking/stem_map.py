@@ -169,6 +169,17 @@ def mask_from_map(prob_box: np.ndarray, centre_row: int, threshold: float,
     return labels == keep
 
 
+def _piece_in_box(bgr: np.ndarray, depth_mm: np.ndarray, box: tuple[int, int, int, int], centre_row: float,
+                  model: StemMap, window_mm: tuple[float, float], threshold: float,
+                  low_threshold: float | None) -> tuple[np.ndarray | None, np.ndarray]:
+    """The map of ``box`` (pixels of ``bgr``, ``c1``/``r1`` exclusive) resized to it, and the stem's piece
+    through row ``centre_row`` in it (:func:`mask_from_map`; None where there is none): ``(piece, prob_box)``."""
+    c0, r0, c1, r1 = box
+    prob = model.probabilities(map_inputs(bgr, depth_mm, box, window_mm=window_mm))[0]
+    prob_box = map_to_box(prob, (r1 - r0, c1 - c0))
+    return mask_from_map(prob_box, int(round(centre_row)) - r0, threshold, low_threshold), prob_box
+
+
 def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple[int, int, int, int],
                        centre_row: float, model: StemMap, *, window_mm: tuple[float, float] = (400, 1000),
                        threshold: float = 0.5, low_threshold: float | None = None,
@@ -181,9 +192,8 @@ def choose_stem_by_map(roi_bgr: np.ndarray, depth_roi_mm: np.ndarray, box: tuple
     probability under it, its ``k`` and ``cluster`` are 0 and -1 (no clustering).
     """
     c0, r0, c1, r1 = box
-    prob = model.probabilities(map_inputs(roi_bgr, depth_roi_mm, box, window_mm=window_mm))[0]
-    prob_box = map_to_box(prob, (r1 - r0, c1 - c0))
-    piece = mask_from_map(prob_box, int(round(centre_row)) - r0, threshold, low_threshold)
+    piece, prob_box = _piece_in_box(roi_bgr, depth_roi_mm, box, centre_row, model, window_mm, threshold,
+                                    low_threshold)
     if piece is None:
         return None, prob_box
     mask = np.zeros(roi_bgr.shape[:2], bool)
@@ -234,13 +244,11 @@ def extend_box_rows(bgr: np.ndarray, depth_mm: np.ndarray, box_xyxy_px, model: S
     c0, c1 = max(0, math.floor(x1)), min(img_w, math.ceil(x2))
     if r1 - r0 < 2 or c1 - c0 < 2:
         return x1, y1, x2, y2
-    patch = map_inputs(bgr[r0:r1, c0:c1], depth_mm[r0:r1, c0:c1], (0, 0, c1 - c0, r1 - r0), window_mm=window_mm)
-    prob_box = map_to_box(model.probabilities(patch)[0], (r1 - r0, c1 - c0))
-    piece = mask_from_map(prob_box, round((y1 + y2) / 2) - r0, threshold, low_threshold)
+    piece, _ = _piece_in_box(bgr, depth_mm, (c0, r0, c1, r1), (y1 + y2) / 2, model, window_mm, threshold,
+                             low_threshold)
     if piece is None:
         return x1, y1, x2, y2
     rows = np.flatnonzero(piece.any(axis=1))
     top, bottom = float(r0 + rows[0]), float(r0 + rows[-1] + 1)
     cell = (r1 - r0) / PATCH_PX
     return x1, (top if top < y1 - cell else y1), x2, (bottom if bottom > y2 + cell else y2)
-

@@ -64,7 +64,6 @@ def test_runtime_subset_keeps_what_the_appliance_would():
     assert kept.score.tolist() == pytest.approx([0.9, 0.6])
 
 
-
 def test_runtime_subset_votes_as_the_appliance_does():
     d = _dets([[0, 0, 10, 10], [0, 2, 10, 12], [50, 50, 60, 60], [0, 4, 10, 14]], [0.6, 0.2, 0.9, 0.1])
     kept = runtime_subset(d, conf=0.15, iou=0.45, max_det=32, merge_iou=0.6)
