@@ -14,6 +14,7 @@ how the path generalises to that change alone, scored apart from the rest:
 ``heavy_depth_loss``      every thin stem loses depth in stretches; occlusion bands, fattening
 ``distractors``           petioles, knuckled pedicels, loose twine and clips near the trusses
 ``randomised``            every randomisation factor at once (SceneOptions.randomised())
+``misregistered_depth``   the depth off the colour by up to 2 px each way (drifted extrinsics)
 ========================  ===============================================================
 
 A model trained on :meth:`SceneOptions.randomised` scenes has seen all of these
@@ -39,11 +40,13 @@ CONDITIONS: dict[str, SceneOptions] = {
                                      depth_edge_fattening=True, depth_correlated_noise=True),
     "distractors": SceneOptions(distractors=True),
     "randomised": SceneOptions.randomised(),
+    "misregistered_depth": SceneOptions(depth_misregister_px=2),
 }
 
 
-#: The conditions no training scene of :data:`TRAINING` shows.
-HELD_OUT = ("backlit", "led_cast", "film_background")
+#: The conditions no training scene of :data:`TRAINING` shows (misregistration is not
+#: among :meth:`SceneOptions.randomised`'s factors at all; see there).
+HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth")
 
 #: The shipped models' training profile: :meth:`SceneOptions.randomised` without the
 #: light, cast and background of :data:`HELD_OUT` (``tomato-edge synth --condition training``).

@@ -14,6 +14,10 @@ default scenes, whose bytes are pinned):
 * **Thin structures lost in patches** (see :func:`patch_field`): a thin stem loses
   its depth along stretches of its length, holes in some and the background read
   through in others, not pixel by pixel.
+* **Colour-depth misregistration** (:func:`misregister`): the depth-to-colour
+  extrinsics a camera ships with drift with heat and knocks, and the aligned depth
+  then sits a pixel or two off the colour image, most visibly on a stem a few
+  pixels wide.
 """
 
 from __future__ import annotations
@@ -104,3 +108,28 @@ def patch_field(rng: np.random.Generator, shape: tuple[int, int], scale_px: floa
     gh, gw = max(int(np.ceil(h / scale_px)) + 1, 2), max(int(np.ceil(w / scale_px)) + 1, 2)
     small = rng.random((gh, gw)).astype(np.float32)
     return cv2.resize(small, (int(gw * scale_px), int(gh * scale_px)), interpolation=cv2.INTER_CUBIC)[:h, :w]
+
+
+def misregister(z: np.ndarray, rng: np.random.Generator, max_px: int) -> tuple[int, int]:
+    """Shift the depth image against the colour by whole pixels, in place; returns ``(dx, dy)``.
+
+    Each offset is drawn evenly from ``-max_px .. max_px`` (so now and then none),
+    positive right and down; what the shift uncovers at the border has no depth (0),
+    as an aligned stream has none there.
+
+    Examples
+    --------
+    >>> z = np.arange(1, 10, dtype=np.float32).reshape(3, 3)
+    >>> class One:
+    ...     def integers(self, lo, hi, size): return np.array([1, 0])
+    >>> misregister(z, One(), 1), z.tolist()
+    ((1, 0), [[0.0, 1.0, 2.0], [0.0, 4.0, 5.0], [0.0, 7.0, 8.0]])
+    """
+    dx, dy = (int(v) for v in rng.integers(-max_px, max_px + 1, size=2))
+    if dx or dy:
+        h, w = z.shape
+        moved = np.zeros_like(z)
+        moved[max(dy, 0):h + min(dy, 0), max(dx, 0):w + min(dx, 0)] = \
+            z[max(-dy, 0):h + min(-dy, 0), max(-dx, 0):w + min(-dx, 0)]
+        z[...] = moved
+    return dx, dy

@@ -43,6 +43,7 @@ class DepthModel:
     edge_fattening: bool = False     # near surfaces grow a few pixels into the background
     thin_patches: bool = False       # thin structures lose depth in stretches, not pixel by pixel
     thin_loss_probability: float | None = None   # fixed chance a thin structure is hit; None: by width
+    misregister_px: int = 0          # depth shifted against colour by up to this many pixels each way
 
     def sigma_mm(self, z_mm: np.ndarray | float) -> np.ndarray | float:
         """RMS depth error at z, in mm."""
@@ -104,7 +105,7 @@ def _out_of_range(z: np.ndarray, model: DepthModel) -> None:
 
 def _has_extras(model: DepthModel) -> bool:
     return bool(model.correlated_noise or model.stereo_occlusion or model.edge_fattening
-                or model.thin_patches or model.thin_loss_probability is not None)
+                or model.thin_patches or model.thin_loss_probability is not None or model.misregister_px)
 
 
 def _extras(z: np.ndarray, true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStructure],
@@ -120,6 +121,9 @@ def _extras(z: np.ndarray, true_mm: np.ndarray, ids: np.ndarray, thin: list[Thin
         d455.stereo_occlusion(z, true_mm, model.focal_px, model.baseline_mm)
     if model.correlated_noise:
         d455.correlated_noise(z, model.subpixel_px / (model.focal_px * model.baseline_mm), rng)
+    if model.misregister_px:
+        # Last, so that switching it on leaves every other artefact's draws as they were.
+        d455.misregister(z, rng, model.misregister_px)
 
 
 def _lose_more(z: np.ndarray, ids: np.ndarray, t: ThinStructure, model: DepthModel,

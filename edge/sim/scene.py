@@ -75,6 +75,7 @@ class SceneOptions:
     depth_edge_fattening: bool = False           # near surfaces grow into the background
     depth_thin_patches: bool = False             # thin structures lose depth in stretches
     depth_thin_loss: float | None = None         # fixed chance a thin structure loses depth
+    depth_misregister_px: int = 0                # depth off the colour by up to this many pixels each way
 
     def depth_model(self) -> DepthModel:
         return DepthModel(noise=self.depth_noise, flying_pixels=self.flying_pixels,
@@ -82,7 +83,8 @@ class SceneOptions:
                           correlated_noise=self.depth_correlated_noise,
                           stereo_occlusion=self.depth_stereo_occlusion,
                           edge_fattening=self.depth_edge_fattening, thin_patches=self.depth_thin_patches,
-                          thin_loss_probability=self.depth_thin_loss)
+                          thin_loss_probability=self.depth_thin_loss,
+                          misregister_px=self.depth_misregister_px)
 
     @property
     def randomising(self) -> bool:
@@ -93,7 +95,13 @@ class SceneOptions:
 
     @classmethod
     def randomised(cls, **overrides) -> SceneOptions:
-        """Every randomisation factor on, over its whole range; ``overrides`` on top."""
+        """Every randomisation factor on, over its whole range; ``overrides`` on top.
+
+        All but two: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's) and
+        ``depth_misregister_px``, which came after every table's ``randomised`` row and
+        the shipped models' training profile were measured, and is scored as the
+        ``misregistered_depth`` condition instead, so that neither changes under them.
+        """
         wide = dict(textures=True, stem_colour="wide", stem_radius_mm=(0.75, 2.0), distractors=True,
                     background="random", light="random", colour_cast="random", exposure_range=(0.5, 1.8),
                     camera_roll_deg=15.0, optics=True, depth_correlated_noise=True,

@@ -27,7 +27,8 @@ def test_randomised_turns_every_factor_on_and_overrides_win():
     r = SceneOptions.randomised()
     assert r.randomising
     off = [n for n in RANDOMISATION_FIELDS if getattr(r, n) in (False, None, 0.0)]
-    assert off == ["depth_thin_loss"]          # left to the heavy_depth_loss condition
+    # Left to the heavy_depth_loss and misregistered_depth conditions.
+    assert off == ["depth_thin_loss", "depth_misregister_px"]
     assert SceneOptions.randomised(colour_cast=None).colour_cast is None
 
 
@@ -61,6 +62,7 @@ def test_randomised_scene_is_deterministic():
     ("backlit", False, True),
     ("film_background", False, True),
     ("heavy_depth_loss", True, False),   # depth only: the colour image is the default one
+    ("misregistered_depth", True, False),
 ])
 def test_a_condition_changes_only_its_own_factor(name, same_colour, same_depth):
     base, cond = render_scene(11), render_scene(11, CONDITIONS[name])
@@ -153,3 +155,38 @@ def test_synth_writes_a_conditions_scenes(tmp_path, capsys):
     truth = render_scene(scene_seed(5, 0), CONDITIONS["thin_stems"])
     assert [s["radius_mm"] for s in gt["stems"]] == [s.radius_mm for s in truth.stems]
     assert (tmp_path / "preview" / "scene_000000.png").is_file()
+
+
+def test_misregistration_shifts_depth_by_whole_pixels_and_blanks_the_border():
+    true = np.zeros((40, 50), np.float32)
+    true[10:30, 20:24] = 600.0
+    ids = np.zeros((40, 50), np.int32)
+    model = DepthModel(noise=False, flying_pixels=False, thin_structures=False, misregister_px=2)
+    shifts = set()
+    for seed in range(40):
+        z = apply_depth_model(true, ids, [], model, np.random.default_rng(0), np.random.default_rng(seed))
+        rows, cols = np.nonzero(z)
+        dy, dx = int(rows.min()) - 10, int(cols.min()) - 20
+        assert z.sum() == true.sum() and abs(dx) <= 2 and abs(dy) <= 2   # moved whole, nothing lost
+        shifts.add((dx, dy))
+    assert (0, 0) in shifts and len(shifts) > 10
+
+
+def test_misregistration_leaves_the_other_artefacts_draws_alone():
+    sc = render_scene(11, CONDITIONS["heavy_depth_loss"])
+    both = render_scene(11, dataclasses.replace(CONDITIONS["heavy_depth_loss"], depth_misregister_px=1))
+    z, m = sc.frame.depth_mm.astype(int), both.frame.depth_mm.astype(int)
+    matches = [np.array_equal(np.roll(z, (dy, dx), axis=(0, 1))[2:-2, 2:-2], m[2:-2, 2:-2])
+               for dy in (-1, 0, 1) for dx in (-1, 0, 1)]
+    assert sum(matches) == 1
+
+
+def test_misregister_blanks_what_it_uncovers():
+    z = np.ones((4, 5), np.float32)
+
+    class Fixed:
+        def integers(self, lo, hi, size):
+            return np.array([-2, 1])
+
+    assert d455.misregister(z, Fixed(), 2) == (-2, 1)
+    assert z[0].sum() == 0 and z[:, 3:].sum() == 0 and z[1:, :3].all()
