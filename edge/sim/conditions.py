@@ -15,6 +15,7 @@ how the path generalises to that change alone, scored apart from the rest:
 ``distractors``           petioles, knuckled pedicels, loose twine and clips near the trusses
 ``randomised``            every randomisation factor at once (SceneOptions.randomised())
 ``misregistered_depth``   the depth off the colour by up to 2 px each way (drifted extrinsics)
+``camera_pitch``          the camera looking up or down at the row, by up to 25 degrees
 ========================  ===============================================================
 
 A model trained on :meth:`SceneOptions.randomised` scenes has seen all of these
@@ -41,12 +42,13 @@ CONDITIONS: dict[str, SceneOptions] = {
     "distractors": SceneOptions(distractors=True),
     "randomised": SceneOptions.randomised(),
     "misregistered_depth": SceneOptions(depth_misregister_px=2),
+    "camera_pitch": SceneOptions(camera_pitch_deg=25.0),
 }
 
 
-#: The conditions no training scene of :data:`TRAINING` shows (misregistration is not
-#: among :meth:`SceneOptions.randomised`'s factors at all; see there).
-HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth")
+#: The conditions no training scene of :data:`TRAINING` shows (misregistration and
+#: pitch are not among :meth:`SceneOptions.randomised`'s factors at all; see there).
+HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth", "camera_pitch")
 
 #: The shipped models' training profile: :meth:`SceneOptions.randomised` without the
 #: light, cast and background of :data:`HELD_OUT` (``tomato-edge synth --condition training``).

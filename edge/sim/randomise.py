@@ -1,10 +1,10 @@
-"""Domain randomisation of a scene's content: stems, distractors, textures, backgrounds, roll.
+"""Domain randomisation of a scene's content: stems, distractors, textures, backgrounds, roll, pitch.
 
 Every function here acts on a scene that :func:`edge.sim.scene.render_scene` has
 already laid out, and draws from its own generator (seeded from the scene's seed
 apart from the layout's), so a randomised scene keeps the default scene's plants
 and the default scenes, with every factor off, keep their bytes. The ground truth
-stays exact: stems are restyled and the camera rolled in 3-D, before rendering,
+stays exact: stems are restyled and the camera rolled or pitched in 3-D, before rendering,
 and the textures change colour only, never the object ids the truth is read from.
 """
 
@@ -102,16 +102,29 @@ def distractors(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Ite
 def rolled(items: Items, angle_rad: float) -> Items:
     """The items seen by a camera rolled by ``angle_rad`` about its optical axis."""
     c, s = np.cos(angle_rad), np.sin(angle_rad)
-    rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return _rotated(items, np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), np.zeros(3))
+
+
+def pitched(items: Items, angle_rad: float, pivot_z_mm: float) -> Items:
+    """The items seen by a camera that has swung by ``angle_rad`` about the row at ``pivot_z_mm``.
+
+    The camera orbits a point on its optical axis at the plants' depth, as an arm
+    looking up or down at a truss does, so the plants stay in view but their tops
+    come nearer than their bottoms (or the other way), and each item's depth, which
+    orders the drawing, moves with it. Positive: from above, looking down (the tops nearer).
+    """
+    c, s = np.cos(angle_rad), np.sin(angle_rad)
+    return _rotated(items, np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]]), np.array([0.0, 0.0, pivot_z_mm]))
+
+
+def _rotated(items: Items, rot: np.ndarray, pivot: np.ndarray) -> Items:
+    """The items turned by ``rot`` about ``pivot`` (camera mm); each depth key moves with its item's depth."""
     out: Items = []
     for key, kind, g in items:
-        if isinstance(g, plants.Fruit):
-            g = replace(g, centre_mm=g.centre_mm @ rot.T)
-        elif isinstance(g, plants.Leaflet):
-            g = replace(g, poly_mm=g.poly_mm @ rot.T)
-        else:
-            g = replace(g, axis_mm=g.axis_mm @ rot.T)
-        out.append((key, kind, g))
+        field = "centre_mm" if isinstance(g, plants.Fruit) else "poly_mm" if isinstance(g, plants.Leaflet) else "axis_mm"
+        before = np.asarray(getattr(g, field), np.float64)
+        after = (before - pivot) @ rot.T + pivot
+        out.append((key + float(np.mean(after[..., 2]) - np.mean(before[..., 2])), kind, replace(g, **{field: after})))
     return out
 
 

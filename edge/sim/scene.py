@@ -69,6 +69,7 @@ class SceneOptions:
     # them, drawn evenly: a training profile that holds some out, see conditions.py)
     exposure_range: tuple[float, float] | None = None   # global gain range (under- and over-exposure)
     camera_roll_deg: float = 0.0                 # roll drawn in +-this, about the optical axis
+    camera_pitch_deg: float = 0.0                # pitch drawn in +-this, orbiting the plants
     optics: bool = False                         # defocus, motion blur, chroma noise, JPEG down to 35
     depth_correlated_noise: bool = False         # stereo matching error smooth over its window
     depth_stereo_occlusion: bool = False         # invalid bands left of near objects
@@ -91,16 +92,17 @@ class SceneOptions:
         """Whether any content or light factor is on (they draw from a generator of their own)."""
         return bool(self.textures or self.stem_colour or self.stem_radius_mm or self.distractors
                     or self.background or self.light or self.colour_cast or self.exposure_range
-                    or self.camera_roll_deg or self.optics)
+                    or self.camera_roll_deg or self.camera_pitch_deg or self.optics)
 
     @classmethod
     def randomised(cls, **overrides) -> SceneOptions:
         """Every randomisation factor on, over its whole range; ``overrides`` on top.
 
-        All but two: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's) and
-        ``depth_misregister_px``, which came after every table's ``randomised`` row and
-        the shipped models' training profile were measured, and is scored as the
-        ``misregistered_depth`` condition instead, so that neither changes under them.
+        All but three: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
+        ``camera_pitch_deg`` and ``depth_misregister_px``, which came after every
+        table's ``randomised`` row and the shipped models' training profile were
+        measured, and are scored as the ``camera_pitch`` and ``misregistered_depth``
+        conditions instead, so that neither changes under them.
         """
         wide = dict(textures=True, stem_colour="wide", stem_radius_mm=(0.75, 2.0), distractors=True,
                     background="random", light="random", colour_cast="random", exposure_range=(0.5, 1.8),
@@ -418,6 +420,8 @@ def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: fl
         items = items + randomise.distractors(rr, z0, half_h)
     if opts.camera_roll_deg:
         items = randomise.rolled(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_roll_deg)))
+    if opts.camera_pitch_deg:   # drawn last: the other factors' draws stay as they were
+        items = randomise.pitched(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_pitch_deg)), z0)
     return items
 
 

@@ -27,8 +27,8 @@ def test_randomised_turns_every_factor_on_and_overrides_win():
     r = SceneOptions.randomised()
     assert r.randomising
     off = [n for n in RANDOMISATION_FIELDS if getattr(r, n) in (False, None, 0.0)]
-    # Left to the heavy_depth_loss and misregistered_depth conditions.
-    assert off == ["depth_thin_loss", "depth_misregister_px"]
+    # Left to the camera_pitch, heavy_depth_loss and misregistered_depth conditions.
+    assert off == ["camera_pitch_deg", "depth_thin_loss", "depth_misregister_px"]
     assert SceneOptions.randomised(colour_cast=None).colour_cast is None
 
 
@@ -190,3 +190,23 @@ def test_misregister_blanks_what_it_uncovers():
 
     assert d455.misregister(z, Fixed(), 2) == (-2, 1)
     assert z[0].sum() == 0 and z[:, 3:].sum() == 0 and z[1:, :3].all()
+
+
+def test_pitch_orbits_the_row_and_moves_each_items_depth_key():
+    from edge.sim import plants, randomise
+
+    tube = plants.Tube(np.array([[0.0, -100.0, 700.0], [0.0, 100.0, 700.0]]), 2.0, (0, 0, 0), "peduncle")
+    fruit = plants.Fruit(np.array([0.0, 0.0, 800.0]), 30.0, (0, 0, 0))
+    (k_tube, _, t), (k_fruit, _, f) = randomise.pitched([(700.0, "stem", tube), (800.0, "fruit", fruit)],
+                                                         np.deg2rad(20.0), 700.0)
+    # From above, looking down: the top (negative y) comes nearer, the bottom goes farther.
+    assert t.axis_mm[0, 2] < 700.0 < t.axis_mm[1, 2]
+    assert np.allclose(np.linalg.norm(t.axis_mm[1] - t.axis_mm[0]), 200.0)   # a rigid motion
+    assert np.isclose(k_tube, t.axis_mm[:, 2].mean()) and np.isclose(k_fruit, f.centre_mm[2])
+    assert f.centre_mm[1] < 0.0          # a fruit behind the pivot swings up
+
+
+def test_a_pitched_scene_keeps_the_default_layout_until_the_pitch():
+    base, tilted = render_scene(4), render_scene(4, CONDITIONS["camera_pitch"])
+    assert base.stems and tilted.stems
+    assert [s.box_xyxy_px for s in base.stems] != [s.box_xyxy_px for s in tilted.stems]
