@@ -119,11 +119,19 @@ sys() {
 
 systemd_running() { [ -z "$root" ] && [ -d /run/systemd/system ]; }
 
-# udev re-reads its rules; a machine without udev (a container) is told, not failed.
+# udev re-reads its rules; a machine without udev, or with udev installed but its
+# daemon not running (a container, a chroot), is told, not failed: the daemon reads
+# the rules when it starts.
 reload_udev() {
-    if [ -z "$root" ] && [ "$dry_run" = 0 ] && ! command -v udevadm >/dev/null; then
-        say "udevadm not found: udev was not told to re-read its rules (no udev here?)"
-        return
+    if [ -z "$root" ] && [ "$dry_run" = 0 ]; then
+        if ! command -v udevadm >/dev/null; then
+            say "udevadm not found: udev was not told to re-read its rules (no udev here?)"
+            return
+        fi
+        if ! udevadm control --ping >/dev/null 2>&1; then
+            say "udev is not running: it was not told to re-read its rules (it reads them when it starts)"
+            return
+        fi
     fi
     sys udevadm control --reload
     if [ "${1:-}" = --trigger ]; then

@@ -197,3 +197,39 @@ def test_as_root_it_adds_the_user_sets_ownership_enables_and_purges(tmp_path):
     assert "== state: tomato-edge:tomato-edge" in out
     assert "== enabled: /etc/systemd/system/tomato-edge.service" in out
     assert "== user removed" in out and "== files removed" in out
+
+
+RELOAD_ONLY = """set -euo pipefail
+eval "$(sed -n '/^say()/p; /^show()/p; /^sys()/,/^}/p; /^reload_udev()/,/^}/p' "$1")"
+root=; dry_run=0
+reload_udev --trigger
+"""
+
+
+def _fake_udevadm(bin_dir: Path, *, running: bool) -> Path:
+    """A udevadm that logs its arguments; ``control --ping`` fails unless udev is 'running'."""
+    log = bin_dir / "calls"
+    bin_dir.mkdir()
+    fake = bin_dir / "udevadm"
+    fake.write_text(f"""#!/bin/sh
+echo "$*" >> {log}
+if [ "$1 $2" = "control --ping" ]; then exit {0 if running else 1}; fi
+exit 0
+""")
+    fake.chmod(0o755)
+    return log
+
+
+@pytest.mark.parametrize("running", [False, True])
+def test_udev_is_told_to_reload_only_where_its_daemon_runs(tmp_path, running):
+    log = _fake_udevadm(tmp_path / "bin", running=running)
+    env = {**os.environ, "PATH": f"{tmp_path / 'bin'}:{os.environ['PATH']}"}
+    r = subprocess.run(["bash", "-c", RELOAD_ONLY, "reload", str(INSTALL)], capture_output=True, text=True,
+                       env=env, timeout=30)
+    assert r.returncode == 0, r.stderr
+    calls = log.read_text().splitlines()
+    if running:
+        assert calls[0] == "control --ping" and "control --reload" in calls and any("trigger" in c for c in calls)
+    else:
+        assert calls == ["control --ping"]
+        assert "udev is not running" in r.stdout
