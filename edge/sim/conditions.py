@@ -47,7 +47,7 @@ CONDITIONS: dict[str, SceneOptions] = {
 
 
 #: The conditions no training scene of :data:`TRAINING` shows (misregistration and
-#: pitch are not among :meth:`SceneOptions.randomised`'s factors at all; see there).
+#: pitch are not among :meth:`SceneOptions.randomised`'s factors at all).
 HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth", "camera_pitch")
 
 #: The shipped models' training profile: :meth:`SceneOptions.randomised` without the

@@ -99,10 +99,11 @@ class SceneOptions:
         """Every randomisation factor on, over its whole range; ``overrides`` on top.
 
         All but three: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
-        ``camera_pitch_deg`` and ``depth_misregister_px``, which came after every
-        table's ``randomised`` row and the shipped models' training profile were
-        measured, and are scored as the ``camera_pitch`` and ``misregistered_depth``
-        conditions instead, so that neither changes under them.
+        ``camera_pitch_deg`` and ``depth_misregister_px``, scored as the
+        ``camera_pitch`` and ``misregistered_depth`` conditions instead: the shipped
+        models' training profile is built from these scenes and the tables'
+        ``randomised`` rows are measured on them, so both stay the scenes those
+        models and rows describe.
         """
         wide = dict(textures=True, stem_colour="wide", stem_radius_mm=(0.75, 2.0), distractors=True,
                     background="random", light="random", colour_cast="random", exposure_range=(0.5, 1.8),
@@ -420,7 +421,7 @@ def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: fl
         items = items + randomise.distractors(rr, z0, half_h)
     if opts.camera_roll_deg:
         items = randomise.rolled(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_roll_deg)))
-    if opts.camera_pitch_deg:   # drawn last: the other factors' draws stay as they were
+    if opts.camera_pitch_deg:   # after the other content factors, so their draws stay as they were
         items = randomise.pitched(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_pitch_deg)), z0)
     return items
 

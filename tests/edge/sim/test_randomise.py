@@ -206,7 +206,7 @@ def test_pitch_orbits_the_row_and_moves_each_items_depth_key():
     assert f.centre_mm[1] < 0.0          # a fruit behind the pivot swings up
 
 
-def test_a_pitched_scene_keeps_the_default_layout_until_the_pitch():
+def test_a_pitched_scene_moves_its_stems_in_the_image():
     base, tilted = render_scene(4), render_scene(4, CONDITIONS["camera_pitch"])
     assert base.stems and tilted.stems
     assert [s.box_xyxy_px for s in base.stems] != [s.box_xyxy_px for s in tilted.stems]
