@@ -16,6 +16,7 @@ how the path generalises to that change alone, scored apart from the rest:
 ``randomised``            every randomisation factor at once (SceneOptions.randomised())
 ``misregistered_depth``   the depth off the colour by up to 2 px each way (drifted extrinsics)
 ``camera_pitch``          the camera looking up or down at the row, by up to 25 degrees
+``stereo_depth``          depth matched from an infrared pair of the scene, not modelled per effect
 ========================  ===============================================================
 
 A model trained on :meth:`SceneOptions.randomised` scenes has seen all of these
@@ -43,12 +44,13 @@ CONDITIONS: dict[str, SceneOptions] = {
     "randomised": SceneOptions.randomised(),
     "misregistered_depth": SceneOptions(depth_misregister_px=2),
     "camera_pitch": SceneOptions(camera_pitch_deg=25.0),
+    "stereo_depth": SceneOptions(depth_stereo_matching=True),
 }
 
 
-#: The conditions no training scene of :data:`TRAINING` shows (misregistration and
-#: pitch are not among :meth:`SceneOptions.randomised`'s factors at all).
-HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth", "camera_pitch")
+#: The conditions no training scene of :data:`TRAINING` shows (misregistration, pitch
+#: and matched depth are not among :meth:`SceneOptions.randomised`'s factors at all).
+HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth", "camera_pitch", "stereo_depth")
 
 #: The shipped models' training profile: :meth:`SceneOptions.randomised` without the
 #: light, cast and background of :data:`HELD_OUT` (``tomato-edge synth --condition training``).

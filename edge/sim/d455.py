@@ -55,10 +55,6 @@ def correlated_noise(z: np.ndarray, sigma_scale: float, rng: np.random.Generator
 def stereo_occlusion(z: np.ndarray, true_mm: np.ndarray, focal_px: float, baseline_mm: float) -> None:
     """Invalidate what the right imager cannot see: bands left of near objects, in place.
 
-    A pixel at column x with disparity d(x) = f B / z(x) is hidden from the right
-    imager when some pixel x' > x has d(x') - d(x) > x' - x. With h(x) = d(x) - x that
-    is max over x' > x of h(x') > h(x): one running maximum from the right per row.
-
     Examples
     --------
     A near stem (500 mm) from column 90 on, before a background at 1500 mm: the
@@ -70,16 +66,31 @@ def stereo_occlusion(z: np.ndarray, true_mm: np.ndarray, focal_px: float, baseli
     >>> int(hidden.min()), int(hidden.max())
     (10, 89)
     """
-    h, w = true_mm.shape
+    z[hidden_from_right(disparity_px(true_mm, focal_px, baseline_mm))] = 0.0
+
+
+def disparity_px(true_mm: np.ndarray, focal_px: float, baseline_mm: float) -> np.ndarray:
+    """The disparity ``f B / z`` of every pixel, float32; 0 where there is no surface (``z`` 0)."""
     # OpenCV divides as NumPy does (the same float32 quotients), several times faster;
     # where there is no surface (0) it gives inf, and the disparity there is 0.
-    hx = cv2.divide(float(np.float32(focal_px * baseline_mm)), true_mm)
-    np.copyto(hx, np.float32(0.0), where=~(true_mm > 0))
-    hx -= np.arange(w, dtype=np.float32)[None, :]
+    d = cv2.divide(float(np.float32(focal_px * baseline_mm)), true_mm)
+    np.copyto(d, np.float32(0.0), where=~(true_mm > 0))
+    return d
+
+
+def hidden_from_right(disparity: np.ndarray) -> np.ndarray:
+    """Which pixels the right imager cannot see, bool (H, W), from each pixel's disparity.
+
+    A pixel at column x with disparity d(x) is hidden from the right imager when some
+    pixel x' > x has d(x') - d(x) > x' - x. With h(x) = d(x) - x that is max over
+    x' > x of h(x') > h(x): one running maximum from the right per row.
+    """
+    h, w = disparity.shape
+    hx = disparity - np.arange(w, dtype=np.float32)[None, :]
     suffix = np.maximum.accumulate(hx[:, ::-1], axis=1)[:, ::-1]
     hidden = np.zeros((h, w), bool)
     hidden[:, :-1] = suffix[:, 1:] > hx[:, :-1] + np.float32(0.5)
-    z[hidden] = 0.0
+    return hidden
 
 
 def edge_fattening(z: np.ndarray, rng: np.random.Generator, *, width_px: int = 2, edge_mm: float = 60.0) -> None:

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 import cv2
 import numpy as np
 
-from edge.sim import plants, randomise
+from edge.sim import plants, randomise, stereo
 from edge.sim.camera_model import D455_COLOUR_1280x720, project_points
 from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
 from edge.sim.optics import Effects, camera_effects, relight
@@ -77,6 +77,7 @@ class SceneOptions:
     depth_thin_patches: bool = False             # thin structures lose depth in stretches
     depth_thin_loss: float | None = None         # fixed chance a thin structure loses depth
     depth_misregister_px: int = 0                # depth off the colour by up to this many pixels each way
+    depth_stereo_matching: bool = False          # depth matched from an infrared pair of the scene (stereo.py)
 
     def depth_model(self) -> DepthModel:
         return DepthModel(noise=self.depth_noise, flying_pixels=self.flying_pixels,
@@ -98,9 +99,10 @@ class SceneOptions:
     def randomised(cls, **overrides) -> SceneOptions:
         """Every randomisation factor on, over its whole range; ``overrides`` on top.
 
-        All but three: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
-        ``camera_pitch_deg`` and ``depth_misregister_px``, scored as the
-        ``camera_pitch`` and ``misregistered_depth`` conditions instead: the shipped
+        All but four: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
+        ``camera_pitch_deg``, ``depth_misregister_px`` and ``depth_stereo_matching``,
+        scored as the ``camera_pitch``, ``misregistered_depth`` and ``stereo_depth``
+        conditions instead: the shipped
         models' training profile is built from these scenes and the tables'
         ``randomised`` rows are measured on them, so both stay the scenes those
         models and rows describe.
@@ -349,6 +351,8 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
     # they stay the same over a sequence; the noise comes from noise_rng.
     light = sample_lighting(rng, enabled=opts.photometry)
     bgr, light, fx = _photometry(cv.bgr, depth_true, light, opts, rng, rr, noise_rng, noise_seed)
+    if opts.depth_stereo_matching:
+        depth = _matched_depth(bgr, depth_true, opts, seed, noise_seed)
     frame = Frame(seq=seq, t_capture_s=t_capture_s, bgr=bgr, depth_mm=depth, intrinsics=intr)
     return Scene(seed, frame, truths, depth_true, light if opts.photometry else None, fx)
 
@@ -411,6 +415,21 @@ def _depth(depth_true, ids, thin, opts: SceneOptions, rng: np.random.Generator, 
     """The sensor's depth: the base model from ``rng``, the further D455 artefacts from a generator of their own."""
     extra = np.random.default_rng([int(seed), 0xDE] + ([] if noise_seed is None else [int(noise_seed)]))
     return apply_depth_model(depth_true, ids, thin, opts.depth_model(), rng, extra)
+
+
+def _matched_depth(bgr: np.ndarray, depth_true: np.ndarray, opts: SceneOptions, seed: int,
+                   noise_seed: int | None) -> np.ndarray:
+    """The sensor's depth matched from an infrared pair (:mod:`edge.sim.stereo`), in the depth model's range.
+
+    It takes the place of the depth model's result, which is still drawn first, so
+    that the colour image and every other draw stay the scene's own.
+    """
+    rng = np.random.default_rng([int(seed), 0x57E] + ([] if noise_seed is None else [int(noise_seed)]))
+    z = stereo.matched_depth(bgr, depth_true, opts.intrinsics.fx_px, rng)
+    model = opts.depth_model()
+    np.copyto(z, np.float32(0.0), where=(z < model.min_z_mm) | (z > model.max_z_mm))
+    np.round(z, out=z)
+    return np.clip(z, 0, 65535, out=z).astype(np.uint16)
 
 
 def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float):

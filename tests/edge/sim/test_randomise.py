@@ -27,8 +27,8 @@ def test_randomised_turns_every_factor_on_and_overrides_win():
     r = SceneOptions.randomised()
     assert r.randomising
     off = [n for n in RANDOMISATION_FIELDS if getattr(r, n) in (False, None, 0.0)]
-    # Left to the camera_pitch, heavy_depth_loss and misregistered_depth conditions.
-    assert off == ["camera_pitch_deg", "depth_thin_loss", "depth_misregister_px"]
+    # Left to the camera_pitch, heavy_depth_loss, misregistered_depth and stereo_depth conditions.
+    assert off == ["camera_pitch_deg", "depth_thin_loss", "depth_misregister_px", "depth_stereo_matching"]
     assert SceneOptions.randomised(colour_cast=None).colour_cast is None
 
 
@@ -63,6 +63,7 @@ def test_randomised_scene_is_deterministic():
     ("film_background", False, True),
     ("heavy_depth_loss", True, False),   # depth only: the colour image is the default one
     ("misregistered_depth", True, False),
+    ("stereo_depth", True, False),
 ])
 def test_a_condition_changes_only_its_own_factor(name, same_colour, same_depth):
     base, cond = render_scene(11), render_scene(11, CONDITIONS[name])
