@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import re
 
-from edge.sim.conditions import HELD_OUT
+from edge.sim.conditions import HELD_OUT, PROFILE_SHOWS
 
 
 def trained_on_profile(training_data: str) -> str:
@@ -25,9 +25,9 @@ def trained_on_profile(training_data: str) -> str:
 def unseen(condition: str, profile: str) -> bool:
     """Whether a model trained on ``profile`` (names joined by '+') never saw ``condition``'s family of factors."""
     parts = profile.split("+")
-    if condition == "default" or condition in parts:
+    if condition == "default" or condition in parts or any(condition in PROFILE_SHOWS.get(p, ()) for p in parts):
         return False
-    return condition in HELD_OUT if "training" in parts else True
+    return condition in HELD_OUT if {"training", *PROFILE_SHOWS} & set(parts) else True
 
 
 def _model_label(sha: str, training_data: str, input_normalisation: str = "x/255", input_size: str = "640") -> str:

@@ -13,6 +13,7 @@ how the path generalises to that change alone, scored apart from the rest:
 ``stem_colours``          peduncles from yellow-green to brown, not the vine's green
 ``heavy_depth_loss``      every thin stem loses depth in stretches; occlusion bands, fattening
 ``distractors``           petioles, knuckled pedicels, loose twine and clips near the trusses
+``row_behind``            the next crop row in 3-D behind the first, not a flat picture
 ``randomised``            every randomisation factor at once (SceneOptions.randomised())
 ``misregistered_depth``   the depth off the colour by up to 2 px each way (drifted extrinsics)
 ``camera_pitch``          the camera looking up or down at the row, by up to 25 degrees
@@ -29,6 +30,8 @@ at 0.75 mm) and measure robustness to what was seen.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from edge.sim.scene import SceneOptions
 
 CONDITIONS: dict[str, SceneOptions] = {
@@ -41,6 +44,7 @@ CONDITIONS: dict[str, SceneOptions] = {
     "heavy_depth_loss": SceneOptions(depth_thin_loss=1.0, depth_thin_patches=True, depth_stereo_occlusion=True,
                                      depth_edge_fattening=True, depth_correlated_noise=True),
     "distractors": SceneOptions(distractors=True),
+    "row_behind": SceneOptions(row_behind=True),
     "randomised": SceneOptions.randomised(),
     "misregistered_depth": SceneOptions(depth_misregister_px=2),
     "camera_pitch": SceneOptions(camera_pitch_deg=25.0),
@@ -48,17 +52,27 @@ CONDITIONS: dict[str, SceneOptions] = {
 }
 
 
-#: The conditions no training scene of :data:`TRAINING` shows (misregistration, pitch
-#: and matched depth are not among :meth:`SceneOptions.randomised`'s factors at all).
-HELD_OUT = ("backlit", "led_cast", "film_background", "misregistered_depth", "camera_pitch", "stereo_depth")
+#: The conditions no training scene of :data:`TRAINING` shows (the row behind,
+#: misregistration, pitch and matched depth are not among
+#: :meth:`SceneOptions.randomised`'s factors at all).
+HELD_OUT = ("backlit", "led_cast", "film_background", "row_behind", "misregistered_depth", "camera_pitch",
+            "stereo_depth")
 
 #: The shipped models' training profile: :meth:`SceneOptions.randomised` without the
 #: light, cast and background of :data:`HELD_OUT` (``tomato-edge synth --condition training``).
 TRAINING = SceneOptions.randomised(light=("overcast", "sun", "hard_sun"), colour_cast=(None, None, "hps"),
                                    background=(None, "dense", "dark"))
 
+#: The training profile with its depth matched from an infrared pair (``stereo_depth``'s
+#: way) instead of the modelled artefacts: a second depth model to train on, so that a
+#: model learns depth as more than one simulation of a D455 gives it.
+TRAINING_STEREO = replace(TRAINING, depth_stereo_matching=True)
+
 #: Profiles a command may name besides the conditions: scenes to train on, not to score.
-PROFILES: dict[str, SceneOptions] = {"training": TRAINING}
+PROFILES: dict[str, SceneOptions] = {"training": TRAINING, "training_stereo": TRAINING_STEREO}
+
+#: The held-out conditions whose family a profile does show (a model trained on it has seen them).
+PROFILE_SHOWS: dict[str, tuple[str, ...]] = {"training_stereo": ("stereo_depth",)}
 
 
 def condition(name: str) -> SceneOptions:

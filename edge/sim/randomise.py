@@ -1,4 +1,4 @@
-"""Domain randomisation of a scene's content: stems, distractors, textures, backgrounds, roll, pitch.
+"""Domain randomisation of a scene's content: stems, distractors, the row behind, textures, backgrounds, roll, pitch.
 
 Every function here acts on a scene that :func:`edge.sim.scene.render_scene` has
 already laid out, and draws from its own generator (seeded from the scene's seed
@@ -96,6 +96,32 @@ def distractors(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Ite
             end = start + rng.uniform(12, 25) * np.array([np.cos(ang), np.sin(ang), 0.0])
             bgr = [(235, 235, 235), (60, 160, 70), (40, 200, 230), (200, 120, 40)][int(rng.integers(0, 4))]
             out.append(_tube("tube", np.stack([start, end]), rng.uniform(2.5, 4.0), bgr))
+    return out
+
+
+def row_behind(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Items:
+    """The next crop row, 0.6 to 1.2 m behind the first, in 3-D: vines, hanging trusses, a wall of leaves.
+
+    Its peduncles are plain tubes, not stems: they lie beyond the arm's reach and the
+    picking path's depth window, so no truth is made for them, and a box on one is a
+    false positive, as it would be in a greenhouse. Everything of the row lies behind
+    the first row's deepest leaf (350 mm behind it), so the first row's stems and
+    their truth stay as they were.
+    """
+    z = z0_mm + float(rng.uniform(600, 1200))
+    half_h = half_h_mm * z / z0_mm
+    out: Items = []
+    for x in rng.uniform(-0.6, 0.6, int(rng.integers(2, 5))) * z:
+        vine = plants.main_vine(rng, float(x), z + float(rng.uniform(-40, 40)), half_h)
+        out.append((float(vine.axis_mm[:, 2].mean()), "tube", vine))
+        for y in rng.uniform(-0.55, 0.3, int(rng.integers(1, 4))) * half_h:
+            tr = plants.truss(rng, vine, float(y))
+            out.extend((float(t.axis_mm[:, 2].mean()), "tube", t) for t in (tr.peduncle, tr.rachis, *tr.pedicels))
+            out.extend((float(f.centre_mm[2]), "fruit", f) for f in tr.fruit)
+            out.extend((float(c.centre_mm[2]) - 0.5, "fruit", c) for c in tr.calyces)
+    for _ in range(int(rng.integers(40, 80))):
+        anchor = np.array([rng.uniform(-0.9, 0.9) * z, rng.uniform(-1.0, 1.0) * half_h, z + rng.uniform(-80, 150)])
+        out.extend((float(lf.poly_mm[:, 2].mean()), "leaf", lf) for lf in plants.leaf(rng, anchor))
     return out
 
 

@@ -62,6 +62,7 @@ class SceneOptions:
     stem_colour: str | None = None               # "wide" (green to brown), "off_green" (yellow-green to brown)
     stem_radius_mm: tuple[float, float] | None = None   # peduncle radius range; None: the plant model's
     distractors: bool = False                    # petioles, knuckled pedicels, loose twine, truss clips
+    row_behind: bool = False                     # the next crop row in 3-D, 0.6 to 1.2 m behind the first
     background: Choice = None                    # "film", "dense", "dark", "random"; None: the default rows
     light: Choice = None                         # "overcast", "sun", "hard_sun", "backlit", "random"
     colour_cast: Choice = None                   # "hps", "led", "random"
@@ -92,17 +93,17 @@ class SceneOptions:
     def randomising(self) -> bool:
         """Whether any content or light factor is on (they draw from a generator of their own)."""
         return bool(self.textures or self.stem_colour or self.stem_radius_mm or self.distractors
-                    or self.background or self.light or self.colour_cast or self.exposure_range
+                    or self.row_behind or self.background or self.light or self.colour_cast or self.exposure_range
                     or self.camera_roll_deg or self.camera_pitch_deg or self.optics)
 
     @classmethod
     def randomised(cls, **overrides) -> SceneOptions:
         """Every randomisation factor on, over its whole range; ``overrides`` on top.
 
-        All but four: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
-        ``camera_pitch_deg``, ``depth_misregister_px`` and ``depth_stereo_matching``,
-        scored as the ``camera_pitch``, ``misregistered_depth`` and ``stereo_depth``
-        conditions instead: the shipped
+        All but five: ``depth_thin_loss`` (the ``heavy_depth_loss`` condition's), and
+        ``row_behind``, ``camera_pitch_deg``, ``depth_misregister_px`` and
+        ``depth_stereo_matching``, scored as the ``row_behind``, ``camera_pitch``,
+        ``misregistered_depth`` and ``stereo_depth`` conditions instead: the shipped
         models' training profile is built from these scenes and the tables'
         ``randomised`` rows are measured on them, so both stay the scenes those
         models and rows describe.
@@ -334,7 +335,7 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
             items.append((float(lf.poly_mm[:, 2].mean()), "leaf", lf))
 
     if rr is not None:
-        items = _randomised_items(items, opts, rr, z0, half_h)
+        items = _randomised_items(items, opts, rr, z0, half_h, seed)
         _randomised_background(cv, opts, rr)
     if moved:
         items = _moved(items, offset)
@@ -432,12 +433,14 @@ def _matched_depth(bgr: np.ndarray, depth_true: np.ndarray, opts: SceneOptions, 
     return np.clip(z, 0, 65535, out=z).astype(np.uint16)
 
 
-def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float):
+def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float, seed: int):
     """The scene's objects with the content factors of ``opts`` applied (edge.sim.randomise)."""
     if opts.stem_colour or opts.stem_radius_mm:
         items = randomise.restyle_trusses(items, rr, colour=opts.stem_colour, radius_mm=opts.stem_radius_mm)
     if opts.distractors:
         items = items + randomise.distractors(rr, z0, half_h)
+    if opts.row_behind:   # from a generator of its own, so that no other factor's draws move
+        items = items + randomise.row_behind(np.random.default_rng([int(seed), 0xB0]), z0, half_h)
     if opts.camera_roll_deg:
         items = randomise.rolled(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_roll_deg)))
     if opts.camera_pitch_deg:   # after the other content factors, so their draws stay as they were

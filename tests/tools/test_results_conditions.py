@@ -23,6 +23,11 @@ def test_profiles_and_unseen_conditions():
     assert unseen("led_cast", "default+training") and not unseen("hps_cast", "default+training")
     assert unseen("backlit", "training") and not unseen("hps_cast", "training")
     assert unseen("hps_cast", "default") and not unseen("default", "default")
+    # A profile that shows a held-out family: its condition is seen, the rest stay held out.
+    assert unseen("stereo_depth", "default+training")
+    assert not unseen("stereo_depth", "default+training+training_stereo")
+    assert unseen("backlit", "default+training+training_stereo")
+    assert not unseen("hps_cast", "training_stereo")
 
 
 def test_picking_table_puts_two_models_side_by_side_and_marks_what_each_never_saw():

@@ -2,11 +2,22 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from edge.sim import randomise
-from edge.sim.conditions import CONDITIONS, HELD_OUT, PROFILES, TRAINING, condition, condition_names
+from edge.sim.conditions import (
+    CONDITIONS,
+    HELD_OUT,
+    PROFILE_SHOWS,
+    PROFILES,
+    TRAINING,
+    TRAINING_STEREO,
+    condition,
+    condition_names,
+)
 from edge.sim.optics import relight
 from edge.sim.photometry import sample_lighting
 from edge.sim.scene import SceneOptions, render_scene
@@ -57,3 +68,12 @@ def test_a_training_scene_is_deterministic_and_not_the_randomised_one():
     a, b = render_scene(7, TRAINING), render_scene(7, TRAINING)
     assert np.array_equal(a.frame.bgr, b.frame.bgr)
     assert TRAINING != SceneOptions.randomised()
+
+
+def test_the_stereo_training_profile_is_the_training_profile_with_matched_depth():
+    assert condition("training_stereo") is TRAINING_STEREO
+    assert TRAINING_STEREO.depth_stereo_matching and not TRAINING.depth_stereo_matching
+    assert dataclasses.replace(TRAINING_STEREO, depth_stereo_matching=False) == TRAINING
+    assert set(PROFILE_SHOWS) <= set(PROFILES) and {c for cs in PROFILE_SHOWS.values() for c in cs} <= set(HELD_OUT)
+    a, b = render_scene(4, TRAINING), render_scene(4, TRAINING_STEREO)
+    assert np.array_equal(a.frame.bgr, b.frame.bgr) and not np.array_equal(a.frame.depth_mm, b.frame.depth_mm)

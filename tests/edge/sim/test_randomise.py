@@ -27,8 +27,9 @@ def test_randomised_turns_every_factor_on_and_overrides_win():
     r = SceneOptions.randomised()
     assert r.randomising
     off = [n for n in RANDOMISATION_FIELDS if getattr(r, n) in (False, None, 0.0)]
-    # Left to the camera_pitch, heavy_depth_loss, misregistered_depth and stereo_depth conditions.
-    assert off == ["camera_pitch_deg", "depth_thin_loss", "depth_misregister_px", "depth_stereo_matching"]
+    # Left to the row_behind, camera_pitch, heavy_depth_loss, misregistered_depth and stereo_depth conditions.
+    assert off == ["row_behind", "camera_pitch_deg", "depth_thin_loss", "depth_misregister_px",
+                   "depth_stereo_matching"]
     assert SceneOptions.randomised(colour_cast=None).colour_cast is None
 
 
@@ -211,3 +212,22 @@ def test_a_pitched_scene_moves_its_stems_in_the_image():
     base, tilted = render_scene(4), render_scene(4, CONDITIONS["camera_pitch"])
     assert base.stems and tilted.stems
     assert [s.box_xyxy_px for s in base.stems] != [s.box_xyxy_px for s in tilted.stems]
+
+
+def test_the_row_behind_adds_a_row_in_3d_and_leaves_the_first_rows_truth_alone():
+    for seed in (3, 11):
+        base, behind = render_scene(seed), render_scene(seed, CONDITIONS["row_behind"])
+        assert [s.box_xyxy_px for s in base.stems] == [s.box_xyxy_px for s in behind.stems]
+        assert all(np.array_equal(a.mask, b.mask) for a, b in zip(base.stems, behind.stems, strict=True))
+        # Where the row shows, nearer than the flat background and beyond the first row's leaves.
+        new = (behind.depth_true_mm != base.depth_true_mm) & (behind.depth_true_mm > 0)
+        assert new.mean() > 0.04
+        z0 = float(np.median([s.pick_xyz_cam_mm[2] for s in base.labelled]))
+        assert np.percentile(behind.depth_true_mm[new], 5) > z0 + 350
+
+
+def test_the_row_behind_moves_no_other_factors_draws():
+    opts = SceneOptions(distractors=True, textures=True, camera_roll_deg=10.0)
+    a = render_scene(5, opts)
+    b = render_scene(5, dataclasses.replace(opts, row_behind=True))
+    assert [s.box_xyxy_px for s in a.stems] == [s.box_xyxy_px for s in b.stems]
