@@ -99,16 +99,16 @@ def distractors(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Ite
     return out
 
 
-def row_behind(rng: np.random.Generator, z0_mm: float, half_h_mm: float) -> Items:
-    """The next crop row, 0.6 to 1.2 m behind the first, in 3-D: vines, hanging trusses, a wall of leaves.
+def row_behind(rng: np.random.Generator, z_mm: float, z0_mm: float, half_h_mm: float) -> Items:
+    """The next crop row at depth ``z_mm``, behind the first at ``z0_mm``, in 3-D: vines, trusses, leaves.
 
     Its peduncles are plain tubes, not stems: they lie beyond the arm's reach and the
     picking path's depth window, so no truth is made for them, and a box on one is a
-    false positive, as it would be in a greenhouse. Everything of the row lies behind
-    the first row's deepest leaf (350 mm behind it), so the first row's stems and
-    their truth stay as they were.
+    false positive, as it would be in a greenhouse. With ``z_mm`` at least 600 mm
+    behind ``z0_mm`` everything of the row lies behind the first row's deepest leaf
+    (350 mm behind it), so the first row's stems and their truth stay as they were.
     """
-    z = z0_mm + float(rng.uniform(600, 1200))
+    z = float(z_mm)
     half_h = half_h_mm * z / z0_mm
     out: Items = []
     for x in rng.uniform(-0.6, 0.6, int(rng.integers(2, 5))) * z:

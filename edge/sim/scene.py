@@ -35,6 +35,11 @@ from edge.sim.photometry import Lighting, apply_lighting, bank_crop, sample_ligh
 from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
 from edge.types import Frame, Intrinsics
 
+#: How far behind the first row the row behind stands (mm, drawn per scene), and how far
+#: behind the row behind the flat background picture then lies at least.
+ROW_BEHIND_MM = (600.0, 1200.0)
+ROW_BEHIND_PICTURE_MM = 300.0
+
 #: One choice, "random" over all of them, a tuple to draw from evenly, or None (off).
 Choice = str | tuple[str | None, ...] | None
 
@@ -144,11 +149,15 @@ class Scene:
         return [s for s in self.stems if s.labelled]
 
 
-def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.ndarray | None = None) -> None:
-    """Glass roof and far structure (no depth return), then rows of foliage behind.
+def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.ndarray | None = None,
+                behind_mm: float | None = None) -> list[plants.Tube]:
+    """Glass roof and far structure (no depth return), then rows of foliage behind; the heating pipes drawn.
 
     Rendered at quarter resolution and scaled up: at 1.3 m and more the background is
-    out of focus anyway, and this is the largest area of the image.
+    out of focus anyway, and this is the largest area of the image. The pipes, drawn
+    over it, are returned as drawn, for a scene that puts more behind them; with
+    ``behind_mm`` (a row drawn later in front of the picture) the picture's foliage
+    lies no nearer than that, so that the row covers it in depth as well.
     """
     h, w = cv.depth_mm.shape
     hs, ws = h // 4, w // 4
@@ -174,10 +183,13 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.n
     # copyto with a mask: the same pixels as boolean indexing, without gathering them first.
     np.copyto(small, tone, where=cover[..., None])
     np.copyto(depth, z_bg if offset_mm is None else z_bg - offset_mm[2], where=cover)
+    if behind_mm is not None:
+        np.maximum(depth, np.float32(behind_mm), out=depth, where=cover)
     cv2.resize(np.clip(small, 0, 255).astype(np.uint8), (w, h), dst=cv.bgr, interpolation=cv2.INTER_LINEAR)
     cv2.resize(depth, (w, h), dst=cv.depth_mm, interpolation=cv2.INTER_NEAREST)
     # Heating pipes low in the view, between the rows (kept inside the field of view,
     # where the distortion polynomial is valid).
+    pipes = []
     for _ in range(int(rng.integers(0, 3))):
         zp = z0 + rng.uniform(150, 450)
         y = rng.uniform(0.3, 0.5) * zp
@@ -186,6 +198,8 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.n
         if offset_mm is not None:
             axis = axis - offset_mm
         draw_tube(cv, axis, 25.0, (195, 195, 190), 0)
+        pipes.append(plants.Tube(axis, 25.0, (195.0, 195.0, 190.0), "pipe"))
+    return pipes
 
 
 def _crossing(axis_mm: np.ndarray, intr: Intrinsics, v_c: float, visible: np.ndarray):
@@ -296,7 +310,9 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
     cv = Canvas.new(intr)
     z0 = float(rng.uniform(470, 980))        # the crop row: stems end up in 400..1000 mm
     half_h = 0.62 * z0 * intr.height_px / intr.fx_px
-    _background(cv, rng, z0, offset if moved else None)
+    behind = _row_behind_depth(seed, z0) if opts.row_behind else None
+    pipes = _background(cv, rng, z0, offset if moved else None,
+                        None if behind is None else behind[1] + ROW_BEHIND_PICTURE_MM - float(offset[2]))
     # Randomisation draws from a generator of its own, so the layout below stays the
     # default scene's and the default scene's bytes stay as they were.
     rr = np.random.default_rng([int(seed), 0x5D0]) if opts.randomising else None
@@ -335,10 +351,14 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
             items.append((float(lf.poly_mm[:, 2].mean()), "leaf", lf))
 
     if rr is not None:
-        items = _randomised_items(items, opts, rr, z0, half_h, seed)
+        items = _randomised_items(items, opts, rr, z0, half_h, behind)
         _randomised_background(cv, opts, rr)
     if moved:
         items = _moved(items, offset)
+    if opts.row_behind:
+        # The pipes went down with the flat background; the row behind lies farther, so
+        # they are drawn again at their own depth, over it (and under everything nearer).
+        items = items + [(float(p.axis_mm[:, 2].mean()), "tube", p) for p in pipes]
     light_dir = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.8, -0.2), 0.6])
     light_dir /= np.linalg.norm(light_dir)
     thin, stems, kind_of_id = _draw_items(cv, items, intr, light_dir)
@@ -433,14 +453,21 @@ def _matched_depth(bgr: np.ndarray, depth_true: np.ndarray, opts: SceneOptions, 
     return np.clip(z, 0, 65535, out=z).astype(np.uint16)
 
 
-def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float, seed: int):
+def _row_behind_depth(seed: int, z0: float) -> tuple[np.random.Generator, float]:
+    """The row behind's own generator (no other factor's draws move) and its depth, drawn first from it."""
+    rng = np.random.default_rng([int(seed), 0xB0])
+    return rng, z0 + float(rng.uniform(*ROW_BEHIND_MM))
+
+
+def _randomised_items(items, opts: SceneOptions, rr: np.random.Generator, z0: float, half_h: float,
+                      behind: tuple[np.random.Generator, float] | None):
     """The scene's objects with the content factors of ``opts`` applied (edge.sim.randomise)."""
     if opts.stem_colour or opts.stem_radius_mm:
         items = randomise.restyle_trusses(items, rr, colour=opts.stem_colour, radius_mm=opts.stem_radius_mm)
     if opts.distractors:
         items = items + randomise.distractors(rr, z0, half_h)
-    if opts.row_behind:   # from a generator of its own, so that no other factor's draws move
-        items = items + randomise.row_behind(np.random.default_rng([int(seed), 0xB0]), z0, half_h)
+    if behind is not None:
+        items = items + randomise.row_behind(behind[0], behind[1], z0, half_h)
     if opts.camera_roll_deg:
         items = randomise.rolled(items, float(np.deg2rad(rr.uniform(-1, 1) * opts.camera_roll_deg)))
     if opts.camera_pitch_deg:   # after the other content factors, so their draws stay as they were

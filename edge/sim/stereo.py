@@ -20,10 +20,12 @@ colour image. :func:`matched_depth` does the same with the scene's own pixels:
 
 So the D455's failures come from matching itself, not from a rule per effect: a stem
 one or two depth pixels wide takes the background's disparity or none, flat
-surfaces without the projector's texture fail the uniqueness test, near objects
+surfaces without the projector's texture fail the uniqueness test or take their
+neighbours' disparity, near objects
 fatten into the background by part of the matching window, and the background just
 left of them, which the right imager cannot see, is invalid or wrong. The colour
-camera is taken to sit at the left imager (a real D455's is 15 mm beside it).
+camera is taken to sit at the left imager (on a real D455 it sits beside it, and
+the aligned stream reprojects).
 """
 
 from __future__ import annotations
@@ -144,7 +146,8 @@ def match(left: np.ndarray, right: np.ndarray, rig: StereoRig = StereoRig(),
     first ``max_disparity_px`` columns unmatched, where not every disparity can be
     tried; a D455 loses only what the right imager cannot see, a band as wide as the
     disparity there. So both images are widened on the left by noise of their own
-    (from ``rng``), which matches nothing, and the widening cut off again.
+    (from ``rng``, a fixed generator when None), which matches nothing, and the
+    widening cut off again.
     """
     b = rig.block_px
     pad = rig.max_disparity_px

@@ -223,7 +223,7 @@ def test_the_row_behind_adds_a_row_in_3d_and_leaves_the_first_rows_truth_alone()
         new = (behind.depth_true_mm != base.depth_true_mm) & (behind.depth_true_mm > 0)
         assert new.mean() > 0.04
         z0 = float(np.median([s.pick_xyz_cam_mm[2] for s in base.labelled]))
-        assert np.percentile(behind.depth_true_mm[new], 5) > z0 + 350
+        assert np.mean(behind.depth_true_mm[new] > z0 + 350) > 0.9   # the rest: pipes now drawn at their depth
 
 
 def test_the_row_behind_moves_no_other_factors_draws():
@@ -231,3 +231,31 @@ def test_the_row_behind_moves_no_other_factors_draws():
     a = render_scene(5, opts)
     b = render_scene(5, dataclasses.replace(opts, row_behind=True))
     assert [s.box_xyxy_px for s in a.stems] == [s.box_xyxy_px for s in b.stems]
+
+
+def _farther_with_row_behind(seed: int) -> int:
+    """How many pixels nearer than the background picture (whose foliage starts near
+    1050 mm, and is pushed behind the row) get farther with the row behind on."""
+    base, behind = render_scene(seed), render_scene(seed, CONDITIONS["row_behind"])
+    had = (base.depth_true_mm > 0) & (base.depth_true_mm < 1000)
+    return int(np.count_nonzero(had & (behind.depth_true_mm > base.depth_true_mm + 1e-3)))
+
+
+# Scenes whose heating pipes the row behind overlaps.
+PIPE_SEEDS = (6, 11, 22)
+
+
+def test_the_row_behind_never_paints_over_anything_nearer():
+    # Drawn far to near, the row behind may only cover what lies farther, the heating
+    # pipes included: they go down with the background picture, so they are drawn
+    # again at their own depth, over the row.
+    for seed in (*PIPE_SEEDS, 0, 3):
+        assert _farther_with_row_behind(seed) == 0
+
+
+def test_without_drawing_the_pipes_again_the_row_behind_would_cover_them(monkeypatch):
+    import edge.sim.scene as scene_mod
+
+    real = scene_mod._background
+    monkeypatch.setattr(scene_mod, "_background", lambda *a, **k: (real(*a, **k), [])[1])
+    assert all(_farther_with_row_behind(seed) > 500 for seed in PIPE_SEEDS)
