@@ -90,10 +90,21 @@ def apply_depth_model(true_mm: np.ndarray, ids: np.ndarray, thin: list[ThinStruc
         unit *= z
         unit *= z
         z += unit
-    _out_of_range(z, model)
     if _has_extras(model):
-        _extras(z, true_mm, ids, thin, model, rng if extra_rng is None else extra_rng)
         _out_of_range(z, model)
+        _extras(z, true_mm, ids, thin, model, rng if extra_rng is None else extra_rng)
+    return as_stream(z, model)
+
+
+def as_stream(z: np.ndarray, model: DepthModel) -> np.ndarray:
+    """Depth in mm (float32, changed in place) as the camera streams it: uint16 mm, 0 outside its range.
+
+    Examples
+    --------
+    >>> as_stream(np.array([300.0, 600.4, 7000.0], np.float32), DepthModel()).tolist()
+    [0, 600, 0]
+    """
+    _out_of_range(z, model)
     np.round(z, out=z)
     return np.clip(z, 0, 65535, out=z).astype(np.uint16)
 

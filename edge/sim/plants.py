@@ -179,3 +179,17 @@ def truss(rng: np.random.Generator, vine: Tube, y_mm: float) -> Truss:
         calyx_c = centre - pdir * r * 0.75 + np.array([0, 0, -r * 0.3])
         t.calyces.append(Fruit(calyx_c, float(r * 0.32), jitter_colour(rng, np.array([40.0, 105.0, 55.0]), 0.1)))
     return t
+
+
+def truss_items(t: Truss, *, peduncle_kind: str = "stem") -> list[tuple[float, str, object]]:
+    """A truss as scene items (depth key, kind, geometry), in drawing order for equal keys.
+
+    The peduncle is a ``"stem"`` (one with ground truth) unless ``peduncle_kind`` says
+    otherwise; a calyx's key sits half a millimetre nearer than its centre, so that
+    it is drawn over its fruit.
+    """
+    items: list[tuple[float, str, object]] = [(float(t.peduncle.axis_mm[:, 2].mean()), peduncle_kind, t.peduncle)]
+    items.extend((float(tube.axis_mm[:, 2].mean()), "tube", tube) for tube in (t.rachis, *t.pedicels))
+    items.extend((float(f.centre_mm[2]), "fruit", f) for f in t.fruit)
+    items.extend((float(c.centre_mm[2]) - 0.5, "fruit", c) for c in t.calyces)
+    return items

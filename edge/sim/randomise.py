@@ -115,10 +115,7 @@ def row_behind(rng: np.random.Generator, z_mm: float, z0_mm: float, half_h_mm: f
         vine = plants.main_vine(rng, float(x), z + float(rng.uniform(-40, 40)), half_h)
         out.append((float(vine.axis_mm[:, 2].mean()), "tube", vine))
         for y in rng.uniform(-0.55, 0.3, int(rng.integers(1, 4))) * half_h:
-            tr = plants.truss(rng, vine, float(y))
-            out.extend((float(t.axis_mm[:, 2].mean()), "tube", t) for t in (tr.peduncle, tr.rachis, *tr.pedicels))
-            out.extend((float(f.centre_mm[2]), "fruit", f) for f in tr.fruit)
-            out.extend((float(c.centre_mm[2]) - 0.5, "fruit", c) for c in tr.calyces)
+            out.extend(plants.truss_items(plants.truss(rng, vine, float(y)), peduncle_kind="tube"))
     for _ in range(int(rng.integers(40, 80))):
         anchor = np.array([rng.uniform(-0.9, 0.9) * z, rng.uniform(-1.0, 1.0) * half_h, z + rng.uniform(-80, 150)])
         out.extend((float(lf.poly_mm[:, 2].mean()), "leaf", lf) for lf in plants.leaf(rng, anchor))

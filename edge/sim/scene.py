@@ -29,7 +29,7 @@ import numpy as np
 
 from edge.sim import plants, randomise, stereo
 from edge.sim.camera_model import D455_COLOUR_1280x720, project_points
-from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model
+from edge.sim.depth_model import DepthModel, ThinStructure, apply_depth_model, as_stream
 from edge.sim.optics import Effects, camera_effects, relight
 from edge.sim.photometry import Lighting, apply_lighting, bank_crop, sample_lighting
 from edge.sim.render import Canvas, draw_polygon, draw_sphere, draw_tube, tube_mask
@@ -333,15 +333,7 @@ def render_scene(seed: int, options: SceneOptions | None = None, *, seq: int = 0
             items.append((float(lat.axis_mm[:, 2].mean()), "tube", lat))
         ys = np.sort(rng.uniform(-0.55, 0.2, int(rng.integers(1, 4))) * half_h)
         for y in ys:
-            tr = plants.truss(rng, vine, float(y))
-            items.append((float(tr.peduncle.axis_mm[:, 2].mean()), "stem", tr.peduncle))
-            items.append((float(tr.rachis.axis_mm[:, 2].mean()), "tube", tr.rachis))
-            for p in tr.pedicels:
-                items.append((float(p.axis_mm[:, 2].mean()), "tube", p))
-            for f in tr.fruit:
-                items.append((float(f.centre_mm[2]), "fruit", f))
-            for c in tr.calyces:
-                items.append((float(c.centre_mm[2]) - 0.5, "fruit", c))
+            items.extend(plants.truss_items(plants.truss(rng, vine, float(y))))
     n_leaves = int(rng.integers(5, 14))
     for _ in range(n_leaves):
         near = opts.occluding_leaves and rng.random() < 0.3
@@ -446,11 +438,7 @@ def _matched_depth(bgr: np.ndarray, depth_true: np.ndarray, opts: SceneOptions, 
     that the colour image and every other draw stay the scene's own.
     """
     rng = np.random.default_rng([int(seed), 0x57E] + ([] if noise_seed is None else [int(noise_seed)]))
-    z = stereo.matched_depth(bgr, depth_true, opts.intrinsics.fx_px, rng)
-    model = opts.depth_model()
-    np.copyto(z, np.float32(0.0), where=(z < model.min_z_mm) | (z > model.max_z_mm))
-    np.round(z, out=z)
-    return np.clip(z, 0, 65535, out=z).astype(np.uint16)
+    return as_stream(stereo.matched_depth(bgr, depth_true, opts.intrinsics.fx_px, rng), opts.depth_model())
 
 
 def _row_behind_depth(seed: int, z0: float) -> tuple[np.random.Generator, float]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 
@@ -12,8 +13,6 @@ from edge.sim.scene import SceneOptions, render_scene
 
 def _textured(h: int, w: int, seed: int = 0) -> np.ndarray:
     """Smooth random texture, so that every column differs from its neighbours."""
-    import cv2
-
     rng = np.random.default_rng(seed)
     return cv2.GaussianBlur(rng.uniform(0, 255, (h, w)).astype(np.float32), (0, 0), 1.0) * 2.0
 
