@@ -1,7 +1,7 @@
 """``tomato-edge eval tracking``: single-frame against fused depth, and id stability, on synthetic sequences.
 
-The synthetic camera serves each scene for ``--frames`` frames with fresh sensor
-noise in each, the camera ``--approach-mm-per-frame`` nearer the plants each
+The synthetic camera serves each scene (of ``--condition``, the default scenes
+unless named) for ``--frames`` frames with fresh sensor noise in each, the camera ``--approach-mm-per-frame`` nearer the plants each
 frame (the arm approaching). Each frame's labelled stems' true boxes go to
 :func:`edge.picking.pick` (an oracle detector), and the results to two trackers:
 
@@ -48,7 +48,6 @@ from tomato_edge_tools.eval_picking import (
     ON_MASK_PX,
     WITHIN_3D_MM,
     mask_distance_px,
-    scene_options,
 )
 
 TRUTH_GATE_MM = 30.0   # a stem's true picking point moves along it as its visible extent changes
@@ -60,6 +59,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--frames", type=int, default=10, help="frames per sequence (default 10)")
     parser.add_argument("--approach-mm-per-frame", type=float, default=1.0,
                         help="camera travel towards the plants per frame (default 1.0: a slow approach)")
+    parser.add_argument("--condition", default="default", metavar="NAME",
+                        help="scene condition of every sequence (default: the default scenes; names: edge.sim.conditions)")
     parser.add_argument("--config", default=None, help="YAML config whose camera, picking, geometry (and tracking) are used")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                         help="override a tracking field, e.g. --set min_confirmations=2 (repeatable)")
@@ -318,6 +319,7 @@ def evaluate(count: int, seed: int, config, tracking, options, *, frames: int, a
 
 
 def main(args) -> int:
+    from edge.sim.conditions import condition
     from tomato_edge_tools.eval_picking import build_config
 
     if args.count < 1 or args.frames < 1:
@@ -327,11 +329,17 @@ def main(args) -> int:
         print(f"tomato-edge eval tracking: --approach-mm-per-frame must be in [0, 50], got "
               f"{args.approach_mm_per_frame}", file=sys.stderr)
         return 64
+    try:
+        options = condition(args.condition)
+    except ValueError as e:
+        print(f"tomato-edge eval tracking: --condition: {e}", file=sys.stderr)
+        return 64
     config = build_config(argparse.Namespace(config=args.config))
     tracking = tracking_config(config, args.set)
     t0 = time.perf_counter()
-    out = evaluate(args.count, args.seed, config, tracking, scene_options(argparse.Namespace()),
+    out = evaluate(args.count, args.seed, config, tracking, options,
                    frames=args.frames, approach_mm=args.approach_mm_per_frame, progress=not args.no_progress)
+    out["condition"] = args.condition
     out["wall_s"] = round(time.perf_counter() - t0, 1)
     if not args.json:
         for key in ("stems", "single_depth_within_2_5mm", "fused_depth_within_2_5mm", "single_pick_success",

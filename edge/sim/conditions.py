@@ -68,11 +68,18 @@ TRAINING = SceneOptions.randomised(light=("overcast", "sun", "hard_sun"), colour
 #: model learns depth as more than one simulation of a D455 gives it.
 TRAINING_STEREO = replace(TRAINING, depth_stereo_matching=True)
 
+#: The training profile with the next crop row in 3-D behind the first (``row_behind``'s
+#: way) instead of the flat background picture alone: a structured background to
+#: train a detector on, so that it learns not to fire on the row behind.
+TRAINING_ROW_BEHIND = replace(TRAINING, row_behind=True)
+
 #: Profiles a command may name besides the conditions: scenes to train on, not to score.
-PROFILES: dict[str, SceneOptions] = {"training": TRAINING, "training_stereo": TRAINING_STEREO}
+PROFILES: dict[str, SceneOptions] = {"training": TRAINING, "training_stereo": TRAINING_STEREO,
+                                     "training_row_behind": TRAINING_ROW_BEHIND}
 
 #: The held-out conditions whose family a profile does show (a model trained on it has seen them).
-PROFILE_SHOWS: dict[str, tuple[str, ...]] = {"training_stereo": ("stereo_depth",)}
+PROFILE_SHOWS: dict[str, tuple[str, ...]] = {"training_stereo": ("stereo_depth",),
+                                             "training_row_behind": ("row_behind",)}
 
 
 def condition(name: str) -> SceneOptions:

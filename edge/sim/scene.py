@@ -435,10 +435,14 @@ def _matched_depth(bgr: np.ndarray, depth_true: np.ndarray, opts: SceneOptions, 
     """The sensor's depth matched from an infrared pair (:mod:`edge.sim.stereo`), in the depth model's range.
 
     It takes the place of the depth model's result, which is still drawn first, so
-    that the colour image and every other draw stay the scene's own.
+    that the colour image and every other draw stay the scene's own. The projector's
+    pattern and the sensors' noise level are the scene's; with ``noise_seed`` (a frame
+    of a sequence) the images' noise is the frame's own.
     """
-    rng = np.random.default_rng([int(seed), 0x57E] + ([] if noise_seed is None else [int(noise_seed)]))
-    return as_stream(stereo.matched_depth(bgr, depth_true, opts.intrinsics.fx_px, rng), opts.depth_model())
+    rng = np.random.default_rng([int(seed), 0x57E])
+    frame_rng = None if noise_seed is None else np.random.default_rng([int(seed), 0x57E, int(noise_seed)])
+    return as_stream(stereo.matched_depth(bgr, depth_true, opts.intrinsics.fx_px, rng, noise_rng=frame_rng),
+                     opts.depth_model())
 
 
 def _row_behind_depth(seed: int, z0: float) -> tuple[np.random.Generator, float]:

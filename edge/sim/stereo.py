@@ -6,7 +6,7 @@ colour image. :func:`matched_depth` does the same with the scene's own pixels:
 
 1. **The left image** is the colour frame's luminance at 848x480, with the
    projector's dot pattern added: brighter the nearer the surface (with z squared),
-   and faint to none in sunlight, drawn per scene.
+   and faint to none in sunlight, drawn per scene and kept over a sequence's frames.
 2. **The right image** (:func:`right_view`) is the left one seen from 95 mm to the
    right, made from the true depth: each pixel the right imager also sees moves left
    by its disparity, to a fraction of a pixel, and what only the right imager sees
@@ -54,7 +54,7 @@ class StereoRig:
 
 
 def matched_depth(bgr: np.ndarray, true_mm: np.ndarray, focal_px: float, rng: np.random.Generator,
-                  rig: StereoRig = StereoRig()) -> np.ndarray:
+                  rig: StereoRig = StereoRig(), noise_rng: np.random.Generator | None = None) -> np.ndarray:
     """Depth in mm (float32, colour resolution, 0 = invalid) matched from an infrared pair of the scene.
 
     Parameters
@@ -66,7 +66,11 @@ def matched_depth(bgr: np.ndarray, true_mm: np.ndarray, focal_px: float, rng: np
     focal_px : float
         The colour camera's focal length at its own resolution.
     rng : numpy.random.Generator
-        Draws the projector's strength and pattern and both images' noise.
+        Draws the projector's strength and pattern and the sensors' noise level,
+        which stay the same over a sequence (the projector moves with the camera).
+    noise_rng : numpy.random.Generator, optional
+        Draws both images' noise and the matcher's padding: a frame's own, fresh in
+        each frame of a sequence. None: ``rng`` draws them too (one frame alone).
     """
     h, w = true_mm.shape
     size = (rig.width_px, rig.height_px)
@@ -78,9 +82,10 @@ def matched_depth(bgr: np.ndarray, true_mm: np.ndarray, focal_px: float, rng: np
     left = grey + _dots(z, rng, rig)
     right = right_view(left, disparity)
     sigma = rng.uniform(*rig.noise_sigma)
-    left_u8 = _noisy(left, sigma, rng)
-    right_u8 = _noisy(right, sigma, rng)
-    found = match(left_u8, right_u8, rig, rng)
+    frame_rng = rng if noise_rng is None else noise_rng
+    left_u8 = _noisy(left, sigma, frame_rng)
+    right_u8 = _noisy(right, sigma, frame_rng)
+    found = match(left_u8, right_u8, rig, frame_rng)
     depth = np.zeros_like(found)
     ok = found > 0
     depth[ok] = np.float32(f * rig.baseline_mm) / found[ok]

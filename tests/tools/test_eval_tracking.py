@@ -109,7 +109,22 @@ def test_eval_tracking_bad_override_is_a_config_error(capsys):
     assert "min_confirmations" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("argv", [["--count", "0"], ["--frames", "0"], ["--approach-mm-per-frame", "60"]])
+def test_eval_tracking_scores_a_named_condition(capsys):
+    from edge.cli import main
+
+    argv = ["eval", "tracking", "--count", "2", "--frames", "2", "--seed", "7000", "--json", "--no-progress"]
+    assert main([*argv, "--condition", "stereo_depth"]) == 0
+    stereo = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert main(argv) == 0
+    plain = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert stereo["condition"] == "stereo_depth" and plain["condition"] == "default"
+    # The same stems, their depth matched instead of modelled.
+    assert stereo["stems"] == plain["stems"]
+    assert stereo["single_depth_abs_err_mm_median"] != plain["single_depth_abs_err_mm_median"]
+
+
+@pytest.mark.parametrize("argv", [["--count", "0"], ["--frames", "0"], ["--approach-mm-per-frame", "60"],
+                                  ["--condition", "moonlit"]])
 def test_eval_tracking_refuses_bad_arguments(argv, capsys):
     from edge.cli import main
 

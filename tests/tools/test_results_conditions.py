@@ -28,6 +28,8 @@ def test_profiles_and_unseen_conditions():
     assert not unseen("stereo_depth", "default+training+training_stereo")
     assert unseen("backlit", "default+training+training_stereo")
     assert not unseen("hps_cast", "training_stereo")
+    assert not unseen("row_behind", "default+training+training_row_behind")
+    assert unseen("row_behind", "default+training+training_stereo")
 
 
 def test_picking_table_puts_two_models_side_by_side_and_marks_what_each_never_saw():

@@ -14,6 +14,7 @@ from edge.sim.conditions import (
     PROFILE_SHOWS,
     PROFILES,
     TRAINING,
+    TRAINING_ROW_BEHIND,
     TRAINING_STEREO,
     condition,
     condition_names,
@@ -77,3 +78,13 @@ def test_the_stereo_training_profile_is_the_training_profile_with_matched_depth(
     assert set(PROFILE_SHOWS) <= set(PROFILES) and {c for cs in PROFILE_SHOWS.values() for c in cs} <= set(HELD_OUT)
     a, b = render_scene(4, TRAINING), render_scene(4, TRAINING_STEREO)
     assert np.array_equal(a.frame.bgr, b.frame.bgr) and not np.array_equal(a.frame.depth_mm, b.frame.depth_mm)
+
+
+def test_the_row_behind_training_profile_is_the_training_profile_with_the_row_behind():
+    assert condition("training_row_behind") is TRAINING_ROW_BEHIND
+    assert dataclasses.replace(TRAINING_ROW_BEHIND, row_behind=False) == TRAINING
+    assert PROFILE_SHOWS["training_row_behind"] == ("row_behind",)
+    a, b = render_scene(4, TRAINING), render_scene(4, TRAINING_ROW_BEHIND)
+    # The first row and its truth stay the training scene's; what lies behind it changes.
+    assert [s.box_xyxy_px for s in a.stems] == [s.box_xyxy_px for s in b.stems]
+    assert not np.array_equal(a.frame.bgr, b.frame.bgr)

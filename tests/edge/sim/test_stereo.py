@@ -89,6 +89,18 @@ def test_matched_depth_is_deterministic_and_a_sequence_gets_fresh_noise():
     assert not np.array_equal(a.frame.depth_mm, c.frame.depth_mm)
 
 
+def test_a_sequence_keeps_the_scenes_projector_pattern_and_draws_each_frames_image_noise(monkeypatch):
+    dots, noise = [], []
+    real_dots, real_noisy = stereo._dots, stereo._noisy
+    monkeypatch.setattr(stereo, "_dots", lambda z, rng, rig: dots.append(real_dots(z, rng, rig)) or dots[-1])
+    monkeypatch.setattr(stereo, "_noisy", lambda img, sigma, rng: noise.append(real_noisy(img, sigma, rng)) or noise[-1])
+    opts = CONDITIONS["stereo_depth"]
+    render_scene(7, opts, noise_seed=1)
+    render_scene(7, opts, noise_seed=2)
+    assert len(dots) == 2 and np.array_equal(dots[0], dots[1]) and dots[0].max() > 0
+    assert len(noise) == 4 and not np.array_equal(noise[0], noise[2]) and not np.array_equal(noise[1], noise[3])
+
+
 def test_stereo_depth_is_held_out_and_not_part_of_the_randomised_profile():
     assert "stereo_depth" in HELD_OUT
     assert not SceneOptions.randomised().depth_stereo_matching
