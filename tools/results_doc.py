@@ -109,11 +109,17 @@ def _cell(v) -> str:
 
 
 def eval_table(results: list[dict]) -> list[str]:
-    """The markdown lines of the picking-accuracy table, one row per eval run."""
+    """The markdown lines of the picking-accuracy table, one row per eval run of the default scenes.
+
+    A run by condition (``--condition``, ``--conditions all``) is left to the
+    per-condition table: its top-level figures are its first row's, which need not
+    be the default scenes', and the command line here could not say which.
+    """
     head = ["segmenter", "stems", "seed", "box jitter"] + [title for _, title in EVAL_COLUMNS] + ["command"]
     lines = ["## Picking accuracy (`tomato-edge eval picking`)", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    order = sorted(results, key=lambda r: (segmenter_of(r.get("config", {})), r["seed"], r.get("box_jitter", 0)))
+    plain = [r for r in results if "conditions" not in r]
+    order = sorted(plain, key=lambda r: (segmenter_of(r.get("config", {})), r["seed"], r.get("box_jitter", 0)))
     for r in order:
         row = [segmenter_of(r.get("config", {})), r["n_stems"], r["seed"], r.get("box_jitter", 0)]
         row += [r.get(key) for key, _ in EVAL_COLUMNS] + [f"`{eval_command(r)}`"]

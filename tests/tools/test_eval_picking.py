@@ -145,6 +145,15 @@ def test_results_doc_tables_the_figures_of_the_eval_and_bench_json(capsys, tmp_p
     # The row's command reproduces the run: the settings that differ from the defaults.
     assert "`tomato-edge eval picking --count 2 --seed 4000 --set stem_map=null --no-holes --json`" in row
     assert "| stem_map | 3 | 1.234 | 2.5 |" in page
+    # A run by condition goes to the per-condition table only, not as a plain run of its first row.
+    assert main(["eval", "picking", "--count", "2", "--seed", "4000", "--json", "--no-progress",
+                 "--set", "stem_map=null", "--condition", "thin_stems"]) == 0
+    (tmp_path / "by_condition.json").write_text(json.dumps(last_json(capsys.readouterr().out)))
+    assert results_doc.main([str(tmp_path), "--out", str(out)]) == 0
+    page = out.read_text()
+    flat = page.split("## Picking accuracy")[1].split("\n## ")[0]
+    assert sum(line.startswith("| K-means") for line in flat.splitlines()) == 1
+    assert "thin_stems" in page.split("## Picking accuracy")[1]
     (tmp_path / "other.json").write_text(json.dumps({"something": 1}))
     assert results_doc.main([str(tmp_path), "--out", str(out)]) == 65
     assert "other.json" in capsys.readouterr().err
