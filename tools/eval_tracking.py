@@ -1,8 +1,8 @@
 """``tomato-edge eval tracking``: single-frame against fused depth, and id stability, on synthetic sequences.
 
 The synthetic camera serves each scene (of ``--condition``, the default scenes
-unless named) for ``--frames`` frames with fresh sensor noise in each, the camera ``--approach-mm-per-frame`` nearer the plants each
-frame (the arm approaching). Each frame's labelled stems' true boxes go to
+unless named) for ``--frames`` frames with fresh sensor noise in each, the camera
+``--approach-mm-per-frame`` nearer the plants each frame (the arm approaching). Each frame's labelled stems' true boxes go to
 :func:`edge.picking.pick` (an oracle detector), and the results to two trackers:
 
 * ``fused``: told the camera's pose per frame as ``T_base_cam`` (the configured
