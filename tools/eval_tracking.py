@@ -2,8 +2,9 @@
 
 The synthetic camera serves each scene (of ``--condition``, the default scenes
 unless named) for ``--frames`` frames with fresh sensor noise in each, the camera
-``--approach-mm-per-frame`` nearer the plants each frame (the arm approaching). Each frame's labelled stems' true boxes go to
-:func:`edge.picking.pick` (an oracle detector), and the results to two trackers:
+``--approach-mm-per-frame`` nearer the plants each frame (the arm approaching).
+Each frame's labelled stems' true boxes go to :func:`edge.picking.pick` (an oracle
+detector), and the results to two trackers:
 
 * ``fused``: told the camera's pose per frame as ``T_base_cam`` (the configured
   hand-eye transform times the camera's travel, as the arm reports it), so a stem
