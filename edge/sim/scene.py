@@ -197,8 +197,8 @@ def _background(cv: Canvas, rng: np.random.Generator, z0: float, offset_mm: np.n
         axis = np.stack([xs, np.full(9, y), np.full(9, zp)], 1)
         if offset_mm is not None:
             axis = axis - offset_mm
-        draw_tube(cv, axis, 25.0, (195, 195, 190), 0)
         pipes.append(plants.Tube(axis, 25.0, (195.0, 195.0, 190.0), "pipe"))
+        draw_tube(cv, pipes[-1].axis_mm, pipes[-1].radius_mm, pipes[-1].bgr, 0)
     return pipes
 
 
