@@ -12,11 +12,17 @@ when the trainer's ``normalisation`` names a balance; the choice is written into
 own YAML dict (key ``normalisation``), which travels in every checkpoint, so that a
 resumed run keeps it and ``model export`` writes it on the card.
 
+The training log (``results.csv``) that each checkpoint carries is read with the
+standard library, not polars, so that a run needs nothing beyond torch, ultralytics
+and this project (a training machine without a network, set up from wheels brought
+along, need not bring polars' 50 MB).
+
 Imports ultralytics at module level: import this module only when training.
 """
 
 from __future__ import annotations
 
+import csv
 import logging
 from copy import copy
 from unittest import mock
@@ -61,6 +67,10 @@ class StemTrainer(DetectionTrainer):
         logger.info("input normalisation: %s", model.yaml["normalisation"])
         return model
 
+    def read_results_csv(self) -> dict[str, list]:
+        """The run's ``results.csv`` for its checkpoints (:func:`read_results`: no polars needed)."""
+        return read_results(self.csv)
+
     def build_dataset(self, img_path: str, mode: str = "train", batch: int | None = None):
         target = balance_target(model_normalisation(unwrap_model(self.model).yaml))
         dataset_class = YOLODataset if target is None else type(
@@ -72,6 +82,33 @@ class StemTrainer(DetectionTrainer):
             cfg = copy(self.args)
             cfg.rect = False  # ultralytics ORs cfg.rect in; --rect is for the training batches only
             return build_yolo_dataset(cfg, img_path, batch, self.data, mode=mode, rect=False, stride=gs)
+
+
+def read_results(path) -> dict[str, list]:
+    """``results.csv`` as ``{column: values}``, each column all int or all float; ``{}`` when unreadable.
+
+    What ultralytics' own ``read_results_csv`` returns through polars (``read_csv(...)
+    .to_dict(as_series=False)``), for its file of numbers.
+    """
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            rows = list(reader)
+            names = [name.strip() for name in reader.fieldnames or []]
+    except (OSError, csv.Error, UnicodeDecodeError):
+        return {}
+    try:
+        columns = zip(names, reader.fieldnames, strict=True)
+        return {name: _column([row[raw] for row in rows]) for name, raw in columns}
+    except (TypeError, ValueError):   # a short row, or a cell that is not a number
+        return {}
+
+
+def _column(cells: list[str]) -> list[int] | list[float]:
+    try:
+        return [int(c) for c in cells]
+    except ValueError:
+        return [float(c) for c in cells]
 
 
 def stem_trainer(normalisation: str) -> type[StemTrainer]:

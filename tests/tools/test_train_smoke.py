@@ -3,6 +3,8 @@
 Sixteen 160x96 images of coloured rectangles; a run of two epochs with rectangular
 training batches (so MLCA also meets a map that is not a multiple of 5 cells) is
 interrupted after the first, resumed, and its checkpoint loaded in a fresh interpreter.
+Polars, which ultralytics would read the run's log with, is kept out of reach: a
+training machine needs torch, ultralytics and the project alone.
 """
 
 import json
@@ -51,6 +53,12 @@ def no_network(monkeypatch):
 
 
 @pytest.fixture
+def no_polars(monkeypatch):
+    """``import polars`` fails for the test, as on a machine that does not have it."""
+    monkeypatch.setitem(sys.modules, "polars", None)
+
+
+@pytest.fixture
 def interrupt_after_first_epoch(monkeypatch):
     """Stop the first run right after it saved epoch 1, as a kill would."""
     from ultralytics.engine import trainer as trainer_mod
@@ -80,7 +88,7 @@ def _last_json(text):
     raise AssertionError(f"no JSON summary in output:\n{text[-2000:]}")
 
 
-def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, interrupt_after_first_epoch,
+def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, no_polars, interrupt_after_first_epoch,
                                         rectangles_dataset):
     data = rectangles_dataset(tmp_path / "data", n_train=12, n_val=4, width=IMGSZ, height=96)
     project = tmp_path / "runs"
@@ -100,6 +108,7 @@ def test_train_interrupt_resume_and_load(tmp_path, capsys, no_network, interrupt
     assert interrupt_after_first_epoch["train_shapes"] == {(96, 160)}
     ckpt = torch.load(last, map_location="cpu", weights_only=False)
     assert ckpt["epoch"] == 0 and ckpt["optimizer"] is not None  # resumable, not stripped
+    assert ckpt["train_results"]["epoch"] == [1]  # the run's log, read without polars
 
     capsys.readouterr()
     assert cli.main([*argv, "--resume"]) == 0
