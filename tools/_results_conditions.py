@@ -72,16 +72,17 @@ def detection_columns(results: list[dict]) -> dict[str, dict[str, dict]]:
     for result in results:
         label = f"{result['model'].rsplit('/', 1)[-1]} {result['backend']}, " + _model_label(
             result.get("model_sha256", "?"), result.get("trained_on", ""), _input_of(result),
-            str(result.get("input_size", "640"))) + _voting_note(result.get("box_merge_iou"))
+            str(result.get("input_size", "640"))) + _voting_note(result.get("box_merge_iou"), result.get("test_time_flip"))
         for row in result["conditions"]:
             columns.setdefault(label, {})[row["condition"]] = {**row, "_profile": trained_on_profile(
                 result.get("trained_on", ""))}
     return columns
 
 
-def _voting_note(merge_iou) -> str:
-    """A column's note of box voting after NMS: where a run used it (plain NMS, the runs before it, says nothing)."""
-    return "" if merge_iou is None else f", box voting IoU {merge_iou}"
+def _voting_note(merge_iou, flip=None) -> str:
+    """A column's note of box voting after NMS and of the test-time flip, where a run used them (plain NMS
+    and no flip, the runs before either existed, say nothing)."""
+    return ("" if merge_iou is None else f", box voting IoU {merge_iou}") + (", test-time flip" if flip else "")
 
 
 def _conditions(columns: dict) -> list[str]:
@@ -161,7 +162,7 @@ def end_to_end_table(results: list[dict]) -> list[str]:
         det = _model_label(result.get("detector_sha256", "?"), result.get("trained_on", ""), _input_of(result),
                            str(result.get("input_size", "640")))
         pick, _ = _picking_model(result.get("models"))
-        label = f"detector {det}{_voting_note(result.get('detector_box_merge_iou'))}, {result['segmenter']} {pick}" \
+        label = f"detector {det}{_voting_note(result.get('detector_box_merge_iou'), result.get('detector_test_time_flip'))}, {result['segmenter']} {pick}" \
                 f"{_settings_note(result)}"
         profile = trained_on_profile(result.get("trained_on", ""))
         for row in result["conditions"]:

@@ -9,6 +9,10 @@ on the same frame. The last stdout line is one JSON object::
                    "total_ms_p50", "total_ms_p95"}, ...],
      "speedup_vs_ultralytics": <ultralytics p50 / fastest backend p50>, ...}
 
+With ``--test-time-flip`` each detector is timed a second time with the flip on
+(its row has ``"test_time_flip": true``), interleaved with the first, and
+``test_time_flip_over_plain_p50`` gives the ratio of the two per backend and precision.
+
 Which model: ``--model`` (an exported FP32 .onnx or an .xml with its card, a model
 YAML, or an architecture name); by default the shipped artefacts when present, else
 a random-weight FastMLCA-n (YOLOv8n when its YAML is not there). INT8 artefacts that
@@ -289,6 +293,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="also time this .onnx (ONNX Runtime) or .xml (OpenVINO) artefact, interleaved with the others "
              "on the same frame, so that two models compare as a ratio of one run (repeatable); compare "
              "within one backend (--backends): two runtimes' thread pools in one process slow each other")
+    arg("--test-time-flip", action="store_true",
+        help="also time each detector with detector.test_time_flip on, interleaved with it, and give the ratio "
+             "of the two (test_time_flip_over_plain_p50)")
 
 
 def run_bench(args) -> dict:
@@ -327,6 +334,11 @@ def run_bench(args) -> dict:
                     continue
                 timers.append(detector_timer(det, frame))
                 metas.append((_row_labels(det, backend, path.name), det))
+                if args.test_time_flip:
+                    flip = build_detector(cfg.model_copy(update={"test_time_flip": True}))
+                    timers.append(detector_timer(flip, frame))
+                    metas.append(({**_row_labels(flip, backend, path.name), "test_time_flip": True,
+                                   "compared": True}, flip))
         for path in args.compare or []:
             det, meta = _compared_detector(Path(path), args.threads)
             timers.append(detector_timer(det, frame))
@@ -348,6 +360,10 @@ def run_bench(args) -> dict:
     own = [r for r in rows if not r.get("compared")]   # --compare rows are beside the speed-up, not in it
     fastest = min(own, key=lambda r: r["total_ms_p50"]) if own else None
     speedup = (ref["total_ms_p50"] / fastest["total_ms_p50"]) if (ref and fastest) else None
+    flipped = {(r["name"], r["precision"]): r for r in rows if r.get("test_time_flip")}
+    flip_ratio = {f"{r['name']} {r['precision']}": round(flipped[r["name"], r["precision"]]["total_ms_p50"]
+                                                          / r["total_ms_p50"], 2)
+                  for r in own if (r["name"], r["precision"]) in flipped}
     return {
         "backends": [_rounded(r) for r in rows],
         "speedup_vs_ultralytics": None if speedup is None else round(speedup, 2),
@@ -356,6 +372,7 @@ def run_bench(args) -> dict:
         "ultralytics_square_input": None if ref_square is None else _rounded(ref_square),
         "speedup_vs_ultralytics_square_input": (
             None if not (ref_square and fastest) else round(ref_square["total_ms_p50"] / fastest["total_ms_p50"], 2)),
+        "test_time_flip_over_plain_p50": flip_ratio or None,
         "model": source, "imgsz": args.imgsz, "threads": args.threads, "iters": args.iters,
         "frame_hw": list(frame.shape[:2]), "frame": frame_source, "machine": _machine(),
         "load_avg_1m": [round(load_before, 2), round(os.getloadavg()[0], 2)], "notes": notes,

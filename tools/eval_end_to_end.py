@@ -217,6 +217,7 @@ def main(args) -> int:
            "models": learned_provenance(config.picking),
            "picking_settings_changed": changed_settings(config.picking),
            "detector_box_merge_iou": config.detector.box_merge_iou,
+           "detector_test_time_flip": config.detector.test_time_flip,
            "conditions": rows, "wall_s": round(time.perf_counter() - t0, 1)}
     if args.per_stem:
         out["per_stem"] = args.per_stem

@@ -85,6 +85,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--box-merge-iou", type=float, default=None, metavar="IOU",
                         help="box voting after NMS at this IoU, as detector.box_merge_iou does at run time "
                              "(default: none, plain NMS as ultralytics val)")
+    parser.add_argument("--test-time-flip", action="store_true",
+                        help="run the network on each image and its mirror image and fuse the outputs, as "
+                             "detector.test_time_flip does at run time (default: off)")
     parser.add_argument("--boxes", choices=BOX_SPACES, default="input",
                         help="compare boxes in the letterboxed input as ultralytics does (default), or "
                              "in frame pixels as the appliance reports them")
@@ -133,8 +136,9 @@ def _check_thresholds(conf: float, iou: float, max_det: int, threads: int, merge
 
 def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = "CPU",
                   conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
-                  colour_balance: str = "model", merge_iou: float | None = None):
-    """The runtime's detector for ``model``, with evaluation thresholds (and box voting at ``merge_iou``).
+                  colour_balance: str = "model", merge_iou: float | None = None, flip: bool = False):
+    """The runtime's detector for ``model``, with evaluation thresholds (box voting at ``merge_iou``, the
+    test-time flip with ``flip``).
 
     Raises
     ------
@@ -150,7 +154,8 @@ def open_detector(model: Path, backend: str, *, threads: int = 2, device: str = 
         disable_openvino_telemetry()
     cfg = DetectorConfig(backend=backend, model_path=str(model), threads=threads, device=device,
                          conf_threshold=conf, iou_threshold=iou, max_detections=max_det,
-                         box_merge_iou=merge_iou, colour_balance=colour_balance, warmup_runs=1)
+                         box_merge_iou=merge_iou, colour_balance=colour_balance, warmup_runs=1,
+                         test_time_flip=flip)
     return build_detector(cfg)
 
 
@@ -190,7 +195,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
                    backend: str = "auto", threads: int = 2, device: str = "CPU",
                    conf: float = EVAL_CONF, iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET,
                    boxes: str = "input", limit: int | None = None, progress: bool = True,
-                   colour_balance: str = "model", merge_iou: float | None = None) -> dict:
+                   colour_balance: str = "model", merge_iou: float | None = None, flip: bool = False) -> dict:
     """Run ``model`` over a split with the runtime's detector and score it.
 
     Parameters
@@ -210,6 +215,8 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     merge_iou : float, optional
         Box voting after NMS at this IoU (``detector.box_merge_iou``); None: plain
         NMS, as ultralytics' val.
+    flip : bool
+        The test-time flip (``detector.test_time_flip``).
     boxes : str
         "input" (letterboxed, as ultralytics) or "image" (frame pixels, clipped).
     limit : int, optional
@@ -240,7 +247,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
     ds = data if isinstance(data, DataSet) else load_data_yaml(data)
     images = _first_images(ds, split, limit)
     detector = open_detector(model, backend, threads=threads, device=device, conf=conf, iou=iou,
-                             max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou)
+                             max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou, flip=flip)
     card = detector.card
     _check_classes(card, ds, model)
 
@@ -265,6 +272,7 @@ def evaluate_model(model: str | Path, data: DataSet | str | Path, *, split: str 
         "conf": conf,
         "iou": iou,
         "box_merge_iou": merge_iou,
+        "test_time_flip": flip,
         "boxes": boxes,
         "skipped_images": skipped,
         "seconds": round(seconds, 2),
@@ -353,7 +361,7 @@ def main(args: argparse.Namespace) -> int:
                             threads=args.threads, device=args.device, conf=args.conf,
                             iou=args.iou, max_det=args.max_det, boxes=args.boxes, limit=args.limit,
                             progress=not args.no_progress, colour_balance=args.colour_balance,
-                            merge_iou=args.box_merge_iou)
+                            merge_iou=args.box_merge_iou, flip=args.test_time_flip)
     if not args.json:
         print(f"{model.name} on {data.yaml_path.name}/{args.split}: {result['images']} images, "
               f"{result['labels']} labels | P {result['precision']:.4f}  R {result['recall']:.4f}  "
@@ -372,7 +380,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
                         backend: str = "auto", threads: int = 2, device: str = "CPU", conf: float = EVAL_CONF,
                         iou: float = EVAL_IOU, max_det: int = EVAL_MAX_DET, boxes: str = "input",
                         progress: bool = True, colour_balance: str = "model",
-                        merge_iou: float | None = None) -> list[dict]:
+                        merge_iou: float | None = None, flip: bool = False) -> list[dict]:
     """Score ``model`` on ``scenes`` rendered scenes of each condition, apart.
 
     Parameters
@@ -384,7 +392,7 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
     scenes, seed : int
         Scenes per condition, from seed ``seed`` upwards (the same scenes' layout for
         every condition).
-    backend, threads, device, conf, iou, max_det, boxes, colour_balance, merge_iou
+    backend, threads, device, conf, iou, max_det, boxes, colour_balance, merge_iou, flip
         As :func:`evaluate_model`.
     progress : bool
         Show a progress bar on stderr.
@@ -406,7 +414,8 @@ def evaluate_conditions(model: str | Path, names: list[str], *, scenes: int = 30
     _check_thresholds(conf, iou, max_det, threads, merge_iou)
     options = {n: condition(n) for n in names}
     detector = open_detector(Path(model), resolve_backend(Path(model), backend), threads=threads, device=device,
-                             conf=conf, iou=iou, max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou)
+                             conf=conf, iou=iou, max_det=max_det, colour_balance=colour_balance, merge_iou=merge_iou,
+                             flip=flip)
     nc = len(detector.card.class_names)
     rows = []
     bar = tqdm(total=scenes * len(names), desc=f"eval {Path(model).name} conditions", unit="img",
@@ -433,7 +442,8 @@ def _main_conditions(args: argparse.Namespace) -> int:
     rows = evaluate_conditions(args.model, names, scenes=args.scenes, seed=args.scene_seed, backend=args.backend,
                                threads=args.threads, device=args.device, conf=args.conf, iou=args.iou,
                                max_det=args.max_det, boxes=args.boxes, progress=not args.no_progress,
-                               colour_balance=args.colour_balance, merge_iou=args.box_merge_iou)
+                               colour_balance=args.colour_balance, merge_iou=args.box_merge_iou,
+                               flip=args.test_time_flip)
     out = {k: rows[0][k] for k in ("precision", "recall", "mAP50", "mAP50_95", "images", "labels")}
     from edge.detect.card import load_card
 
@@ -444,7 +454,7 @@ def _main_conditions(args: argparse.Namespace) -> int:
                normalisation=card.normalisation, colour_balance=args.colour_balance,
                input_normalisation=input_normalisation(card, args.colour_balance, args.model),
                scenes_per_condition=args.scenes, scene_seed=args.scene_seed, boxes=args.boxes,
-               box_merge_iou=args.box_merge_iou, conditions=rows,
+               box_merge_iou=args.box_merge_iou, test_time_flip=args.test_time_flip, conditions=rows,
                seconds=round(time.perf_counter() - t0, 2))
     if not args.json:
         for r in rows:

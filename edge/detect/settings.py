@@ -28,6 +28,7 @@ class DetectorConfig(BaseModel):
     iou_threshold: float = Field(0.45, ge=0.0, le=1.0, description="IoU above which NMS suppresses a box.")
     box_merge_iou: float | None = Field(
         0.6, ge=0.0, le=1.0, description="Box voting after NMS (merge-NMS): each kept box moves to the score-weighted mean of the candidates of its class that overlap it by more than this IoU, which places it, and the picking point on its centre row, nearer the stem's middle. null: plain NMS, as ultralytics and the paper.")
+    test_time_flip: bool = Field(False, description="Run the network on each frame and on its mirror image and average the two outputs anchor by anchor before NMS (edge.detect.flip). It raises mAP50 on most conditions but doubles the network's time, and the picking path's picks stay level, which is why it is off.")
     max_detections: int = Field(32, ge=1, le=300, description="Boxes kept per frame after NMS.")
     threads: int = Field(2, ge=1, le=64, description="Intra-op threads of the runtime.")
     inter_op_threads: int = Field(1, ge=1, le=64, description="ONNX Runtime inter-op threads (only used when the graph runs ops in parallel).")

@@ -15,6 +15,7 @@ import numpy as np
 
 from edge.detect.card import ModelCard, check_card_against_config, expected_anchors, load_card
 from edge.detect.colour import SIM_BALANCE_BGR, balance_target, normalisation_name
+from edge.detect.flip import fuse_mirrored, mirror_input, mirror_order
 from edge.detect.postprocess import postprocess
 from edge.detect.preprocess import InputWriter, LetterboxGeometry
 from edge.detect.protocol import InferenceEngine
@@ -48,7 +49,9 @@ class YoloDetector:
     Notes
     -----
     ``detect`` is ``postprocess(infer(), preprocess(bgr))``; the three stages are
-    public so that a benchmark can time them apart. The constructor warms up, so
+    public so that a benchmark can time them apart. With ``config.test_time_flip``
+    ``infer`` runs the network twice, on the input and on its mirror image, and
+    fuses the outputs (:mod:`edge.detect.flip`). The constructor warms up, so
     the first frame is not slow (the service reports ready only afterwards), and
     checks the real output layout against the card.
     """
@@ -68,6 +71,7 @@ class YoloDetector:
         self.input_normalisation = normalisation_name(balance_bgr)
         self._writer = InputWriter(engine.input, pad_value=card.letterbox_pad_value, balance_bgr=balance_bgr)
         self._expected_out = (1, 4 + self.nc, expected_anchors(self.input_hw, card.strides))
+        self._mirror = mirror_order(self.input_hw, card.strides) if config.test_time_flip else None
         self._warm_up(config.warmup_runs)
 
     def _warm_up(self, runs: int) -> None:
@@ -95,8 +99,21 @@ class YoloDetector:
         return self._writer.write(bgr)
 
     def infer(self) -> np.ndarray:
-        """Run the network on the input buffer; the raw (1, 4 + nc, A) output."""
-        return self.engine.run()
+        """Run the network on the input buffer; the raw (1, 4 + nc, A) output.
+
+        With ``test_time_flip``, the mean of the runs on the buffer and on its mirror
+        image (:func:`~edge.detect.flip.fuse_mirrored`); the buffer is left as it was.
+        """
+        raw = self.engine.run()
+        if self._mirror is None:
+            return raw
+        raw = np.array(raw, copy=True)   # an engine may hand out the same output buffer each run
+        mirror_input(self.engine.input)
+        try:
+            mirrored = self.engine.run()
+        finally:
+            mirror_input(self.engine.input)
+        return fuse_mirrored(raw, mirrored, self._mirror, self.input_hw[1])
 
     def postprocess(self, raw: np.ndarray, geometry: LetterboxGeometry) -> Detections:
         """Decode, NMS (and box voting, where configured) and rescale ``raw`` to the frame of ``geometry``."""

@@ -70,7 +70,16 @@ def test_a_run_with_plain_nms_records_it(capsys, tmp_path):
     assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
                      "--config", str(config)]) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert out["detector_box_merge_iou"] is None
+    assert out["detector_box_merge_iou"] is None and out["detector_test_time_flip"] is False
+
+
+def test_a_run_with_the_test_time_flip_records_it(capsys, tmp_path):
+    config = tmp_path / "flip.yaml"
+    config.write_text("detector:\n  test_time_flip: true\n")
+    assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
+                     "--config", str(config)]) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["detector_test_time_flip"] is True
 
 
 def test_per_stem_lines_say_where_each_stem_was_lost(scene):

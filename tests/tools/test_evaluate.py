@@ -289,6 +289,20 @@ def test_eval_conditions_scores_each_condition_apart(capsys, last_json):
     assert rows[0]["labels"] == rows[1]["labels"] > 0 and all(r["images"] == 1 for r in rows)
     assert out["mAP50"] == rows[0]["mAP50"] and out["scenes_per_condition"] == 1
     assert out["box_merge_iou"] is None                # plain NMS unless asked, as ultralytics val
+    assert out["test_time_flip"] is False
+
+
+@pytest.mark.skipif(not SHIPPED_DETECTOR.is_file(), reason="no shipped detector")
+def test_eval_conditions_with_the_test_time_flip_scores_the_fused_output(capsys, last_json):
+    from tomato_edge_tools.evaluate import evaluate_conditions
+
+    common = dict(scenes=2, threads=1, progress=False)
+    plain = evaluate_conditions(SHIPPED_DETECTOR, ["default"], **common)[0]
+    flipped = evaluate_conditions(SHIPPED_DETECTOR, ["default"], flip=True, **common)[0]
+    assert flipped["labels"] == plain["labels"] and flipped["mAP50_95"] != plain["mAP50_95"]
+    assert cli.main(["model", "eval", "--model", str(SHIPPED_DETECTOR), "--condition", "default", "--scenes", "1",
+                     "--threads", "1", "--test-time-flip", "--json", "--no-progress"]) == 0
+    assert last_json(capsys.readouterr().out)["test_time_flip"] is True
 
 
 @pytest.mark.skipif(not SHIPPED_DETECTOR.is_file(), reason="no shipped detector")

@@ -164,8 +164,10 @@ def test_a_detector_scored_with_box_voting_is_a_column_of_its_own():
              "conditions": [{"condition": "led_cast", "mAP50": 0.5, "precision": 0.6, "recall": 0.7}]}
     voted = {**plain, "box_merge_iou": 0.6,
              "conditions": [{"condition": "led_cast", "mAP50": 0.4, "precision": 0.6, "recall": 0.7}]}
-    head = detection_table([plain, voted])[4]
+    flipped = {**voted, "test_time_flip": True}
+    head = detection_table([plain, voted, flipped])[4]
     assert "ccc (training scenes) |" in head and "ccc (training scenes), box voting IoU 0.6 |" in head
+    assert "ccc (training scenes), box voting IoU 0.6, test-time flip |" in head
     assert "| led_cast | 0.500 (0.60, 0.70) * | 0.400 (0.60, 0.70) * |" in detection_table([plain, voted])
 
 

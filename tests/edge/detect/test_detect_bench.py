@@ -26,13 +26,16 @@ def test_bench_prints_one_json_object_last(tmp_path, capsys):
 
     rc = main(["bench", "detector", "--json", "--model", "yolov8n", "--imgsz", "160", "--iters", "3",
                "--warmup", "1", "--ultralytics-iters", "2", "--calib-images", "2", "--threads", "1",
-               "--workdir", str(tmp_path)])
+               "--workdir", str(tmp_path), "--test-time-flip"])
     assert rc == 0
     last = capsys.readouterr().out.strip().splitlines()[-1]
     result = json.loads(last)
     keys = {"name", "precision", "pre_ms_p50", "infer_ms_p50", "post_ms_p50", "total_ms_p50", "total_ms_p95"}
-    got = {(r["name"], r["precision"]) for r in result["backends"]}
-    assert got == {("onnxruntime", "fp32"), ("onnxruntime", "int8"), ("openvino", "fp32"), ("openvino", "int8")}
+    got = {(r["name"], r["precision"], r.get("test_time_flip", False)) for r in result["backends"]}
+    pairs = {("onnxruntime", "fp32"), ("onnxruntime", "int8"), ("openvino", "fp32"), ("openvino", "int8")}
+    assert got == {(*pair, flip) for pair in pairs for flip in (False, True)}
+    ratios = result["test_time_flip_over_plain_p50"]
+    assert set(ratios) == {" ".join(pair) for pair in pairs} and all(r > 0 for r in ratios.values())
     for row in result["backends"]:
         assert keys <= row.keys()
         assert 0 < row["total_ms_p50"] <= row["total_ms_p95"]
