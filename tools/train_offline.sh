@@ -3,6 +3,7 @@
 #
 #   tools/train_offline.sh wheels        # on a machine with a network: the wheels to bring, into .whl/
 #   tools/train_offline.sh train         # on the GPU machine, from a copy of this checkout with .whl/
+#   tools/train_offline.sh evaluate      # back here: OUT's best.pt exported, quantised, scored by condition
 #
 # The GPU machine needs Python 3.12 (WHEEL_PYTHON for another) with PyTorch (CUDA),
 # torchvision, NumPy, OpenCV, SciPy, PyYAML, tqdm, matplotlib and psutil, as a CUDA
@@ -15,8 +16,14 @@
 # the epochs and the learning-rate schedule to that time. What comes back is small:
 #   $OUT/best.pt, $OUT/last.pt   (weights, optimiser stripped; about 5 MB each)
 #   $OUT/results.csv, $OUT/args.yaml, $OUT/train.log, $OUT/synth.log
-# Then, on any machine: regenerate the set with the command in $OUT/train.log's first
-# lines and export, quantise and evaluate as docs/training.md step 3 says.
+# `evaluate`, on a machine with the project's train extra, renders the run's scenes
+# again from the first line of $OUT/train.log (or takes DATA), exports best.pt at
+# INPUT_HW (480x800), quantises it for OpenVINO on CALIB (600) of their images (FP32
+# is scored instead when the INT8 gate refuses it), and scores it as the shipped
+# detector is scored: $OUT/model_eval_conditions.json (mAP50 by condition, box
+# voting), $OUT/eval_end_to_end_conditions.json and ..._kmeans_conditions.json (the
+# picking path end to end, stem map and K-means), EVAL_SCENES (40) scenes a condition
+# from seed 20000, the figures of models/README.md's tables.
 #
 # Settings (environment): OUT (the checkout's runs/offline), DATA (a data.yaml on that
 # machine, your own photos: no scenes rendered), SCENES (8000), SEED (1400000),
@@ -99,8 +106,55 @@ train() {
     ls -l "$out"
 }
 
+training_set() {   # the data.yaml a run in $1 trained on: DATA, or its scenes rendered again from its log
+    local out=$1 data=$2 line args=() i
+    if [[ -n ${DATA:-} ]]; then echo "$DATA"; return; fi
+    line=$(head -1 "$out/train.log" 2> /dev/null) || true
+    [[ $line == "tomato-edge synth "* ]] || {
+        echo "$out/train.log does not start with the synth command of the run; set DATA" >&2; exit 2; }
+    read -r -a args <<< "${line#tomato-edge }"
+    for ((i = 0; i < ${#args[@]}; i++)); do   # the same scenes, rendered here into $data on this machine's cores
+        [[ ${args[i]} == --out ]] && args[i + 1]=$data
+        [[ ${args[i]} == --workers ]] && args[i + 1]=${WORKERS:-$(nproc)}
+    done
+    rm -rf "$data"
+    "${PYTHON:-python3}" -m edge.cli "${args[@]}" > "$out/synth_again.log" 2>&1 || {
+        tail -20 "$out/synth_again.log" >&2; exit 1; }
+    echo "$data/data.yaml"
+}
+
+evaluate() {   # OUT's best.pt exported, quantised and scored by condition, as the shipped detector is
+    local out=${OUT:-runs/offline} py=${PYTHON:-python3} work=${WORK:-/tmp/tomato_edge_offline}
+    [[ -f $out/best.pt ]] || { echo "no $out/best.pt: run train first, or set OUT" >&2; exit 2; }
+    local yaml scenes=${EVAL_SCENES:-40} model rc=0
+    yaml=$(training_set "$out" "$work/data_again")
+    "$py" -m edge.cli model export --weights "$out/best.pt" --input-hw "${INPUT_HW:-480x800}" --formats onnx \
+        --out "$out/export" \
+        --data "$yaml" > "$out/export.log" 2>&1 || { tail -20 "$out/export.log"; exit 1; }
+    local fp32 int8
+    fp32=$(ls "$out"/export/*_fp32.onnx)
+    int8=${fp32%_fp32.onnx}_int8_ov.xml
+    "$py" -m edge.cli model quantise --model "$fp32" --data "$yaml" --backend openvino \
+        --calib-images "${CALIB:-600}" --out "$int8" > "$out/quantise.log" 2>&1 || rc=$?
+    case $rc in
+        0) model=$int8 ;;
+        1) model=$fp32; echo "the INT8 gate refused the model (quantise.log); scoring FP32" >&2 ;;
+        *) tail -20 "$out/quantise.log"; exit 1 ;;
+    esac
+    local common=(--conditions all --scenes "$scenes" --scene-seed 20000 --json --no-progress)
+    "$py" -m edge.cli model eval --model "$model" "${common[@]}" --box-merge-iou 0.6 \
+        > "$out/model_eval_conditions.json" 2> "$out/model_eval.log"
+    printf 'detector:\n  model_path: %s\n' "$(realpath "$model")" > "$out/candidate.yaml"
+    "$py" -m edge.cli eval end-to-end --config "$out/candidate.yaml" "${common[@]}" \
+        > "$out/eval_end_to_end_conditions.json" 2> "$out/eval_end_to_end.log"
+    "$py" -m edge.cli eval end-to-end --config "$out/candidate.yaml" "${common[@]}" --set stem_map=null \
+        > "$out/eval_end_to_end_kmeans_conditions.json" 2>> "$out/eval_end_to_end.log"
+    ls -l "$out"
+}
+
 case "${1:-}" in
     wheels) wheels ;;
     train) train ;;
-    *) echo "usage: $0 wheels|train (settings in the environment; see the top of this file)" >&2; exit 2 ;;
+    evaluate) evaluate ;;
+    *) echo "usage: $0 wheels|train|evaluate (settings in the environment; see the top of this file)" >&2; exit 2 ;;
 esac

@@ -1,5 +1,6 @@
 """tools/train_offline.sh end to end on the CPU: scenes rendered, a time-boxed run, its files in OUT."""
 
+import json
 import os
 import subprocess
 import sys
@@ -43,6 +44,21 @@ def test_a_time_boxed_run_leaves_its_weights_log_and_commands(tmp_path):
     ckpt = torch.load(out / "best.pt", map_location="cpu", weights_only=False)
     assert ckpt["optimizer"] is None   # stripped: small enough to bring back
     assert ckpt["train_args"]["imgsz"] == 160 and ckpt["train_args"]["batch"] == 4
+
+    # Back here: the same scenes rendered again from the log, the run exported, quantised, scored.
+    done = _run(["evaluate"], {**settings, "EVAL_SCENES": "1", "CALIB": "8", "INPUT_HW": "160x320"}, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    again = sorted(p.name for p in (tmp_path / "work" / "data_again" / "images" / "train").iterdir())
+    assert again == sorted(p.name for p in (tmp_path / "work" / "data" / "images" / "train").iterdir())
+    scored = json.loads((out / "model_eval_conditions.json").read_text().strip().splitlines()[-1])
+    assert scored["box_merge_iou"] == 0.6 and scored["scenes_per_condition"] == 1
+    assert {r["condition"] for r in scored["conditions"]} >= {"default", "backlit", "row_behind", "stereo_depth"}
+    assert scored["input_size"] == "320x160"
+    for name, segmenter in (("eval_end_to_end_conditions.json", "stem map"),
+                            ("eval_end_to_end_kmeans_conditions.json", "K-means")):
+        e2e = json.loads((out / name).read_text().strip().splitlines()[-1])
+        assert e2e["segmenter"] == segmenter and len(e2e["conditions"]) == len(scored["conditions"])
+        assert e2e["detector"] in (str(p) for p in (out / "export").rglob("*") if p.suffix in (".xml", ".onnx"))
 
 
 def test_no_command_or_an_unknown_one_is_a_usage_error(tmp_path):
