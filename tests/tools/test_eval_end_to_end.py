@@ -64,22 +64,17 @@ def test_a_run_records_the_picking_settings_it_changed(capsys):
     assert out["picking_settings_changed"] == {"roi_margin_px": 6, "stem_map_low_threshold": None}
 
 
-def test_a_run_with_plain_nms_records_it(capsys, tmp_path):
-    config = tmp_path / "plain.yaml"
-    config.write_text("detector:\n  box_merge_iou: null\n")
+@pytest.mark.parametrize("detector_yaml, merge_iou, flip", [
+    ("box_merge_iou: null", None, False),      # plain NMS
+    ("test_time_flip: true", 0.6, True),
+])
+def test_a_run_records_how_its_detector_ran(capsys, tmp_path, detector_yaml, merge_iou, flip):
+    config = tmp_path / "detector.yaml"
+    config.write_text(f"detector:\n  {detector_yaml}\n")
     assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
                      "--config", str(config)]) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert out["detector_box_merge_iou"] is None and out["detector_test_time_flip"] is False
-
-
-def test_a_run_with_the_test_time_flip_records_it(capsys, tmp_path):
-    config = tmp_path / "flip.yaml"
-    config.write_text("detector:\n  test_time_flip: true\n")
-    assert cli.main(["eval", "end-to-end", "--scenes", "1", "--condition", "default", "--json", "--no-progress",
-                     "--config", str(config)]) == 0
-    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
-    assert out["detector_test_time_flip"] is True
+    assert out["detector_box_merge_iou"] == merge_iou and out["detector_test_time_flip"] is flip
 
 
 def test_per_stem_lines_say_where_each_stem_was_lost(scene):
