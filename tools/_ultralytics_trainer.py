@@ -94,12 +94,10 @@ def read_results(path) -> dict[str, list]:
         with open(path, newline="") as f:
             reader = csv.DictReader(f)
             rows = list(reader)
-            names = [name.strip() for name in reader.fieldnames or []]
     except (OSError, csv.Error, UnicodeDecodeError):
         return {}
     try:
-        columns = zip(names, reader.fieldnames, strict=True)
-        return {name: _column([row[raw] for row in rows]) for name, raw in columns}
+        return {name.strip(): _column([row[name] for row in rows]) for name in reader.fieldnames or []}
     except (TypeError, ValueError):   # a short row, or a cell that is not a number
         return {}
 

@@ -73,9 +73,8 @@ def fuse_mirrored(raw: np.ndarray, raw_mirrored: np.ndarray, order: np.ndarray, 
     >>> fuse_mirrored(raw, mirrored, np.array([1, 0]), 64)[0, [0, 4]].astype(float).round(3).tolist()
     [[16.0, 32.0], [0.7, 0.0]]
     """
-    back = raw_mirrored[:, :, order]
-    back[:, 0, :] = np.float32(input_w) - back[:, 0, :]
-    out = raw.astype(np.float32, copy=True)
-    out += back
+    out = raw_mirrored[:, :, order].astype(np.float32, copy=False)   # a new array: the indexing copies
+    out[:, 0, :] = np.float32(input_w) - out[:, 0, :]
+    out += raw
     out *= np.float32(0.5)
     return out
